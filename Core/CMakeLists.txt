@@ -1,0 +1,26 @@
+# densecorr's algorithms, free of VTK: Eigen matrices in and out. CGAL, Boost
+# and JSON stay private to the .cxx files.
+add_library(DenseCorrCore)
+add_library(DenseCorr::Core ALIAS DenseCorrCore)
+set_target_properties(DenseCorrCore PROPERTIES
+  OUTPUT_NAME densecorr_core
+  VERSION "${PROJECT_VERSION}")
+target_compile_features(DenseCorrCore PUBLIC cxx_std_17)
+target_link_libraries(DenseCorrCore
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json)
+# CGAL's exact predicates need a strict floating point model.
+target_compile_options(DenseCorrCore PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
+
+# Each area adds its sources and its public headers (include/densecorr/).
+foreach(area IN ITEMS Common Segmentation Parameterization)
+  add_subdirectory(${area})
+  target_include_directories(DenseCorrCore PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${area}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+endforeach()
+
+install(TARGETS DenseCorrCore EXPORT DenseCorrCore
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

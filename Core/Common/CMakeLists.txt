@@ -1,0 +1,3 @@
+target_sources(DenseCorrCore PRIVATE
+  HalfedgeTopology.cxx
+  OFFReader.cxx)

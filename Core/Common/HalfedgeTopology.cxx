@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/HalfedgeTopology.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <sstream>
+
+namespace densecorr
+{
+
+namespace
+{
+std::uint64_t undirectedKey(int a, int b)
+{
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (hi << 32) | lo;
+}
+} // namespace
+
+HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
+  : triangles_(triangles)
+  , opposite_(3 * triangles.rows(), -1)
+  , outgoingOfVertex_(vertexCount, -1)
+{
+  const int halfedges = halfedgeCount();
+  std::vector<std::pair<std::uint64_t, int>> keyed(halfedges);
+  for (int h = 0; h < halfedges; ++h)
+  {
+    const int a = tail(h);
+    const int b = head(h);
+    if (a < 0 || b < 0 || a >= vertexCount || b >= vertexCount)
+    {
+      std::ostringstream message;
+      message << "triangle " << face(h) << " refers to vertex " << (a < 0 || a >= vertexCount ? a : b)
+              << ", but the mesh has " << vertexCount << " points";
+      throw Error(message.str());
+    }
+    keyed[h] = { undirectedKey(a, b), h };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (std::size_t i = 0; i < keyed.size();)
+  {
+    std::size_t j = i;
+    while (j < keyed.size() && keyed[j].first == keyed[i].first)
+    {
+      ++j;
+    }
+    const int h = keyed[i].second;
+    if (j - i > 2)
+    {
+      std::ostringstream message;
+      message << "non-manifold edge (" << tail(h) << ", " << head(h) << "): shared by " << (j - i)
+              << " triangles";
+      throw Error(message.str());
+    }
+    if (j - i == 2)
+    {
+      const int g = keyed[i + 1].second;
+      if (tail(h) == tail(g))
+      {
+        std::ostringstream message;
+        message << "triangles " << face(h) << " and " << face(g) << " disagree on orientation along edge ("
+                << tail(h) << ", " << head(h) << ")";
+        throw Error(message.str());
+      }
+      opposite_[h] = g;
+      opposite_[g] = h;
+    }
+    i = j;
+  }
+  for (int h = 0; h < halfedges; ++h)
+  {
+    int& out = outgoingOfVertex_[tail(h)];
+    if (out < 0 || (opposite_[h] < 0 && opposite_[out] >= 0))
+    {
+      out = h;
+    }
+  }
+}
+
+int HalfedgeTopology::findHalfedge(int from, int to) const
+{
+  int found = -1;
+  forEachOutgoing(from, [&](int h) {
+    if (head(h) == to)
+    {
+      found = h;
+    }
+  });
+  return found;
+}
+
+int HalfedgeTopology::fanSize(int v) const
+{
+  int count = 0;
+  forEachOutgoing(v, [&](int) { ++count; });
+  return count;
+}
+
+} // namespace densecorr

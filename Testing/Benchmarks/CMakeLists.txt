@@ -1,0 +1,1 @@
+# Benchmark programs: one per stage, figures reported in the issues' closing notes.

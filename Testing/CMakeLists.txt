@@ -1,0 +1,49 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real meshes for the tests: CGAL's demo meshes, fetched once from Debian's
+# libcgal-demo package into a cache outside the build and the repository.
+set(DENSECORR_TEST_DATA_CACHE "$ENV{HOME}/.cache/densecorr" CACHE PATH
+  "Where the tests keep the meshes they fetch")
+set(densecorr_cgal_meshes "${DENSECORR_TEST_DATA_CACHE}/cgal/data/meshes")
+add_test(NAME FetchCGALMeshes
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Data/fetch-cgal-meshes.sh" "${DENSECORR_TEST_DATA_CACHE}/cgal")
+set_tests_properties(FetchCGALMeshes PROPERTIES FIXTURES_SETUP CGALMeshes)
+
+set(densecorr_test_environment
+  "DENSECORR_CGAL_MESHES=${densecorr_cgal_meshes}"
+  "DENSECORR_DATA=${PROJECT_SOURCE_DIR}/Data"
+  "DENSECORR_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/Output")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Output")
+
+add_library(DenseCorrTestSupport INTERFACE)
+target_include_directories(DenseCorrTestSupport INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}/Support")
+target_link_libraries(DenseCorrTestSupport INTERFACE DenseCorr::Core GTest::gtest GTest::gtest_main)
+
+# densecorr_add_gtest(<name> SOURCES <file>... [LIBRARIES <target>...])
+# One GoogleTest program per tested area; every test case becomes a ctest test.
+function(densecorr_add_gtest name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE DenseCorrTestSupport ${arg_LIBRARIES})
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES
+      FIXTURES_REQUIRED CGALMeshes
+      ENVIRONMENT "${densecorr_test_environment}"
+      LABELS "cxx")
+endfunction()
+
+add_subdirectory(Core)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/CMakeLists.txt")
+  add_subdirectory(Filters)
+endif()
+if(DENSECORR_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif()
+if(DENSECORR_USE_PARAVIEW)
+  add_subdirectory(ParaView)
+endif()
+if(DENSECORR_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

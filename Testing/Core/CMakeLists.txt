@@ -1,0 +1,3 @@
+foreach(area IN ITEMS Common Segmentation Parameterization)
+  add_subdirectory(${area})
+endforeach()

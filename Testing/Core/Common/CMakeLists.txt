@@ -1,0 +1,3 @@
+densecorr_add_gtest(TestCoreCommon SOURCES
+  TestHalfedgeTopology.cxx
+  TestOFFReader.cxx)

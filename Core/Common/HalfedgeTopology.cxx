@@ -32,11 +32,12 @@ HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
     if (a < 0 || b < 0 || a >= vertexCount || b >= vertexCount)
     {
       std::ostringstream message;
-      message << "triangle " << face(h) << " refers to vertex " << (a < 0 || a >= vertexCount ? a : b)
-              << ", but the mesh has " << vertexCount << " points";
+      message << "triangle " << face(h) << " refers to vertex "
+              << (a < 0 || a >= vertexCount ? a : b) << ", but the mesh has " << vertexCount
+              << " points";
       throw Error(message.str());
     }
-    keyed[h] = { undirectedKey(a, b), h };
+    keyed[h] = {undirectedKey(a, b), h};
   }
   std::sort(keyed.begin(), keyed.end());
   for (std::size_t i = 0; i < keyed.size();)
@@ -60,8 +61,8 @@ HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
       if (tail(h) == tail(g))
       {
         std::ostringstream message;
-        message << "triangles " << face(h) << " and " << face(g) << " disagree on orientation along edge ("
-                << tail(h) << ", " << head(h) << ")";
+        message << "triangles " << face(h) << " and " << face(g)
+                << " disagree on orientation along edge (" << tail(h) << ", " << head(h) << ")";
         throw Error(message.str());
       }
       opposite_[h] = g;
@@ -82,12 +83,14 @@ HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
 int HalfedgeTopology::findHalfedge(int from, int to) const
 {
   int found = -1;
-  forEachOutgoing(from, [&](int h) {
-    if (head(h) == to)
+  forEachOutgoing(from,
+    [&](int h)
     {
-      found = h;
-    }
-  });
+      if (head(h) == to)
+      {
+        found = h;
+      }
+    });
   return found;
 }
 

@@ -60,7 +60,7 @@ TriangleMesh readOFF(std::istream& in, const std::string& name)
   auto header = lines.next("the OFF header");
   std::string keyword;
   header >> keyword;
-  long long counts[3] = { -1, -1, -1 };
+  long long counts[3] = {-1, -1, -1};
   if (keyword == "OFF")
   {
     header >> counts[0] >> counts[1] >> counts[2];

@@ -45,7 +45,7 @@ TEST(HalfedgeTopology, BoundaryFanStartsAtTheBoundary)
   EXPECT_EQ(topology.fanSize(1), 1);
   std::set<int> neighbours;
   topology.forEachOutgoing(0, [&](int h) { neighbours.insert(topology.head(h)); });
-  EXPECT_EQ(neighbours, (std::set<int>{ 1, 2 }));
+  EXPECT_EQ(neighbours, (std::set<int>{1, 2}));
   EXPECT_GE(topology.findHalfedge(0, 2), 0);
   EXPECT_EQ(topology.findHalfedge(1, 3), -1);
 }

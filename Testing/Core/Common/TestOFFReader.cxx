@@ -17,8 +17,9 @@ TEST(OFFReader, ReadsCGALMeshWithCounts)
 
 TEST(OFFReader, FansPolygonsFromTheirFirstCorner)
 {
-  std::istringstream in("OFF\n# a pentagon and a triangle\n6 2 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n"
-                        "5 5 5\n5 0 1 2 3 4\n3 0 4 5 255 0 0\n");
+  std::istringstream in(
+    "OFF\n# a pentagon and a triangle\n6 2 0\n0 0 0\n1 0 0\n2 1 0\n1 2 0\n0 1 0\n"
+    "5 5 5\n5 0 1 2 3 4\n3 0 4 5 255 0 0\n");
   const auto mesh = densecorr::readOFF(in, "pentagon.off");
   ASSERT_EQ(mesh.triangleCount(), 4);
   EXPECT_EQ(mesh.triangles.row(0), Eigen::RowVector3i(0, 1, 2));

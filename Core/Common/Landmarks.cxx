@@ -1,0 +1,870 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/Landmarks.h"
+
+#include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace densecorr
+{
+
+namespace
+{
+using Json = nlohmann::json;
+
+constexpr const char* formatName = "densecorr-landmarks";
+constexpr int formatVersion = 1;
+constexpr double weightTolerance = 1e-6;
+constexpr const char* weightToleranceText = "1e-6";
+// Landmarks closer than this fraction of the mesh's bounding-box diagonal are
+// one point: cutting there would create triangles too small to flatten.
+constexpr double coincidenceTolerance = 1e-9;
+
+std::string inQuotes(const std::string& text)
+{
+  return '"' + text + '"';
+}
+
+std::string numberText(double value)
+{
+  std::ostringstream text;
+  text << std::setprecision(12) << value;
+  return text.str();
+}
+
+/// A JSON value as it appears in the file, shortened for a message.
+std::string shortText(const Json& value)
+{
+  constexpr std::size_t maxLength = 40;
+  std::string text = value.dump();
+  if (text.size() > maxLength)
+  {
+    text = text.substr(0, maxLength - 3) + "...";
+  }
+  return text;
+}
+
+[[noreturn]] void fail(
+  const std::string& fileName, const std::string& where, const std::string& what)
+{
+  throw Error(fileName + ": " + (where.empty() ? "" : where + ": ") + what);
+}
+
+/// Finds the first key repeated within one JSON object while parsing:
+/// nlohmann::json keeps only the last value, which would hide an error.
+class DuplicateKeyFinder
+{
+public:
+  /// Where the repeated key is: object keys and array indices from the root.
+  std::vector<std::string> path;
+  std::string key;
+
+  bool onEvent(Json::parse_event_t event, const Json& parsed)
+  {
+    using Event = Json::parse_event_t;
+    if ((event == Event::value || event == Event::object_start || event == Event::array_start) &&
+      !stack_.empty() && stack_.back().isArray)
+    {
+      ++stack_.back().index;
+    }
+    if (event == Event::object_start || event == Event::array_start)
+    {
+      stack_.push_back({event == Event::array_start, -1, {}, {}});
+    }
+    else if (event == Event::object_end || event == Event::array_end)
+    {
+      stack_.pop_back();
+    }
+    else if (event == Event::key)
+    {
+      Frame& object = stack_.back();
+      object.key = parsed.get<std::string>();
+      if (!object.keys.insert(object.key).second && key.empty())
+      {
+        key = object.key;
+        for (std::size_t i = 0; i + 1 < stack_.size(); ++i)
+        {
+          path.push_back(stack_[i].isArray ? std::to_string(stack_[i].index) : stack_[i].key);
+        }
+      }
+    }
+    return true;
+  }
+
+private:
+  struct Frame
+  {
+    bool isArray;
+    int index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  std::vector<Frame> stack_;
+};
+
+/// How messages name landmark i: by its name when it has a usable one.
+std::string landmarkLabel(const Json& landmarks, std::size_t i)
+{
+  if (i < landmarks.size() && landmarks[i].is_object())
+  {
+    const auto name = landmarks[i].find("name");
+    if (name != landmarks[i].end() && name->is_string() && !name->get<std::string>().empty())
+    {
+      return "landmark " + inQuotes(name->get<std::string>());
+    }
+  }
+  return "landmark " + std::to_string(i);
+}
+
+std::string describePath(const Json& document, const std::vector<std::string>& path)
+{
+  const auto landmarks = document.find("landmarks");
+  const auto isIndex = [](const std::string& step)
+  { return std::all_of(step.begin(), step.end(), [](char c) { return c >= '0' && c <= '9'; }); };
+  if (path.size() >= 2 && path[0] == "landmarks" && isIndex(path[1]) &&
+    landmarks != document.end() && landmarks->is_array())
+  {
+    std::string where = landmarkLabel(*landmarks, std::stoul(path[1]));
+    if (path.size() >= 3)
+    {
+      where += " (" + path[2] + ")";
+    }
+    return where;
+  }
+  std::string pointer;
+  for (const std::string& step : path)
+  {
+    pointer += "/" + step;
+  }
+  return pointer.empty() ? std::string() : "at " + pointer;
+}
+
+Json parseJson(const std::string& text, const std::string& fileName)
+{
+  DuplicateKeyFinder finder;
+  Json document;
+  try
+  {
+    document = Json::parse(text,
+      [&finder](int, Json::parse_event_t event, Json& parsed)
+      { return finder.onEvent(event, parsed); });
+  }
+  catch (const Json::exception& error)
+  {
+    // A syntax error (with line and column) or a number too large for a
+    // double. Drop nlohmann's "[json.exception.parse_error.101] " prefix.
+    const std::string what = error.what();
+    const auto end = what.find("] ");
+    fail(
+      fileName, "", "not valid JSON: " + (end == std::string::npos ? what : what.substr(end + 2)));
+  }
+  if (!finder.key.empty())
+  {
+    fail(fileName, describePath(document, finder.path), "duplicate key " + inQuotes(finder.key));
+  }
+  return document;
+}
+
+void requireKnownKeys(const Json& object, const std::vector<std::string>& known,
+  const std::string& fileName, const std::string& where)
+{
+  for (const auto& item : object.items())
+  {
+    if (std::find(known.begin(), known.end(), item.key()) == known.end())
+    {
+      std::string expected;
+      for (const std::string& key : known)
+      {
+        expected += (expected.empty() ? "" : ", ") + key;
+      }
+      fail(fileName, where, "unknown key " + inQuotes(item.key()) + " (expected " + expected + ")");
+    }
+  }
+}
+
+void checkHeader(const Json& document, const std::string& fileName)
+{
+  if (!document.is_object())
+  {
+    fail(fileName, "", "expected a JSON object at the top level, got " + shortText(document));
+  }
+  requireKnownKeys(document, {"format", "version", "landmarks", "closed_paths"}, fileName, "");
+  const auto format = document.find("format");
+  if (format == document.end())
+  {
+    fail(fileName, "", "missing key \"format\" (expected " + inQuotes(formatName) + ")");
+  }
+  if (*format != formatName)
+  {
+    fail(
+      fileName, "", "\"format\" is " + shortText(*format) + ", expected " + inQuotes(formatName));
+  }
+  const auto version = document.find("version");
+  if (version == document.end())
+  {
+    fail(fileName, "", "missing key \"version\" (expected " + std::to_string(formatVersion) + ")");
+  }
+  if (!version->is_number_integer() || *version != formatVersion)
+  {
+    fail(fileName, "",
+      "\"version\" is " + shortText(*version) + ", expected " + std::to_string(formatVersion) +
+        " (the version this densecorr reads)");
+  }
+}
+
+/// Reads key `key` of a location as a 0-based index.
+int readIndex(
+  const Json& location, const char* key, const std::string& fileName, const std::string& where)
+{
+  const Json& value = location.at(key);
+  // The parser stores non-negative integers as unsigned, everything else not.
+  if (!value.is_number_unsigned())
+  {
+    fail(
+      fileName, where, inQuotes(key) + " must be a non-negative integer, got " + shortText(value));
+  }
+  const auto index = value.get<std::uint64_t>();
+  if (index > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+  {
+    fail(fileName, where, inQuotes(key) + " " + shortText(value) + " is too large");
+  }
+  return static_cast<int>(index);
+}
+
+/// Reads key `key` of a location as three numbers. They are finite: JSON has
+/// no NaN or infinity, and the parser rejects numbers that overflow a double.
+Eigen::Vector3d readTriple(
+  const Json& location, const char* key, const std::string& fileName, const std::string& where)
+{
+  const Json& value = location.at(key);
+  const bool valid = value.is_array() && value.size() == 3 &&
+    std::all_of(value.begin(), value.end(), [](const Json& x) { return x.is_number(); });
+  if (!valid)
+  {
+    fail(
+      fileName, where, inQuotes(key) + " must be an array of 3 numbers, got " + shortText(value));
+  }
+  return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+}
+
+void checkWeights(
+  const Eigen::Vector3d& weights, const std::string& fileName, const std::string& where)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (weights[k] < 0.0 || weights[k] > 1.0)
+    {
+      fail(fileName, where,
+        "barycentric weight " + std::to_string(k) + " is " + numberText(weights[k]) +
+          ", outside [0, 1]");
+    }
+  }
+  const double sum = weights.sum();
+  if (std::abs(sum - 1.0) > weightTolerance)
+  {
+    fail(fileName, where,
+      "barycentric weights sum to " + numberText(sum) + ", expected 1 (within " +
+        weightToleranceText + ")");
+  }
+}
+
+LandmarkLocation readLocation(
+  const Json& location, const std::string& fileName, const std::string& where)
+{
+  const std::string oneOf =
+    "exactly one of \"vertex\", \"face\" (with \"barycentric\") or \"point\"";
+  if (!location.is_object())
+  {
+    fail(fileName, where, "expected an object with " + oneOf + ", got " + shortText(location));
+  }
+  requireKnownKeys(location, {"vertex", "face", "barycentric", "point"}, fileName, where);
+  std::vector<std::string> given;
+  for (const char* key : {"vertex", "face", "point"})
+  {
+    if (location.contains(key))
+    {
+      given.push_back(inQuotes(key));
+    }
+  }
+  if (given.size() != 1)
+  {
+    fail(fileName, where,
+      (given.empty() ? std::string("no location") : given[0] + " and " + given[1] + " both given") +
+        ": expected " + oneOf);
+  }
+  LandmarkLocation result;
+  if (location.contains("face") != location.contains("barycentric"))
+  {
+    fail(fileName, where,
+      location.contains("face") ? "\"face\" needs \"barycentric\""
+                                : "\"barycentric\" is only allowed with \"face\"");
+  }
+  if (location.contains("vertex"))
+  {
+    result.kind = LandmarkLocation::Kind::Vertex;
+    result.vertex = readIndex(location, "vertex", fileName, where);
+  }
+  else if (location.contains("face"))
+  {
+    result.kind = LandmarkLocation::Kind::Face;
+    result.face = readIndex(location, "face", fileName, where);
+    result.barycentric = readTriple(location, "barycentric", fileName, where);
+    checkWeights(result.barycentric, fileName, where);
+  }
+  else
+  {
+    result.kind = LandmarkLocation::Kind::Point;
+    result.point = readTriple(location, "point", fileName, where);
+  }
+  return result;
+}
+
+std::vector<Landmark> readLandmarkList(const Json& document, const std::string& fileName)
+{
+  const auto list = document.find("landmarks");
+  if (list == document.end())
+  {
+    fail(fileName, "", "missing key \"landmarks\"");
+  }
+  if (!list->is_array())
+  {
+    fail(fileName, "", "\"landmarks\" must be an array of landmarks, got " + shortText(*list));
+  }
+  if (list->empty())
+  {
+    fail(fileName, "", "\"landmarks\" is empty: a landmark file needs at least one landmark");
+  }
+  std::vector<Landmark> landmarks;
+  for (std::size_t i = 0; i < list->size(); ++i)
+  {
+    const Json& entry = (*list)[i];
+    const std::string where = landmarkLabel(*list, i);
+    if (!entry.is_object())
+    {
+      fail(fileName, where,
+        "expected an object with keys name, source, target, got " + shortText(entry));
+    }
+    requireKnownKeys(entry, {"name", "source", "target"}, fileName, where);
+    for (const char* key : {"name", "source", "target"})
+    {
+      if (!entry.contains(key))
+      {
+        fail(fileName, where, "missing key " + inQuotes(key));
+      }
+    }
+    const Json& name = entry.at("name");
+    if (!name.is_string() || name.get<std::string>().empty())
+    {
+      fail(fileName, where, "\"name\" must be a non-empty string, got " + shortText(name));
+    }
+    Landmark landmark;
+    landmark.name = name.get<std::string>();
+    for (std::size_t j = 0; j < landmarks.size(); ++j)
+    {
+      if (landmarks[j].name == landmark.name)
+      {
+        fail(fileName, where,
+          "duplicate \"name\": landmarks " + std::to_string(j) + " and " + std::to_string(i) +
+            " are both called " + inQuotes(landmark.name));
+      }
+    }
+    landmark.source = readLocation(entry.at("source"), fileName, where + " (source)");
+    landmark.target = readLocation(entry.at("target"), fileName, where + " (target)");
+    landmarks.push_back(std::move(landmark));
+  }
+  return landmarks;
+}
+
+std::vector<int> readPath(const Json& path, const LandmarkFile& file, const std::string& where)
+{
+  if (!path.is_array())
+  {
+    fail(file.fileName, where, "expected an array of landmark names, got " + shortText(path));
+  }
+  std::vector<int> indices;
+  for (std::size_t k = 0; k < path.size(); ++k)
+  {
+    const std::string entry = "entry " + std::to_string(k);
+    if (!path[k].is_string())
+    {
+      fail(file.fileName, where, entry + " must be a landmark name, got " + shortText(path[k]));
+    }
+    const std::string& name = path[k].get_ref<const std::string&>();
+    const int index = file.indexOf(name);
+    if (index < 0)
+    {
+      fail(file.fileName, where, entry + " names " + inQuotes(name) + ", which is not a landmark");
+    }
+    const auto earlier = std::find(indices.begin(), indices.end(), index);
+    if (earlier != indices.end())
+    {
+      fail(file.fileName, where,
+        "landmark " + inQuotes(name) + " appears twice (entries " +
+          std::to_string(earlier - indices.begin()) + " and " + std::to_string(k) +
+          "); a landmark may appear at most once within a path");
+    }
+    indices.push_back(index);
+  }
+  if (indices.size() < 3)
+  {
+    fail(file.fileName, where,
+      "has " + std::to_string(indices.size()) +
+        " landmarks, a closed path needs at least 3 (with 2, its segments A-B and B-A would be "
+        "one geodesic walked twice)");
+  }
+  return indices;
+}
+
+std::vector<std::vector<int>> readPaths(const Json& document, const LandmarkFile& file)
+{
+  const auto paths = document.find("closed_paths");
+  if (paths == document.end())
+  {
+    return {};
+  }
+  if (!paths->is_array())
+  {
+    fail(file.fileName, "",
+      "\"closed_paths\" must be an array of paths (arrays of landmark names), got " +
+        shortText(*paths));
+  }
+  std::vector<std::vector<int>> result;
+  for (std::size_t j = 0; j < paths->size(); ++j)
+  {
+    result.push_back(readPath((*paths)[j], file, "closed path " + std::to_string(j)));
+  }
+  return result;
+}
+
+using OrderedJson = nlohmann::ordered_json;
+
+OrderedJson locationJson(const LandmarkLocation& location)
+{
+  const auto triple = [](const Eigen::Vector3d& x) {
+    return OrderedJson::array({x[0], x[1], x[2]});
+  };
+  if (location.kind == LandmarkLocation::Kind::Vertex)
+  {
+    return {{"vertex", location.vertex}};
+  }
+  if (location.kind == LandmarkLocation::Kind::Face)
+  {
+    return {{"face", location.face}, {"barycentric", triple(location.barycentric)}};
+  }
+  return {{"point", triple(location.point)}};
+}
+
+/// The file's text: one landmark and one path per line, like FORMATS.md.
+std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
+{
+  std::ostringstream text;
+  text << "{\n  \"format\": " << inQuotes(formatName) << ",\n  \"version\": " << formatVersion
+       << ",\n  \"landmarks\": [";
+  for (std::size_t i = 0; i < file.landmarks.size(); ++i)
+  {
+    const Landmark& landmark = file.landmarks[i];
+    const OrderedJson entry = {{"name", landmark.name}, {"source", locationJson(landmark.source)},
+      {"target", locationJson(landmark.target)}};
+    text << (i == 0 ? "\n    " : ",\n    ") << entry.dump();
+  }
+  text << "\n  ],\n  \"closed_paths\": [";
+  for (std::size_t j = 0; j < file.closedPaths.size(); ++j)
+  {
+    OrderedJson names = OrderedJson::array();
+    for (const int index : file.closedPaths[j])
+    {
+      if (index < 0 || index >= static_cast<int>(file.landmarks.size()))
+      {
+        fail(fileName, "closed path " + std::to_string(j),
+          "refers to landmark index " + std::to_string(index) + ", but there are " +
+            std::to_string(file.landmarks.size()) + " landmarks");
+      }
+      names.push_back(file.landmarks[index].name);
+    }
+    text << (j == 0 ? "\n    " : ",\n    ") << names.dump();
+  }
+  text << (file.closedPaths.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  return text.str();
+}
+
+// --- Resolution on a mesh -------------------------------------------------
+
+Eigen::Vector3d closestPointOnSegment(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double* t)
+{
+  const Eigen::Vector3d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  *t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return *t == 1.0 ? b : Eigen::Vector3d(a + *t * ab);
+}
+
+Eigen::Vector3d closestPointOnEdges(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric)
+{
+  const Eigen::Vector3d* corners[3] = {&a, &b, &c};
+  Eigen::Vector3d best;
+  double bestDistance2 = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+  {
+    double t = 0.0;
+    const Eigen::Vector3d x = closestPointOnSegment(p, *corners[k], *corners[(k + 1) % 3], &t);
+    const double distance2 = (x - p).squaredNorm();
+    if (distance2 < bestDistance2)
+    {
+      bestDistance2 = distance2;
+      best = x;
+      if (barycentric)
+      {
+        barycentric->setZero();
+        (*barycentric)[k] = 1.0 - t;
+        (*barycentric)[(k + 1) % 3] = t;
+      }
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d unitWeight(int k)
+{
+  return Eigen::Vector3d::Unit(k);
+}
+
+/// A point of triangle t; at a corner, the vertex SurfacePoint of that corner.
+SurfacePoint onTriangle(const TriangleMesh& mesh, int t, const Eigen::Vector3d& weights)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (weights[k] == 1.0)
+    {
+      return {mesh.triangles(t, k), t, unitWeight(k)};
+    }
+  }
+  return {-1, t, weights};
+}
+
+/// For each point, one triangle using it, or -1 when none does.
+std::vector<int> triangleOfEachVertex(const TriangleMesh& mesh)
+{
+  std::vector<int> triangleOf(mesh.vertexCount(), -1);
+  for (int t = mesh.triangleCount() - 1; t >= 0; --t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      triangleOf[mesh.triangles(t, k)] = t;
+    }
+  }
+  return triangleOf;
+}
+
+/// The context of one landmark's messages during resolution.
+struct ResolveContext
+{
+  const LandmarkFile& file;
+  Side side;
+  const std::string& meshName;
+
+  [[noreturn]] void fail(int landmark, const std::string& what) const
+  {
+    throw Error(file.fileName + ": landmark " + inQuotes(file.landmarks[landmark].name) + " (" +
+      sideName(side) + "): " + what);
+  }
+};
+
+SurfacePoint atVertex(const TriangleMesh& mesh, const std::vector<int>& triangleOf, int vertex,
+  int landmark, const ResolveContext& context)
+{
+  if (vertex < 0 || vertex >= mesh.vertexCount())
+  {
+    context.fail(landmark,
+      "vertex " + std::to_string(vertex) + " is out of range: " + context.meshName + " has " +
+        std::to_string(mesh.vertexCount()) + " points");
+  }
+  const int t = triangleOf[vertex];
+  if (t < 0)
+  {
+    context.fail(landmark,
+      "vertex " + std::to_string(vertex) + " is used by no triangle of " + context.meshName);
+  }
+  int corner = 0;
+  while (mesh.triangles(t, corner) != vertex)
+  {
+    ++corner;
+  }
+  return {vertex, t, unitWeight(corner)};
+}
+
+SurfacePoint onFace(const TriangleMesh& mesh, const LandmarkLocation& location, int landmark,
+  const ResolveContext& context)
+{
+  if (location.face < 0 || location.face >= mesh.triangleCount())
+  {
+    context.fail(landmark,
+      "face " + std::to_string(location.face) + " is out of range: " + context.meshName + " has " +
+        std::to_string(mesh.triangleCount()) + " triangles");
+  }
+  return onTriangle(mesh, location.face, location.barycentric / location.barycentric.sum());
+}
+
+void requireDistinct(
+  const TriangleMesh& mesh, const std::vector<SurfacePoint>& points, const ResolveContext& context)
+{
+  const double scale = (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
+  const double tolerance = coincidenceTolerance * scale;
+  std::vector<Eigen::Vector3d> positions;
+  for (const SurfacePoint& point : points)
+  {
+    positions.push_back(position(mesh, point));
+  }
+  for (std::size_t i = 0; i < positions.size(); ++i)
+  {
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      if ((positions[i] - positions[j]).norm() <= tolerance)
+      {
+        std::ostringstream where;
+        where << "resolves to the same point of " << context.meshName << " as landmark "
+              << inQuotes(context.file.landmarks[j].name) << " ("
+              << positions[i].transpose().format(Eigen::IOFormat(12, 0, ", ")) << ")";
+        context.fail(static_cast<int>(i), where.str());
+      }
+    }
+  }
+}
+} // namespace
+
+const char* sideName(Side side)
+{
+  return side == Side::Source ? "source" : "target";
+}
+
+int LandmarkFile::indexOf(const std::string& name) const
+{
+  const auto found = std::find_if(
+    landmarks.begin(), landmarks.end(), [&](const Landmark& l) { return l.name == name; });
+  return found == landmarks.end() ? -1 : static_cast<int>(found - landmarks.begin());
+}
+
+std::vector<bool> LandmarkFile::boundaryLandmarks() const
+{
+  std::vector<bool> onPath(landmarks.size(), false);
+  for (const std::vector<int>& path : closedPaths)
+  {
+    for (const int index : path)
+    {
+      onPath[index] = true;
+    }
+  }
+  return onPath;
+}
+
+LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName)
+{
+  const Json document = parseJson(json, fileName);
+  checkHeader(document, fileName);
+  LandmarkFile file;
+  file.fileName = fileName;
+  file.landmarks = readLandmarkList(document, fileName);
+  file.closedPaths = readPaths(document, file);
+  return file;
+}
+
+LandmarkFile readLandmarks(const std::string& fileName)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    throw Error(fileName + ": cannot open file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseLandmarks(text.str(), fileName);
+}
+
+void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
+{
+  const std::string text = landmarkText(file, fileName);
+  // Reading the text back applies every rule of the format before a byte is
+  // written, so a file densecorr writes is always one it reads.
+  parseLandmarks(text, fileName);
+  std::ofstream out(fileName, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out)
+  {
+    throw Error(fileName + ": cannot write file");
+  }
+}
+
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric)
+{
+  const Eigen::Vector3d ab = b - a;
+  const Eigen::Vector3d ac = c - a;
+  if (ab.cross(ac).squaredNorm() == 0.0)
+  {
+    return closestPointOnEdges(p, a, b, c, barycentric);
+  }
+  const auto result = [barycentric](const Eigen::Vector3d& x, const Eigen::Vector3d& weights)
+  {
+    if (barycentric)
+    {
+      *barycentric = weights;
+    }
+    return x;
+  };
+  const Eigen::Vector3d ap = p - a;
+  const double d1 = ab.dot(ap);
+  const double d2 = ac.dot(ap);
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return result(a, unitWeight(0));
+  }
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp);
+  const double d4 = ac.dot(bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return result(b, unitWeight(1));
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double v = d1 / (d1 - d3);
+    return result(a + v * ab, {1.0 - v, v, 0.0});
+  }
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp);
+  const double d6 = ac.dot(cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return result(c, unitWeight(2));
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double w = d2 / (d2 - d6);
+    return result(a + w * ac, {1.0 - w, 0.0, w});
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return result(b + w * (c - b), {0.0, 1.0 - w, w});
+  }
+  // Inside. Rounding can leave a tiny negative area next to an edge; clamping
+  // keeps the weights a convex combination.
+  Eigen::Vector3d weights = Eigen::Vector3d(va, vb, vc).cwiseMax(0.0);
+  weights /= weights.sum();
+  return result(weights[0] * a + weights[1] * b + weights[2] * c, weights);
+}
+
+std::vector<SurfacePoint> closestSurfacePoints(const TriangleMesh& mesh,
+  const std::vector<Eigen::Vector3d>& queries, std::vector<double>* distances)
+{
+  if (mesh.triangleCount() == 0)
+  {
+    throw Error("closestSurfacePoints: the mesh has no triangles");
+  }
+  const std::size_t n = queries.size();
+  std::vector<double> best2(n, std::numeric_limits<double>::infinity());
+  std::vector<int> bestTriangle(n, -1);
+  std::vector<Eigen::Vector3d> bestWeights(n, Eigen::Vector3d::Zero());
+  // Triangles outside, queries inside: each triangle's corners are loaded
+  // once for all queries.
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    const Eigen::Vector3d a = mesh.points.row(mesh.triangles(t, 0)).transpose();
+    const Eigen::Vector3d b = mesh.points.row(mesh.triangles(t, 1)).transpose();
+    const Eigen::Vector3d c = mesh.points.row(mesh.triangles(t, 2)).transpose();
+    const Eigen::Vector3d low = a.cwiseMin(b).cwiseMin(c);
+    const Eigen::Vector3d high = a.cwiseMax(b).cwiseMax(c);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      const Eigen::Vector3d& q = queries[i];
+      const double box2 = (low - q).cwiseMax(q - high).cwiseMax(0.0).squaredNorm();
+      if (box2 >= best2[i])
+      {
+        continue;
+      }
+      Eigen::Vector3d weights;
+      const double distance2 = (closestPointOnTriangle(q, a, b, c, &weights) - q).squaredNorm();
+      if (distance2 < best2[i])
+      {
+        best2[i] = distance2;
+        bestTriangle[i] = t;
+        bestWeights[i] = weights;
+      }
+    }
+  }
+  std::vector<SurfacePoint> result;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    result.push_back(onTriangle(mesh, bestTriangle[i], bestWeights[i]));
+  }
+  if (distances)
+  {
+    distances->resize(n);
+    std::transform(
+      best2.begin(), best2.end(), distances->begin(), [](double d2) { return std::sqrt(d2); });
+  }
+  return result;
+}
+
+std::vector<SurfacePoint> resolveLandmarks(const LandmarkFile& file, Side side,
+  const TriangleMesh& mesh, const std::string& meshName, std::vector<double>* snapDistances)
+{
+  const ResolveContext context{file, side, meshName};
+  if (mesh.triangleCount() == 0)
+  {
+    throw Error(meshName + ": has no triangles to place the landmarks of " + file.fileName + " on");
+  }
+  const std::vector<int> triangleOf = triangleOfEachVertex(mesh);
+  const int count = static_cast<int>(file.landmarks.size());
+  std::vector<SurfacePoint> resolved(count);
+  std::vector<int> snapped;
+  std::vector<Eigen::Vector3d> queries;
+  for (int i = 0; i < count; ++i)
+  {
+    const LandmarkLocation& location = file.landmarks[i].on(side);
+    switch (location.kind)
+    {
+      case LandmarkLocation::Kind::Vertex:
+        resolved[i] = atVertex(mesh, triangleOf, location.vertex, i, context);
+        break;
+      case LandmarkLocation::Kind::Face:
+        resolved[i] = onFace(mesh, location, i, context);
+        break;
+      case LandmarkLocation::Kind::Point:
+        snapped.push_back(i);
+        queries.push_back(location.point);
+        break;
+    }
+  }
+  std::vector<double> distances;
+  const std::vector<SurfacePoint> closest =
+    queries.empty() ? std::vector<SurfacePoint>() : closestSurfacePoints(mesh, queries, &distances);
+  if (snapDistances)
+  {
+    snapDistances->assign(count, 0.0);
+  }
+  for (std::size_t k = 0; k < snapped.size(); ++k)
+  {
+    resolved[snapped[k]] = closest[k];
+    if (snapDistances)
+    {
+      (*snapDistances)[snapped[k]] = distances[k];
+    }
+  }
+  requireDistinct(mesh, resolved, context);
+  return resolved;
+}
+
+} // namespace densecorr

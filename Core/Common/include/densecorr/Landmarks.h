@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef densecorr_Landmarks_h
+#define densecorr_Landmarks_h
+
+#include "densecorr/Mesh.h"
+#include "densecorr/SurfacePoint.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace densecorr
+{
+
+/// Which mesh of a source/target pair a landmark location refers to.
+enum class Side
+{
+  Source,
+  Target
+};
+
+/// "source" or "target", as the key in a landmark file.
+const char* sideName(Side side);
+
+/// Where a landmark lies on one mesh, as written in the file (unresolved).
+struct LandmarkLocation
+{
+  enum class Kind
+  {
+    Vertex, ///< point `vertex` of the mesh
+    Face,   ///< on triangle `face` with weights `barycentric` in cell order
+    Point   ///< `point` in space, snapped to the closest point of the surface
+  };
+  Kind kind = Kind::Vertex;
+  int vertex = -1;
+  int face = -1;
+  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+/// A named pair of corresponding locations.
+struct Landmark
+{
+  std::string name;
+  LandmarkLocation source;
+  LandmarkLocation target;
+
+  const LandmarkLocation& on(Side side) const { return side == Side::Source ? source : target; }
+};
+
+/// The contents of a `*.landmarks.json` file (FORMATS.md, version 1).
+///
+/// Besides the per-entry rules of FORMATS.md, a closed path must name at
+/// least 3 landmarks: FORMATS.md makes a path cyclic with each landmark at
+/// most once, so a 2-landmark path would consist of the segments A-B and B-A,
+/// which are the same segment and hence one shared geodesic walked twice;
+/// it encloses nothing and cannot cut the surface.
+struct LandmarkFile
+{
+  std::vector<Landmark> landmarks;
+  /// Each path lists indices into `landmarks`; the last connects to the first.
+  std::vector<std::vector<int>> closedPaths;
+  /// Where the landmarks came from; every error message starts with it.
+  std::string fileName;
+
+  /// The index of the landmark called `name`, or -1.
+  int indexOf(const std::string& name) const;
+  /// For each landmark, whether it belongs to some closed path (a boundary
+  /// landmark) rather than being an interior landmark.
+  std::vector<bool> boundaryLandmarks() const;
+};
+
+/// Reads and checks a landmark file. Throws densecorr::Error, starting with
+/// fileName and naming the offending entry, on anything FORMATS.md forbids.
+LandmarkFile readLandmarks(const std::string& fileName);
+
+/// The same from the text of a file; fileName is used in messages only.
+LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName);
+
+/// Writes `file` in the format readLandmarks() reads, so that reading it back
+/// gives the same landmarks and paths (doubles are written to round-trip).
+/// Throws densecorr::Error, naming fileName and the entry, when `file` breaks
+/// a rule of the format, and writes nothing then.
+void writeLandmarks(const LandmarkFile& file, const std::string& fileName);
+
+/// The closest point to p on triangle (a, b, c), exact up to rounding (the
+/// Voronoi-region method of Ericson, Real-Time Collision Detection, 5.1.5).
+/// Degenerate triangles (collinear or repeated corners) are treated as their
+/// three edges.
+///
+/// Inputs:
+///   p  query point
+///   a, b, c  triangle corners
+/// Outputs:
+///   barycentric  if not null, weights of a, b, c (non-negative, summing to
+///     1; exactly 0 or 1 where the closest point is on an edge or a corner)
+/// Returns the closest point.
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric = nullptr);
+
+/// The closest surface points of mesh to a few query points, exact: one pass
+/// over all triangles, skipping those whose bounding box is farther than the
+/// best so far. Cost is #F times #queries box tests (about 2.5 ms per query
+/// on 1e6 triangles); meant for a few dozen landmarks, not for projecting
+/// whole meshes. Ties go to the lowest triangle.
+///
+/// Inputs:
+///   mesh  #V by 3 points, #F by 3 triangles; densecorr::Error when #F is 0
+///   queries  points in space
+/// Outputs:
+///   distances  if not null, resized to queries.size(): distance of each
+///     query to its closest point
+/// Returns one SurfacePoint per query; one at a corner (a unit weight) is a
+/// vertex SurfacePoint.
+std::vector<SurfacePoint> closestSurfacePoints(const TriangleMesh& mesh,
+  const std::vector<Eigen::Vector3d>& queries, std::vector<double>* distances = nullptr);
+
+/// Places the landmarks of one side on its mesh.
+///
+/// A vertex location becomes a vertex SurfacePoint (triangle: one incident
+/// triangle, unit weight at that corner). A face location keeps its triangle
+/// and weights, rescaled to sum exactly to 1; a weight of exactly 1 makes it
+/// a vertex SurfacePoint. A point location is snapped with
+/// closestSurfacePoints().
+///
+/// Throws densecorr::Error naming the file, the landmark, the side and
+/// meshName when a vertex or face index is out of range, a vertex is used by
+/// no triangle, or two landmarks resolve to the same point of the surface
+/// (positions within 1e-9 of the bounding-box diagonal).
+///
+/// Inputs:
+///   file  landmarks as read by readLandmarks()
+///   side  which location of each landmark to resolve
+///   mesh  the mesh of that side (with at least one triangle)
+///   meshName  the mesh's name for messages, e.g. its file name
+/// Outputs:
+///   snapDistances  if not null, resized to the landmark count: how far each
+///     point location was moved onto the surface (0 for vertex and face)
+/// Returns one SurfacePoint per landmark, in file order.
+std::vector<SurfacePoint> resolveLandmarks(const LandmarkFile& file, Side side,
+  const TriangleMesh& mesh, const std::string& meshName,
+  std::vector<double>* snapDistances = nullptr);
+
+} // namespace densecorr
+
+#endif

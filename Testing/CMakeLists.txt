@@ -13,6 +13,7 @@ set_tests_properties(FetchCGALMeshes PROPERTIES FIXTURES_SETUP CGALMeshes)
 set(densecorr_test_environment
   "DENSECORR_CGAL_MESHES=${densecorr_cgal_meshes}"
   "DENSECORR_DATA=${PROJECT_SOURCE_DIR}/Data"
+  "DENSECORR_TESTING_DATA=${CMAKE_CURRENT_SOURCE_DIR}/Data"
   "DENSECORR_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/Output")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Output")
 
@@ -26,16 +27,19 @@ function(densecorr_add_gtest name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE DenseCorrTestSupport ${arg_LIBRARIES})
+  # gtest_discover_tests keeps only the first entry of an ENVIRONMENT list, so
+  # the environment is set by running each test through `cmake -E env`.
+  set_target_properties(${name} PROPERTIES
+    CROSSCOMPILING_EMULATOR "${CMAKE_COMMAND};-E;env;${densecorr_test_environment}")
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES
       FIXTURES_REQUIRED CGALMeshes
-      ENVIRONMENT "${densecorr_test_environment}"
       LABELS "cxx")
 endfunction()
 
 add_subdirectory(Core)
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Filters/CMakeLists.txt")
+if(NOT DENSECORR_CORE_ONLY)
   add_subdirectory(Filters)
 endif()
 if(DENSECORR_WRAP_PYTHON)

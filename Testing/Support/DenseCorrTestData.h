@@ -39,6 +39,12 @@ inline std::string dataPath(const std::string& name)
   return environmentPath("DENSECORR_DATA") + "/" + name;
 }
 
+/// Path of a file in Testing/Data (landmark files written for the tests).
+inline std::string testingDataPath(const std::string& name)
+{
+  return environmentPath("DENSECORR_TESTING_DATA") + "/" + name;
+}
+
 /// A scratch path for a test's output files.
 inline std::string outputPath(const std::string& name)
 {

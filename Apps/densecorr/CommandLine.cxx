@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "CommandLine.h"
+
+#include <algorithm>
+
+namespace densecorr::app
+{
+
+CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<std::string>& options,
+  const std::set<std::string>& flags)
+{
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& arg = args[i];
+    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0)
+    {
+      positional_.push_back(arg);
+      continue;
+    }
+    const std::string name = arg.substr(2);
+    if (flags.count(name))
+    {
+      values_[name] = "1";
+    }
+    else if (options.count(name))
+    {
+      if (i + 1 >= args.size())
+      {
+        throw UsageError{"option " + arg + " needs a value"};
+      }
+      values_[name] = args[++i];
+    }
+    else
+    {
+      throw UsageError{"unknown option " + arg};
+    }
+  }
+}
+
+std::string CommandLine::required(const std::string& name) const
+{
+  const auto it = values_.find(name);
+  if (it == values_.end())
+  {
+    throw UsageError{"option --" + name + " is required"};
+  }
+  return it->second;
+}
+
+std::string CommandLine::value(const std::string& name, const std::string& fallback) const
+{
+  const auto it = values_.find(name);
+  return it == values_.end() ? fallback : it->second;
+}
+
+int CommandLine::integer(const std::string& name, int fallback, int low, int high) const
+{
+  if (!has(name))
+  {
+    return fallback;
+  }
+  const std::string text = value(name, "");
+  std::size_t used = 0;
+  int number = 0;
+  try
+  {
+    number = std::stoi(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || number < low || number > high)
+  {
+    throw UsageError{"--" + name + " must be an integer from " + std::to_string(low) + " to " +
+      std::to_string(high) + ", not '" + text + "'"};
+  }
+  return number;
+}
+
+std::string CommandLine::choice(const std::string& name, const std::vector<std::string>& choices,
+  const std::string& fallback) const
+{
+  const std::string chosen = value(name, fallback);
+  if (std::find(choices.begin(), choices.end(), chosen) == choices.end())
+  {
+    std::string list;
+    for (const auto& c : choices)
+    {
+      list += (list.empty() ? "" : ", ") + c;
+    }
+    throw UsageError{"--" + name + " must be one of " + list + ", not '" + chosen + "'"};
+  }
+  return chosen;
+}
+
+} // namespace densecorr::app

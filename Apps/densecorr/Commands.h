@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The subcommands of the densecorr app. Each takes its arguments (after the
+// subcommand's name) and returns the exit status; it throws UsageError for a
+// bad command line and densecorr::Error for bad input.
+#ifndef densecorr_app_Commands_h
+#define densecorr_app_Commands_h
+
+#include <string>
+#include <vector>
+
+namespace densecorr::app
+{
+
+struct Command
+{
+  const char* name;
+  const char* summary;
+  const char* usage;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+int runCut(const std::vector<std::string>& args);
+extern const char* const cutUsage;
+int runFlatten(const std::vector<std::string>& args);
+extern const char* const flattenUsage;
+
+} // namespace densecorr::app
+
+#endif

@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// densecorr cut: stage 1 on one mesh, or on a source/target pair with the
+// parts paired.
+#include "CommandLine.h"
+#include "Commands.h"
+#include "Output.h"
+#include "Progress.h"
+
+#include "vtkDCPathCutter.h"
+#include "vtkDCPolyDataConversion.h"
+#include "vtkDCSegmentedMesh.h"
+
+#include "densecorr/PartPairing.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
+
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace densecorr::app
+{
+
+const char* const cutUsage =
+  "usage: densecorr cut MESH --landmarks L.json --side source|target --output OUT.vtp\n"
+  "                     [--paths PATHS.vtp] [common options]\n"
+  "       densecorr cut SOURCE TARGET --landmarks L.json --output DIR [common options]\n"
+  "\n"
+  "Cuts meshes along the closed paths of a landmark file into disk-like parts.\n"
+  "With one mesh, writes the segmented mesh to OUT.vtp (and the paths as polylines to\n"
+  "PATHS.vtp). With two, cuts both, pairs their parts by landmarks and writes\n"
+  "DIR/source_cut.vtp, DIR/target_cut.vtp, DIR/source_paths.vtp, DIR/target_paths.vtp.\n"
+  "Outputs appear only when the whole command succeeds.\n"
+  "\n"
+  "common options:\n"
+  "  --geodesic smooth|dijkstra  smooth geodesics across triangles (default) or\n"
+  "                              shortest paths along edges\n"
+  "  --allow-non-disk            keep parts that are not disks, with a warning\n";
+
+namespace
+{
+struct CutSide
+{
+  vtkSmartPointer<vtkPolyData> segmented;
+  vtkSmartPointer<vtkPolyData> paths;
+  double seconds = 0.0;
+};
+
+CutSide cutMesh(const std::string& meshFile, const std::string& landmarks, int side,
+  const CommandLine& line, Progress& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  auto mesh = densecorr::vtk::readMesh(meshFile);
+  vtkNew<vtkDCPathCutter> cutter;
+  cutter->SetInputData(mesh);
+  cutter->SetLandmarkFileName(landmarks.c_str());
+  cutter->SetSide(side);
+  cutter->SetGeodesicMethod(line.choice("geodesic", {"smooth", "dijkstra"}, "smooth") == "smooth"
+      ? vtkDCPathCutter::SMOOTH
+      : vtkDCPathCutter::EDGE_DIJKSTRA);
+  cutter->SetAllowNonDiskParts(line.has("allow-non-disk"));
+  progress.watch(
+    cutter, std::string("cutting ") + (side == vtkDCPathCutter::SOURCE ? "source" : "target"));
+  cutter->Update();
+  progress.finish();
+  if (*cutter->GetLastError())
+  {
+    throw Error(meshFile + ": " + cutter->GetLastError());
+  }
+  CutSide result;
+  result.segmented = cutter->GetOutput(0);
+  result.paths = cutter->GetOutput(1);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void printSummary(const std::string& label, const CutSide& cut)
+{
+  vtkFieldData* field = cut.segmented->GetFieldData();
+  auto* partLandmarks = vtkStringArray::SafeDownCast(field->GetAbstractArray("PartLandmarks"));
+  vtkDataArray* euler = field->GetArray("PartEulerCharacteristic");
+  vtkDataArray* loops = field->GetArray("PartBoundaryLoops");
+  std::cout << label << ": " << cut.segmented->GetNumberOfPoints() << " points, "
+            << cut.segmented->GetNumberOfCells() << " triangles, "
+            << partLandmarks->GetNumberOfValues() << " parts, cut in " << std::fixed
+            << std::setprecision(3) << cut.seconds << " s\n";
+  for (vtkIdType p = 0; p < partLandmarks->GetNumberOfValues(); ++p)
+  {
+    std::cout << "  part " << p << ": landmarks {" << partLandmarks->GetValue(p)
+              << "}, Euler characteristic " << euler->GetComponent(p, 0) << ", "
+              << loops->GetComponent(p, 0) << " boundary loop(s)\n";
+  }
+  const auto names = densecorr::vtk::landmarkNames(cut.segmented, label);
+  vtkCellData* segments = cut.paths->GetCellData();
+  for (vtkIdType s = 0; s < cut.paths->GetNumberOfCells(); ++s)
+  {
+    const auto from = static_cast<int>(segments->GetArray("FromLandmark")->GetComponent(s, 0));
+    const auto to = static_cast<int>(segments->GetArray("ToLandmark")->GetComponent(s, 0));
+    std::cout << "  segment " << names[from] << " - " << names[to] << ": length "
+              << std::setprecision(6) << segments->GetArray("Length")->GetComponent(s, 0) << "\n";
+  }
+}
+
+int cutOne(const CommandLine& line, Progress& progress)
+{
+  const std::string landmarks = line.required("landmarks");
+  line.required("side");
+  const std::string side = line.choice("side", {"source", "target"}, "source");
+  StagedOutput output(line.required("output"), StagedOutput::Kind::File);
+  std::unique_ptr<StagedOutput> paths;
+  if (line.has("paths"))
+  {
+    paths = std::make_unique<StagedOutput>(line.value("paths", ""), StagedOutput::Kind::File);
+  }
+  const CutSide cut = cutMesh(line.positional()[0], landmarks,
+    side == "source" ? vtkDCPathCutter::SOURCE : vtkDCPathCutter::TARGET, line, progress);
+  densecorr::vtk::writePolyData(cut.segmented, output.staging().string());
+  if (paths)
+  {
+    densecorr::vtk::writePolyData(cut.paths, paths->staging().string());
+    paths->commit();
+  }
+  output.commit();
+  printSummary(side, cut);
+  return 0;
+}
+
+int cutPair(const CommandLine& line, Progress& progress)
+{
+  const std::string landmarks = line.required("landmarks");
+  if (line.has("side") || line.has("paths"))
+  {
+    throw UsageError{"--side and --paths are for cutting one mesh; with two, both are cut"};
+  }
+  StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
+  const CutSide source =
+    cutMesh(line.positional()[0], landmarks, vtkDCPathCutter::SOURCE, line, progress);
+  const CutSide target =
+    cutMesh(line.positional()[1], landmarks, vtkDCPathCutter::TARGET, line, progress);
+  const auto names = densecorr::vtk::landmarkNames(source.segmented, "source");
+  const auto pairing =
+    densecorr::pairParts(densecorr::vtk::partLandmarkSets(source.segmented, "source"),
+      densecorr::vtk::partLandmarkSets(target.segmented, "target"), names);
+  densecorr::vtk::writePolyData(source.segmented, output.file("source_cut.vtp").string());
+  densecorr::vtk::writePolyData(target.segmented, output.file("target_cut.vtp").string());
+  densecorr::vtk::writePolyData(source.paths, output.file("source_paths.vtp").string());
+  densecorr::vtk::writePolyData(target.paths, output.file("target_paths.vtp").string());
+  output.commit();
+  printSummary("source", source);
+  printSummary("target", target);
+  std::cout << "pairs (source part -> target part):";
+  for (std::size_t p = 0; p < pairing.targetOfSource.size(); ++p)
+  {
+    std::cout << " " << p << "->" << pairing.targetOfSource[p];
+  }
+  std::cout << "\n";
+  return 0;
+}
+} // namespace
+
+int runCut(const std::vector<std::string>& args)
+{
+  const CommandLine line(
+    args, {"landmarks", "side", "output", "paths", "geodesic"}, {"allow-non-disk"});
+  Progress progress;
+  switch (line.positional().size())
+  {
+    case 1:
+      return cutOne(line, progress);
+    case 2:
+      return cutPair(line, progress);
+    default:
+      throw UsageError{"expected one mesh (with --side) or two meshes (source and target)"};
+  }
+}
+
+} // namespace densecorr::app

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// densecorr: dense correspondence between two surface meshes, from the
+// command line. `densecorr help` lists the subcommands.
+#include "CommandLine.h"
+#include "Commands.h"
+
+#include "densecorr/Mesh.h"
+
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+using densecorr::app::Command;
+
+const Command commands[] = {
+  {"cut", "cut meshes along the closed paths of a landmark file into disk-like parts",
+    densecorr::app::cutUsage, &densecorr::app::runCut},
+  {"flatten", "flatten a disk mesh, or every part of a segmented mesh, with ABF++",
+    densecorr::app::flattenUsage, &densecorr::app::runFlatten},
+};
+
+void printHelp(std::ostream& out)
+{
+  out << "usage: densecorr <command> [arguments]\n\ncommands:\n";
+  for (const auto& command : commands)
+  {
+    out << "  " << command.name << "\t" << command.summary << "\n";
+  }
+  out << "\n'densecorr help <command>' shows a command's arguments.\n";
+}
+
+const Command* findCommand(const std::string& name)
+{
+  for (const auto& command : commands)
+  {
+    if (name == command.name)
+    {
+      return &command;
+    }
+  }
+  return nullptr;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
+    !std::strcmp(argv[1], "-h"))
+  {
+    const Command* command = argc > 2 ? findCommand(argv[2]) : nullptr;
+    if (command)
+    {
+      std::cout << command->usage;
+    }
+    else
+    {
+      printHelp(argc < 2 ? std::cerr : std::cout);
+    }
+    return argc < 2 ? 2 : 0;
+  }
+  const Command* command = findCommand(argv[1]);
+  if (!command)
+  {
+    std::cerr << "densecorr: unknown command '" << argv[1] << "'\n\n";
+    printHelp(std::cerr);
+    return 2;
+  }
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try
+  {
+    return command->run(args);
+  }
+  catch (const densecorr::app::UsageError& error)
+  {
+    std::cerr << "densecorr " << command->name << ": " << error.message << "\n\n" << command->usage;
+    return 2;
+  }
+  catch (const densecorr::Error& error)
+  {
+    std::cerr << "densecorr " << command->name << ": error: " << error.what() << std::endl;
+    return 1;
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "densecorr " << command->name << ": internal error: " << error.what() << std::endl;
+    return 1;
+  }
+}

@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "FaceBlockMatrix.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace densecorr::detail
+{
+
+namespace
+{
+constexpr std::array<std::array<int, 2>, 6> cornerPairs{
+  {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
+
+std::uint64_t pairKey(int column, int row)
+{
+  return (static_cast<std::uint64_t>(column) << 32) | static_cast<std::uint32_t>(row);
+}
+} // namespace
+
+FaceBlockMatrix::FaceBlockMatrix(
+  const Triangles& F, const std::vector<int>& unknownOfVertex, int unknownCount)
+  : matrix_(2 * unknownCount, 2 * unknownCount)
+  , cornerUnknown_(3 * F.rows())
+  , offsets_(F.rows())
+{
+  const int faceCount = static_cast<int>(F.rows());
+  std::vector<std::uint64_t> keys;
+  keys.reserve(3 * faceCount);
+  for (int f = 0; f < faceCount; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      cornerUnknown_[3 * f + k] = unknownOfVertex[F(f, k)];
+    }
+    for (int p = 3; p < 6; ++p)
+    {
+      const int a = unknown(f, cornerPairs[p][0]);
+      const int b = unknown(f, cornerPairs[p][1]);
+      if (a >= 0 && b >= 0)
+      {
+        keys.push_back(pairKey(std::min(a, b), std::max(a, b)));
+      }
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+
+  // Column 2c holds the diagonal block's two lower entries, then two rows per
+  // neighbour r > c; column 2c + 1 holds one diagonal entry, then the same.
+  std::vector<int> firstKey(unknownCount + 1, 0);
+  for (const auto key : keys)
+  {
+    ++firstKey[(key >> 32) + 1];
+  }
+  for (int c = 0; c < unknownCount; ++c)
+  {
+    firstKey[c + 1] += firstKey[c];
+  }
+  const int nonZeros = 3 * unknownCount + 4 * static_cast<int>(keys.size());
+  matrix_.resizeNonZeros(nonZeros);
+  int* outer = matrix_.outerIndexPtr();
+  int* inner = matrix_.innerIndexPtr();
+  int position = 0;
+  for (int c = 0; c < unknownCount; ++c)
+  {
+    for (int half = 0; half < 2; ++half)
+    {
+      outer[2 * c + half] = position;
+      for (int row = 2 * c + half; row < 2 * c + 2; ++row)
+      {
+        inner[position++] = row;
+      }
+      for (int key = firstKey[c]; key < firstKey[c + 1]; ++key)
+      {
+        const int r = static_cast<int>(keys[key] & 0xffffffffu);
+        inner[position++] = 2 * r;
+        inner[position++] = 2 * r + 1;
+      }
+    }
+  }
+  outer[2 * unknownCount] = position;
+  setZero();
+
+  for (int f = 0; f < faceCount; ++f)
+  {
+    for (int p = 0; p < 6; ++p)
+    {
+      const int a = unknown(f, cornerPairs[p][0]);
+      const int b = unknown(f, cornerPairs[p][1]);
+      auto& offset = offsets_[f];
+      if (a < 0 || b < 0)
+      {
+        offset[2 * p] = offset[2 * p + 1] = -1;
+        continue;
+      }
+      const int column = std::min(a, b);
+      if (a == b)
+      {
+        offset[2 * p] = outer[2 * column];
+        offset[2 * p + 1] = outer[2 * column + 1];
+        continue;
+      }
+      const auto found =
+        std::lower_bound(keys.begin(), keys.end(), pairKey(column, std::max(a, b)));
+      const int rank = static_cast<int>(found - keys.begin()) - firstKey[column];
+      offset[2 * p] = outer[2 * column] + 2 + 2 * rank;
+      offset[2 * p + 1] = outer[2 * column + 1] + 1 + 2 * rank;
+    }
+  }
+}
+
+void FaceBlockMatrix::add(int f, const Eigen::Matrix<double, 6, 6>& contribution)
+{
+  double* values = matrix_.valuePtr();
+  const auto& offset = offsets_[f];
+  for (int p = 0; p < 6; ++p)
+  {
+    const int first = offset[2 * p];
+    if (first < 0)
+    {
+      continue;
+    }
+    const int second = offset[2 * p + 1];
+    int row = cornerPairs[p][0];
+    int column = cornerPairs[p][1];
+    if (row == column)
+    {
+      values[first] += contribution(2 * row, 2 * row);
+      values[first + 1] += contribution(2 * row + 1, 2 * row);
+      values[second] += contribution(2 * row + 1, 2 * row + 1);
+      continue;
+    }
+    if (unknown(f, row) < unknown(f, column))
+    {
+      std::swap(row, column);
+    }
+    values[first] += contribution(2 * row, 2 * column);
+    values[first + 1] += contribution(2 * row + 1, 2 * column);
+    values[second] += contribution(2 * row, 2 * column + 1);
+    values[second + 1] += contribution(2 * row + 1, 2 * column + 1);
+  }
+}
+
+} // namespace densecorr::detail

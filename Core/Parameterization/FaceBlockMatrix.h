@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Private to Core/Parameterization: the sparse matrices of ABF++ and of the
+// angle reconstruction are both sums of per-triangle 6 by 6 blocks.
+#ifndef densecorr_FaceBlockMatrix_h
+#define densecorr_FaceBlockMatrix_h
+
+#include "densecorr/Mesh.h"
+
+#include <Eigen/Sparse>
+
+#include <array>
+#include <vector>
+
+namespace densecorr::detail
+{
+
+/// Lower triangle of a symmetric sparse matrix with two rows and columns per
+/// unknown vertex (block c owns rows 2c and 2c + 1), summed from one 6 by 6
+/// contribution per triangle (rows 2k, 2k + 1 belong to its corner k).
+///
+/// The pattern is built once; each assembly only adds values at precomputed
+/// offsets, so a solver can keep its symbolic analysis across assemblies.
+class FaceBlockMatrix
+{
+public:
+  /// F: #F by 3; unknownOfVertex: #V, block index of each vertex or -1 for a
+  /// vertex that is not an unknown; unknownCount: number of blocks.
+  FaceBlockMatrix(const Triangles& F, const std::vector<int>& unknownOfVertex, int unknownCount);
+
+  void setZero() { matrix_.coeffs().setZero(); }
+  /// Adds face f's symmetric 6 by 6 contribution (read in full); rows and
+  /// columns of corners that are not unknowns are ignored.
+  void add(int f, const Eigen::Matrix<double, 6, 6>& contribution);
+  /// The block index of corner k of face f, or -1.
+  int unknown(int f, int k) const { return cornerUnknown_[3 * f + k]; }
+
+  const Eigen::SparseMatrix<double>& matrix() const { return matrix_; }
+
+private:
+  Eigen::SparseMatrix<double> matrix_;
+  std::vector<int> cornerUnknown_;
+  /// Per face, for corner pairs (0,0) (1,1) (2,2) (0,1) (0,2) (1,2): where
+  /// the pair's block starts in its first and in its second column.
+  std::vector<std::array<int, 12>> offsets_;
+};
+
+} // namespace densecorr::detail
+
+#endif

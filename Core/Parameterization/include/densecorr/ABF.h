@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef densecorr_ABF_h
+#define densecorr_ABF_h
+
+#include "densecorr/Mesh.h"
+
+#include <string>
+
+namespace densecorr
+{
+
+/// Settings of flattenABF.
+struct ABFOptions
+{
+  /// Newton iterations at most. 0 skips the optimisation: unless the 3-D
+  /// angles already satisfy the constraints (a planar part), the result then
+  /// falls back to LSCM.
+  int maxIterations = 20;
+  /// Converged when every constraint residual is at most this: triangle and
+  /// planarity sums in radians, wheel conditions as the log of the ratio of
+  /// sine products (a relative error in edge lengths).
+  double constraintTolerance = 1e-9;
+  /// ... and the energy is stationary: the largest entry of the gradient of
+  /// the Lagrangian with respect to the angles, each scaled by its optimal
+  /// angle (a relative angle change), is at most this.
+  double stationarityTolerance = 1e-6;
+  /// The optimal angles are clamped into [minimumAngle, maximumAngle]
+  /// (radians), so that needles and caps get bounded weights 1/angle^2.
+  double minimumAngle = 3.14159265358979323846 / 180.0;
+  double maximumAngle = 3.14159265358979323846 * 179.0 / 180.0;
+};
+
+/// How a flattening was made.
+enum class FlattenMethod
+{
+  ABF, ///< ABF++ angles, reconstructed by least squares.
+  LSCM ///< The fallback: least-squares conformal map of the 3-D angles.
+};
+
+/// The result of flattenABF.
+struct FlattenResult
+{
+  /// #V by 2 positions, counter-clockwise, scaled so that the total planar
+  /// area equals the 3-D area.
+  Points2 uv;
+  /// 3 #F angles (corner k of face f at 3f + k) that uv was reconstructed
+  /// from: ABF++'s when method is ABF, else the 3-D angles. Pass them to
+  /// reconstructFromAngles to flatten again with other pins.
+  Eigen::VectorXd angles;
+  FlattenMethod method = FlattenMethod::ABF;
+  /// Whether ABF++ met both tolerances of ABFOptions.
+  bool converged = false;
+  /// Newton iterations run.
+  int iterations = 0;
+  /// Euclidean norm of the gradient of the Lagrangian (angle part and all
+  /// constraint residuals) at the last iterate.
+  double gradientNorm = 0.0;
+  /// Largest constraint residual at the last iterate (see constraintTolerance).
+  double constraintError = 0.0;
+  /// Mean wall time of one Newton iteration, and of the whole call.
+  double secondsPerIteration = 0.0;
+  double seconds = 0.0;
+  /// What happened, in words: the convergence, or why it fell back to LSCM.
+  std::string note;
+};
+
+/// Flattens a topological disk with ABF++ (Sheffer, Levy, Mogilnitsky and
+/// Bogomyakov 2005), free boundary.
+///
+/// Minimises sum (alpha - beta)^2 / beta^2 over the corner angles alpha,
+/// where the optimal angles beta are the 3-D angles, scaled at each interior
+/// vertex to sum to 2 pi and clamped to the options' range, subject to: each
+/// triangle's angles sum to pi; each interior vertex's angles sum to 2 pi;
+/// each interior vertex's wheel closes (law of sines, in log form: the sum of
+/// log sin of the angles facing its outgoing edges equals that of the angles
+/// facing its incoming edges). Newton's method on the Lagrangian, with the
+/// Hessian approximated by the energy's (diagonal, as in ABF++), reduced as
+/// in ABF++ to a sparse symmetric positive definite system of two unknowns
+/// per interior vertex, solved by sparse Cholesky (AMD ordering, analysed
+/// once). Steps are shortened when needed to keep every angle in (0, pi).
+/// The angles are then turned into positions by reconstructFromAngles
+/// pinning two far-apart boundary vertices.
+///
+/// Falls back to flattenLSCM, saying why in `note`, when Newton does not
+/// converge within maxIterations, the system cannot be factorised, or the
+/// reconstruction has a flipped or degenerate triangle.
+///
+/// V: #V by 3; F: #F by 3 counter-clockwise triangles forming one disk.
+/// Throws densecorr::Error when the part is not a disk (see diskBoundaryLoop)
+/// or a position is not finite.
+FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& options = {});
+
+} // namespace densecorr
+
+#endif

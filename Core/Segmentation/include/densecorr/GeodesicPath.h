@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef densecorr_GeodesicPath_h
+#define densecorr_GeodesicPath_h
+
+#include "densecorr/HalfedgeTopology.h"
+#include "densecorr/Mesh.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace densecorr
+{
+
+/// A point of a path: a mesh vertex (vertex >= 0), or a point strictly inside
+/// edge (edgeTail, edgeHead) at (1-t)*tail + t*head, with t in
+/// [snapTolerance, 1 - snapTolerance] (see GeodesicPathOptions).
+struct PathPoint
+{
+  int vertex = -1;
+  int edgeTail = -1;
+  int edgeHead = -1;
+  double t = 0.0;
+
+  bool isVertex() const { return vertex >= 0; }
+};
+
+/// The 3-D position of p on mesh.
+Eigen::Vector3d position(const TriangleMesh& mesh, const PathPoint& p);
+
+enum class GeodesicMethod
+{
+  /// The shortest path along mesh edges: every point is a vertex.
+  EdgeDijkstra,
+  /// A locally shortest path that crosses faces (Xin & Wang 2007, "Efficiently
+  /// determining a locally exact shortest path on polyhedral surfaces"): a
+  /// short path through points inside the edges (see steinerPoints) gives a
+  /// strip of triangles; the shortest path inside the unfolded strip (funnel
+  /// algorithm) is taken, and the strip moved to the other side of each
+  /// vertex where the path bends but the other side is flatter than a
+  /// straight line, until none is. It may pass through saddle and boundary
+  /// vertices. Typically within 0.5% of the exact geodesic on real meshes.
+  Smooth
+};
+
+/// A polyline on the mesh. Consecutive points lie in one common triangle:
+/// either they are on its boundary but not on a common edge (the segment
+/// crosses the triangle), or they are on one edge (the segment runs along it).
+/// No two consecutive points are equal.
+struct GeodesicPath
+{
+  std::vector<PathPoint> points;
+  /// 3-D length of the polyline.
+  double length = 0.0;
+  /// Smooth: straightening passes run (each one unfolds the strip and pulls
+  /// the path taut); EdgeDijkstra: 0.
+  int iterations = 0;
+};
+
+struct GeodesicPathOptions
+{
+  enum class Search
+  {
+    /// A* with the Euclidean distance to the goal as heuristic.
+    AStar,
+    /// Dijkstra, stopped when the goal is settled (for comparison).
+    Dijkstra
+  };
+  /// How EdgeDijkstra searches the edge graph.
+  Search search = Search::AStar;
+  /// Smooth starts from a shortest path, found by A*, in the graph of the
+  /// vertices and this many points inside each edge, joined across each
+  /// triangle. More points start it nearer the exact geodesic, so that
+  /// straightening less often ends in another local minimum (wrapped round
+  /// saddle vertices the exact path passes on their other side), at the cost
+  /// of search time; 0 starts from the edge path.
+  int steinerPoints = 3;
+  /// A crossing closer to an edge end than this fraction of the edge's length
+  /// becomes that vertex, so that cutting along the path makes no needle
+  /// triangles. Snapping moves a Smooth path off its straight line by at most
+  /// this fraction of an edge; 0 snaps only exact hits.
+  double snapTolerance = 1e-3;
+  /// Cap on Smooth's straightening passes. Each pass after the first moves
+  /// the strip across every vertex where the path can be shortened, so real
+  /// paths need few; a capped path is still never longer than the edge path,
+  /// only maybe not locally shortest.
+  int maxIterations = 200;
+};
+
+/// Shortest paths between vertices of one mesh. Builds the edge graph once,
+/// then answers many queries; find() is const and thread-safe.
+class GeodesicPathFinder
+{
+public:
+  /// mesh: #V by 3 points, #F by 3 triangles; topology: built from
+  /// mesh.triangles and mesh.vertexCount(). Both are copied.
+  GeodesicPathFinder(const TriangleMesh& mesh, const HalfedgeTopology& topology,
+    const GeodesicPathOptions& options = {});
+  ~GeodesicPathFinder();
+  GeodesicPathFinder(GeodesicPathFinder&&) noexcept;
+  GeodesicPathFinder& operator=(GeodesicPathFinder&&) noexcept;
+
+  /// Shortest path from vertex `from` to vertex `to` (equal: a one-point path
+  /// of length 0). Throws densecorr::Error naming both vertices when either is
+  /// out of range or they are not connected.
+  GeodesicPath find(int from, int to, GeodesicMethod method = GeodesicMethod::Smooth) const;
+
+  const GeodesicPathOptions& options() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<const Impl> impl_;
+};
+
+} // namespace densecorr
+
+#endif

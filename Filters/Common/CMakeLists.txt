@@ -1,0 +1,9 @@
+set(classes
+  vtkDCAlgorithm
+  vtkDCMeshReader)
+vtk_module_add_module(DenseCorr::Common
+  CLASSES ${classes}
+  SOURCES vtkDCPolyDataConversion.cxx
+  NOWRAP_HEADERS vtkDCPolyDataConversion.h)
+# Core's types appear in the unwrapped conversion header, so Core is public.
+vtk_module_link(DenseCorr::Common PUBLIC DenseCorr::Core)

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkDCPathCutter.h"
+
+#include "vtkDCPolyDataConversion.h"
+
+#include "densecorr/Landmarks.h"
+#include "densecorr/PathCutter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdList.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <sstream>
+
+vtkStandardNewMacro(vtkDCPathCutter);
+
+namespace
+{
+using densecorr::vtk::doubleArray;
+using densecorr::vtk::idArray;
+using densecorr::vtk::intArray;
+
+/// Carries the input's point data to every output point by its input
+/// location, and the input's cell data to every output triangle.
+void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut, vtkPolyData* output)
+{
+  vtkPointData* in = input->GetPointData();
+  vtkPointData* out = output->GetPointData();
+  const vtkIdType points = cut.mesh.vertexCount();
+  out->InterpolateAllocate(in, points);
+  vtkNew<vtkIdList> corners;
+  corners->SetNumberOfIds(3);
+  for (vtkIdType v = 0; v < points; ++v)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    input->GetCellPoints(cut.inputTriangle[v], size, ids);
+    double weights[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      corners->SetId(k, ids[k]);
+      weights[k] = cut.inputBarycentric(v, k);
+    }
+    out->InterpolatePoint(in, v, corners, weights);
+  }
+  vtkCellData* cellsIn = input->GetCellData();
+  vtkCellData* cellsOut = output->GetCellData();
+  cellsOut->CopyAllocate(cellsIn, cut.mesh.triangleCount());
+  for (vtkIdType f = 0; f < cut.mesh.triangleCount(); ++f)
+  {
+    cellsOut->CopyData(cellsIn, cut.inputTriangleOfTriangle[f], f);
+  }
+}
+
+void addPartTables(
+  const densecorr::CutResult& cut, const densecorr::CutInput& landmarks, vtkFieldData* field)
+{
+  vtkNew<vtkStringArray> names;
+  names->SetName("LandmarkNames");
+  for (const auto& name : landmarks.names)
+  {
+    names->InsertNextValue(name);
+  }
+  field->AddArray(names);
+  const auto parts = static_cast<Eigen::Index>(cut.parts.size());
+  vtkNew<vtkStringArray> partLandmarks;
+  partLandmarks->SetName("PartLandmarks");
+  densecorr::Indices euler(parts), loops(parts), genus(parts);
+  for (Eigen::Index p = 0; p < parts; ++p)
+  {
+    const auto& part = cut.parts[p];
+    std::ostringstream list;
+    for (std::size_t i = 0; i < part.landmarks.size(); ++i)
+    {
+      list << (i ? "," : "") << landmarks.names[part.landmarks[i]];
+    }
+    partLandmarks->InsertNextValue(list.str());
+    euler[p] = part.eulerCharacteristic;
+    loops[p] = part.boundaryLoops;
+    genus[p] = part.genus;
+  }
+  field->AddArray(partLandmarks);
+  field->AddArray(intArray("PartEulerCharacteristic", euler));
+  field->AddArray(intArray("PartBoundaryLoops", loops));
+  field->AddArray(intArray("PartGenus", genus));
+}
+
+void fillPaths(const densecorr::CutResult& cut, vtkPolyData* paths)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdTypeArray> uncut;
+  uncut->SetName("UncutPointId");
+  const auto segments = static_cast<Eigen::Index>(cut.segments.size());
+  densecorr::Indices from(segments), to(segments);
+  Eigen::VectorXd length(segments);
+  vtkNew<vtkStringArray> closedPaths;
+  closedPaths->SetName("ClosedPaths");
+  for (Eigen::Index s = 0; s < segments; ++s)
+  {
+    const auto& segment = cut.segments[s];
+    lines->InsertNextCell(segment.points.rows());
+    for (Eigen::Index k = 0; k < segment.points.rows(); ++k)
+    {
+      lines->InsertCellPoint(
+        points->InsertNextPoint(segment.points(k, 0), segment.points(k, 1), segment.points(k, 2)));
+      uncut->InsertNextValue(segment.uncutPoints[k]);
+    }
+    from[s] = segment.from;
+    to[s] = segment.to;
+    length[s] = segment.length;
+    std::ostringstream list;
+    for (std::size_t i = 0; i < segment.paths.size(); ++i)
+    {
+      list << (i ? "," : "") << segment.paths[i];
+    }
+    closedPaths->InsertNextValue(list.str());
+  }
+  paths->SetPoints(points);
+  paths->SetLines(lines);
+  paths->GetPointData()->AddArray(uncut);
+  paths->GetCellData()->AddArray(intArray("FromLandmark", from));
+  paths->GetCellData()->AddArray(intArray("ToLandmark", to));
+  paths->GetCellData()->AddArray(doubleArray("Length", length));
+  paths->GetCellData()->AddArray(closedPaths);
+}
+} // namespace
+
+vtkDCPathCutter::vtkDCPathCutter()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkDCPathCutter::~vtkDCPathCutter()
+{
+  this->SetLandmarkFileName(nullptr);
+}
+
+vtkPolyData* vtkDCPathCutter::GetPaths()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+void vtkDCPathCutter::ExecuteData(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* rawInput = vtkPolyData::GetData(inputVector[0], 0);
+  if (!this->LandmarkFileName || !*this->LandmarkFileName)
+  {
+    throw densecorr::Error("vtkDCPathCutter: no LandmarkFileName given");
+  }
+  const auto side = this->Side == SOURCE ? densecorr::Side::Source : densecorr::Side::Target;
+  const std::string meshName = std::string(densecorr::sideName(side)) + " mesh";
+  auto input = densecorr::vtk::triangulateInOrder(rawInput);
+  const auto mesh = densecorr::vtk::toTriangleMesh(input, meshName);
+  const auto file = densecorr::readLandmarks(this->LandmarkFileName);
+  const auto landmarks = densecorr::makeCutInput(file, side, mesh, meshName);
+
+  densecorr::CutOptions options;
+  options.method = this->GeodesicMethod == SMOOTH ? densecorr::GeodesicMethod::Smooth
+                                                  : densecorr::GeodesicMethod::EdgeDijkstra;
+  options.allowNonDiskParts = this->AllowNonDiskParts;
+  options.snap = this->Snap;
+  options.progress = this->ProgressRange(0.0, 0.95);
+  const auto cut = densecorr::cutAlongPaths(mesh, landmarks, options, meshName);
+  for (const auto& warning : cut.warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  output->ShallowCopy(densecorr::vtk::toPolyData(cut.mesh));
+  carryInputData(input, cut, output);
+  output->GetCellData()->AddArray(idArray("PartId", cut.partOfTriangle));
+  output->GetCellData()->AddArray(idArray("InputCellId", cut.inputTriangleOfTriangle));
+  output->GetPointData()->AddArray(idArray("OriginalPointId", cut.originalPoint));
+  output->GetPointData()->AddArray(idArray("InputCellId", cut.inputTriangle));
+  output->GetPointData()->AddArray(doubleArray("InputBarycentric", cut.inputBarycentric));
+  output->GetPointData()->AddArray(idArray("UncutPointId", cut.uncutPoint));
+  output->GetPointData()->AddArray(intArray("LandmarkId", cut.landmarkOfPoint));
+  output->GetCellData()->SetActiveScalars("PartId");
+  addPartTables(cut, landmarks, output->GetFieldData());
+  fillPaths(cut, vtkPolyData::GetData(outputVector, 1));
+}
+
+void vtkDCPathCutter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent
+     << "LandmarkFileName: " << (this->LandmarkFileName ? this->LandmarkFileName : "(none)")
+     << "\n";
+  os << indent << "Side: " << (this->Side == SOURCE ? "source" : "target") << "\n";
+  os << indent
+     << "GeodesicMethod: " << (this->GeodesicMethod == SMOOTH ? "smooth" : "edge Dijkstra") << "\n";
+  os << indent << "AllowNonDiskParts: " << (this->AllowNonDiskParts ? "on" : "off") << "\n";
+  os << indent << "Snap: " << this->Snap << "\n";
+}

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkDCPathCutter
+ * @brief   cuts a mesh along closed geodesic paths into disk-like parts
+ *
+ * Stage 1 of densecorr. Reads the landmarks and closed paths of a
+ * `*.landmarks.json` file (FORMATS.md) for one side of the pair, makes every
+ * landmark a vertex, joins consecutive landmarks of each path by a geodesic,
+ * splits the triangles the geodesics cross and cuts the mesh along them.
+ *
+ * Output 0, the segmented mesh:
+ * - cell data `PartId` (the part of each triangle) and `InputCellId` (the
+ *   input triangle that contains it), plus the input's cell data;
+ * - point data `OriginalPointId` (input point, -1 for points the cut added),
+ *   `InputCellId` and `InputBarycentric` (where every point lies on the
+ *   input), `UncutPointId` (the copies of one seam point share it),
+ *   `LandmarkId` (-1 off landmarks), plus the input's point data
+ *   interpolated;
+ * - field data `LandmarkNames`, and per part `PartLandmarks`,
+ *   `PartEulerCharacteristic`, `PartBoundaryLoops`, `PartGenus`.
+ *
+ * Output 1, the paths: one polyline per segment with cell data
+ * `FromLandmark`, `ToLandmark`, `Length` and `ClosedPaths`.
+ *
+ * Input points keep their ids: point i of the input is point i of output 0.
+ */
+#ifndef vtkDCPathCutter_h
+#define vtkDCPathCutter_h
+
+#include "DenseCorrSegmentationModule.h"
+#include "vtkDCAlgorithm.h"
+
+class DENSECORRSEGMENTATION_EXPORT vtkDCPathCutter : public vtkDCAlgorithm
+{
+public:
+  static vtkDCPathCutter* New();
+  vtkTypeMacro(vtkDCPathCutter, vtkDCAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The `*.landmarks.json` file with the landmarks and closed paths.
+  vtkSetStringMacro(LandmarkFileName);
+  vtkGetStringMacro(LandmarkFileName);
+  ///@}
+
+  enum SideType
+  {
+    SOURCE = 0,
+    TARGET = 1
+  };
+  ///@{
+  /// Which side of the landmark file the input mesh is (default SOURCE).
+  vtkSetClampMacro(Side, int, SOURCE, TARGET);
+  vtkGetMacro(Side, int);
+  void SetSideToSource() { this->SetSide(SOURCE); }
+  void SetSideToTarget() { this->SetSide(TARGET); }
+  ///@}
+
+  enum GeodesicMethodType
+  {
+    EDGE_DIJKSTRA = 0,
+    SMOOTH = 1
+  };
+  ///@{
+  /// How landmarks are joined: SMOOTH geodesics that cross triangles (the
+  /// default), or EDGE_DIJKSTRA shortest paths along mesh edges.
+  vtkSetClampMacro(GeodesicMethod, int, EDGE_DIJKSTRA, SMOOTH);
+  vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToSmooth() { this->SetGeodesicMethod(SMOOTH); }
+  void SetGeodesicMethodToEdgeDijkstra() { this->SetGeodesicMethod(EDGE_DIJKSTRA); }
+  ///@}
+
+  ///@{
+  /// Keep parts that are not topological disks with a warning instead of
+  /// failing (default off).
+  vtkSetMacro(AllowNonDiskParts, bool);
+  vtkGetMacro(AllowNonDiskParts, bool);
+  vtkBooleanMacro(AllowNonDiskParts, bool);
+  ///@}
+
+  ///@{
+  /// Barycentric distance below which a landmark reuses a vertex or lies on
+  /// an edge instead of splitting a triangle (default 1e-3).
+  vtkSetClampMacro(Snap, double, 0.0, 0.3);
+  vtkGetMacro(Snap, double);
+  ///@}
+
+  /// The segmented mesh and the paths.
+  vtkPolyData* GetPaths();
+
+  vtkDCPathCutter(const vtkDCPathCutter&) = delete;
+  void operator=(const vtkDCPathCutter&) = delete;
+
+protected:
+  vtkDCPathCutter();
+  ~vtkDCPathCutter() override;
+
+  void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+
+private:
+  char* LandmarkFileName = nullptr;
+  int Side = SOURCE;
+  int GeodesicMethod = SMOOTH;
+  bool AllowNonDiskParts = false;
+  double Snap = 1e-3;
+};
+
+#endif

@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "DenseCorrTestData.h"
+#include "vtkDCMeshReader.h"
+#include "vtkDCPathCutter.h"
+#include "vtkDCPolyDataConversion.h"
+#include "vtkDCSegmentedMesh.h"
+
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace
+{
+vtkSmartPointer<vtkPolyData> sphere()
+{
+  return densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath("sphere"));
+}
+} // namespace
+
+TEST(vtkDCPathCutter, SegmentsTheSphereWithAllArrays)
+{
+  auto mesh = sphere();
+  vtkNew<vtkDCPathCutter> cutter;
+  cutter->SetInputData(mesh);
+  cutter->SetLandmarkFileName(densecorr::testing::testingDataPath("sphere.landmarks.json").c_str());
+  cutter->Update();
+  ASSERT_STREQ(cutter->GetLastError(), "");
+  vtkPolyData* out = cutter->GetOutput(0);
+  for (const char* name :
+    {"OriginalPointId", "InputCellId", "InputBarycentric", "UncutPointId", "LandmarkId"})
+  {
+    ASSERT_NE(out->GetPointData()->GetArray(name), nullptr) << name;
+  }
+  ASSERT_NE(out->GetCellData()->GetArray("PartId"), nullptr);
+  // Point i of the input is point i of the output.
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    mesh->GetPoint(i, a);
+    out->GetPoint(i, b);
+    ASSERT_EQ(a[0], b[0]);
+    ASSERT_EQ(out->GetPointData()->GetArray("OriginalPointId")->GetComponent(i, 0), i);
+  }
+  const auto sets = densecorr::vtk::partLandmarkSets(out, "sphere");
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(densecorr::vtk::landmarkNames(out, "sphere").size(), 7u);
+  EXPECT_EQ(cutter->GetPaths()->GetNumberOfCells(), 5);
+
+  // What is written is what is read back (binary inline .vtp).
+  const std::string file = densecorr::testing::outputPath("sphere_cut.vtp");
+  densecorr::vtk::writePolyData(out, file);
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), out->GetNumberOfCells());
+  EXPECT_EQ(densecorr::vtk::partLandmarkSets(reader->GetOutput(), "read back"), sets);
+
+  std::ostringstream print;
+  cutter->Print(print);
+  EXPECT_NE(print.str().find("LandmarkFileName: "), std::string::npos);
+  EXPECT_NE(print.str().find("GeodesicMethod: smooth"), std::string::npos);
+}
+
+TEST(vtkDCPathCutter, BadLandmarkFileFailsTheUpdateWithItsName)
+{
+  vtkNew<vtkDCPathCutter> cutter;
+  cutter->SetInputData(sphere());
+  cutter->SetLandmarkFileName("/nonexistent/pair.landmarks.json");
+  cutter->GlobalWarningDisplayOff();
+  cutter->Update();
+  EXPECT_NE(
+    std::string(cutter->GetLastError()).find("/nonexistent/pair.landmarks.json"), std::string::npos)
+    << cutter->GetLastError();
+  EXPECT_EQ(cutter->GetOutput(0)->GetNumberOfCells(), 0);
+  cutter->GlobalWarningDisplayOn();
+}

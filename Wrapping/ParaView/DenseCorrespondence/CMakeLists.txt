@@ -1,0 +1,7 @@
+paraview_add_plugin(DenseCorrespondence
+  VERSION "${PROJECT_VERSION}"
+  MODULES ${densecorr_modules}
+  SERVER_MANAGER_XML
+    vtkDCMeshReader.xml
+    vtkDCPathCutter.xml
+    vtkDCABFFlattener.xml)

@@ -94,8 +94,8 @@ void printSummary(const std::string& label, const CutSide& cut)
   for (vtkIdType p = 0; p < partLandmarks->GetNumberOfValues(); ++p)
   {
     std::cout << "  part " << p << ": landmarks {" << partLandmarks->GetValue(p)
-              << "}, Euler characteristic " << euler->GetComponent(p, 0) << ", "
-              << loops->GetComponent(p, 0) << " boundary loop(s)\n";
+              << "}, Euler characteristic " << static_cast<int>(euler->GetComponent(p, 0)) << ", "
+              << static_cast<int>(loops->GetComponent(p, 0)) << " boundary loop(s)\n";
   }
   const auto names = densecorr::vtk::landmarkNames(cut.segmented, label);
   vtkCellData* segments = cut.paths->GetCellData();

@@ -4,6 +4,7 @@
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 
 #include <cstdio>
 #include <iostream>
@@ -32,6 +33,8 @@ void Progress::watch(vtkAlgorithm* algorithm, const std::string& label)
   // reported by the commands from the filter's LastError.
   algorithm->AddObserver(vtkCommand::WarningEvent, callback_);
   algorithm->AddObserver(vtkCommand::ErrorEvent, callback_);
+  // The executive repeats a failure as a generic error of its own.
+  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, callback_);
 }
 
 void Progress::onEvent(vtkObject* caller, unsigned long event, void* self, void* data)

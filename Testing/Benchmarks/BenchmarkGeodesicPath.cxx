@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The path cutter's geodesics: 25 landmarks on one closed path round a bumpy
-// ellipsoid of ~100k faces, joined by 25 segments, finder construction
-// included. Before the timings, a table of Smooth's length excess over CGAL's
-// exact geodesics on smaller versions of the same surface.
+// ellipsoid of ~100k faces (argument 0: smooth, 1: rough like a scan), joined
+// by 25 segments, finder construction included. Before the timings, a table
+// of Smooth's length excess over CGAL's exact geodesics on 8k-face versions
+// of the same surfaces (exact geodesics take minutes on 100k faces).
 #include "densecorr/GeodesicPath.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -33,9 +34,11 @@ constexpr int kLandmarks = 25;
 
 /// A bumpy ellipsoid: each face of an icosahedron split into frequency^2
 /// triangles (20 f^2 faces, 10 f^2 + 2 vertices), pushed onto the unit
-/// sphere, then scaled. `directions` gets the unit-sphere position of each
+/// sphere, then scaled. `noise` moves each vertex along its radius by up to
+/// that fraction of an edge, at random, like a scan's roughness (which makes
+/// many saddle vertices). `directions` gets the unit-sphere position of each
 /// vertex, to place landmarks independently of the resolution.
-TriangleMesh bumpyEllipsoid(int frequency, densecorr::Points& directions)
+TriangleMesh bumpyEllipsoid(int frequency, double noise, densecorr::Points& directions)
 {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   const std::array<Eigen::Vector3d, 12> corners{ { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 },
@@ -91,10 +94,13 @@ TriangleMesh bumpyEllipsoid(int frequency, densecorr::Points& directions)
   TriangleMesh mesh;
   mesh.points.resize(static_cast<int>(points.size()), 3);
   directions.resize(mesh.points.rows(), 3);
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> roughness(-noise / frequency, noise / frequency);
   for (std::size_t v = 0; v < points.size(); ++v)
   {
     const Eigen::Vector3d& d = points[v];
-    const double bump = 1.0 + 0.08 * std::sin(5 * d.x()) * std::sin(4 * d.y()) * std::sin(3 * d.z());
+    const double bump = 1.0 + 0.08 * std::sin(5 * d.x()) * std::sin(4 * d.y()) * std::sin(3 * d.z()) +
+      roughness(random);
     directions.row(v) = d.transpose();
     mesh.points.row(v) = (bump * d).cwiseProduct(Eigen::Vector3d(1.5, 1.0, 0.7)).transpose();
   }
@@ -128,19 +134,23 @@ struct Surface
   HalfedgeTopology topology;
   std::vector<int> landmarks;
 
-  explicit Surface(int frequency)
+  Surface(int frequency, double noise)
   {
     densecorr::Points directions;
-    mesh = bumpyEllipsoid(frequency, directions);
+    mesh = bumpyEllipsoid(frequency, noise, directions);
     topology = HalfedgeTopology(mesh.triangles, mesh.vertexCount());
     landmarks = ::landmarks(directions);
   }
 };
 
-const Surface& largeSurface()
+constexpr double kScanNoise = 0.2;
+
+/// 100,820 faces, 50,412 vertices; smooth or rough.
+const Surface& largeSurface(bool rough)
 {
-  static const Surface surface(71);
-  return surface;
+  static const Surface smooth(71, 0.0);
+  static const Surface scan(71, kScanNoise);
+  return rough ? scan : smooth;
 }
 
 /// Joins the landmarks of the closed path, building the finder first.
@@ -155,9 +165,10 @@ double joinLandmarks(const Surface& s, GeodesicMethod method, const GeodesicPath
   return length;
 }
 
+/// state.range(0): 1 for the rough surface.
 void benchmarkPath(benchmark::State& state, GeodesicMethod method, GeodesicPathOptions options)
 {
-  const Surface& s = largeSurface();
+  const Surface& s = largeSurface(state.range(0) != 0);
   double length = 0.0;
   for (auto _ : state)
   {
@@ -170,7 +181,7 @@ void benchmarkPath(benchmark::State& state, GeodesicMethod method, GeodesicPathO
 
 void BM_Construction(benchmark::State& state)
 {
-  const Surface& s = largeSurface();
+  const Surface& s = largeSurface(false);
   for (auto _ : state)
   {
     const GeodesicPathFinder finder(s.mesh, s.topology);
@@ -280,18 +291,19 @@ std::pair<double, double> excess(const std::vector<std::pair<int, int>>& pairs,
 
 /// Smooth's (and the edge path's) length excess over the exact geodesics on
 /// the surface at `frequency`, for each number of Steiner points.
-void reportAccuracy(int frequency, int randomSources)
+void reportAccuracy(int frequency, double noise, int randomSources)
 {
-  const Surface s(frequency);
+  const Surface s(frequency, noise);
   const auto pairs = samplePairs(s, randomSources);
   double exactSeconds = 0.0;
   const std::vector<double> exact = exactDistances(s.mesh, pairs, exactSeconds);
   const GeodesicPathFinder edges(s.mesh, s.topology);
   const auto [edgeMean, edgeMax] = excess(pairs, exact,
     [&](int a, int b) { return edges.find(a, b, GeodesicMethod::EdgeDijkstra).length; });
-  std::printf("%7d faces, %zu pairs, exact in %.1f s; EdgeDijkstra: mean %.2f%%, max %.2f%%\n",
-    s.mesh.triangleCount(), pairs.size(), exactSeconds, 100.0 * edgeMean, 100.0 * edgeMax);
-  for (const int k : { 0, 1, 2, 3 })
+  std::printf("%d faces, noise %.1f, %zu pairs, exact in %.1f s; EdgeDijkstra: mean %.2f%%, "
+              "max %.2f%%\n",
+    s.mesh.triangleCount(), noise, pairs.size(), exactSeconds, 100.0 * edgeMean, 100.0 * edgeMax);
+  for (const int k : { 0, 1, 2, 3, 4 })
   {
     const GeodesicPathFinder finder(s.mesh, s.topology, withSteinerPoints(k));
     const auto [mean, max] =
@@ -305,16 +317,22 @@ void reportAccuracy(int frequency, int randomSources)
 
 BENCHMARK(BM_Construction)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(benchmarkPath, Smooth25, GeodesicMethod::Smooth, GeodesicPathOptions{})
+  ->Arg(0)
+  ->Arg(1)
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(benchmarkPath, Smooth25Steiner1, GeodesicMethod::Smooth, withSteinerPoints(1))
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(benchmarkPath, Smooth25Steiner3, GeodesicMethod::Smooth, withSteinerPoints(3))
+BENCHMARK_CAPTURE(benchmarkPath, Smooth25FromEdgePath, GeodesicMethod::Smooth, withSteinerPoints(0))
+  ->Arg(0)
+  ->Arg(1)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(benchmarkPath, EdgeDijkstra25AStar, GeodesicMethod::EdgeDijkstra,
   GeodesicPathOptions{})
+  ->Arg(0)
+  ->Arg(1)
   ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(benchmarkPath, EdgeDijkstra25Dijkstra, GeodesicMethod::EdgeDijkstra,
   withDijkstra())
+  ->Arg(0)
+  ->Arg(1)
   ->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv)
@@ -322,9 +340,9 @@ int main(int argc, char** argv)
   benchmark::Initialize(&argc, argv);
   std::printf("Smooth's length excess over CGAL's exact geodesics (the landmark segments,\n"
               "then 5 random pairs from each of 5 random sources)\n");
-  for (const int frequency : { 20, 40 })
+  for (const double noise : { 0.0, kScanNoise })
   {
-    reportAccuracy(frequency, 5);
+    reportAccuracy(20, noise, 5);
   }
   std::fflush(stdout);
   benchmark::RunSpecifiedBenchmarks();

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -114,6 +115,39 @@ void expectValidPath(const TriangleMesh& mesh, const HalfedgeTopology& topology,
     length += (position(mesh, p) - position(mesh, q)).norm();
   }
   EXPECT_NEAR(path.length, length, 1e-12 * length);
+}
+
+/// The angles on either side of the path at its point i, a vertex inside the
+/// mesh: measured round the fan of triangles from the point before to the
+/// point after, one way and the other.
+std::pair<double, double> sideAngles(
+  const TriangleMesh& mesh, const HalfedgeTopology& topology, const GeodesicPath& path, int i)
+{
+  const int w = path.points[i].vertex;
+  const Eigen::Vector3d at = mesh.points.row(w).transpose();
+  const auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::atan2(a.cross(b).norm(), a.dot(b));
+  };
+  // Polar angles round w of both neighbours, from the first outgoing edge.
+  double total = 0.0;
+  std::array<double, 2> polar{ -1.0, -1.0 };
+  topology.forEachOutgoing(w, [&](int h) {
+    const int face = HalfedgeTopology::face(h);
+    const Eigen::Vector3d first = mesh.points.row(topology.head(h)).transpose() - at;
+    const Eigen::Vector3d second =
+      mesh.points.row(topology.tail(HalfedgeTopology::prev(h))).transpose() - at;
+    for (int k = 0; k < 2; ++k)
+    {
+      const PathPoint& p = path.points[i + 2 * k - 1];
+      if (polar[k] < 0.0 && trianglesAt(mesh, p).count(face))
+      {
+        polar[k] = total + angle(first, position(mesh, p) - at);
+      }
+    }
+    total += angle(first, second);
+  });
+  const double oneWay = std::fmod(polar[1] - polar[0] + 2.0 * total, total);
+  return { oneWay, total - oneWay };
 }
 
 /// An nx by ny grid of unit squares in the plane z = 0, split along
@@ -271,20 +305,60 @@ TEST(GeodesicPath, SmoothIsWithinOnePercentOfExactGeodesicsOnCGALMeshes)
   }
 }
 
-TEST(GeodesicPath, SatisfiesTheCutterContractOnOpenAndClosedMeshes)
+TEST(GeodesicPath, IsLocallyShortest)
 {
-  for (const std::string name : { "elephant", "cylinder", "hand" })
+  // Without snapping, Smooth's path passes a vertex inside the mesh only
+  // where neither side is flatter than a straight line: going round it
+  // either way would be longer.
+  GeodesicPathOptions options;
+  options.snapTolerance = 0.0;
+  for (const std::string name : { "bull", "cow", "elephant-with-holes" })
   {
     const TriangleMesh mesh = densecorr::testing::cgalMesh(name);
     const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
-    const GeodesicPathFinder finder(mesh, topology);
+    const GeodesicPathFinder finder(mesh, topology, options);
+    std::mt19937 random(8);
+    std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
+    for (int k = 0; k < 10; ++k)
+    {
+      const int from = vertex(random);
+      const int to = vertex(random);
+      const GeodesicPath path = finder.find(from, to);
+      for (std::size_t i = 1; i + 1 < path.points.size(); ++i)
+      {
+        const int w = path.points[i].vertex;
+        if (w >= 0 && !topology.isBoundaryVertex(w))
+        {
+          const auto [one, other] = sideAngles(mesh, topology, path, static_cast<int>(i));
+          EXPECT_GE(std::min(one, other), kPi - 1e-6)
+            << name << ": vertex " << from << " to " << to << " passes vertex " << w;
+        }
+      }
+    }
+  }
+}
+
+TEST(GeodesicPath, SatisfiesTheCutterContractOnOpenAndClosedMeshes)
+{
+  GeodesicPathOptions fromEdges;
+  fromEdges.steinerPoints = 0;
+  for (const auto& [name, options] : { std::pair{ "elephant", GeodesicPathOptions{} },
+         std::pair{ "cylinder", GeodesicPathOptions{} }, std::pair{ "hand", GeodesicPathOptions{} },
+         std::pair{ "hand", fromEdges } })
+  {
+    const TriangleMesh mesh = densecorr::testing::cgalMesh(name);
+    const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+    const GeodesicPathFinder finder(mesh, topology, options);
     std::mt19937 random(3);
     std::uniform_int_distribution<int> vertex(0, mesh.vertexCount() - 1);
     for (int k = 0; k < 10; ++k)
     {
       const int from = vertex(random);
       const int to = vertex(random);
-      SCOPED_TRACE(name + ": vertex " + std::to_string(from) + " to " + std::to_string(to));
+      SCOPED_TRACE(std::string(name) + ": vertex " + std::to_string(from) + " to " +
+        std::to_string(to) + ", " + std::to_string(options.steinerPoints) + " Steiner points");
+      const double edges = finder.find(from, to, GeodesicMethod::EdgeDijkstra).length;
+      EXPECT_LE(finder.find(from, to).length, edges);
       for (const auto method : { GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra })
       {
         const GeodesicPath path = finder.find(from, to, method);

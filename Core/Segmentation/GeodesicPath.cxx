@@ -244,8 +244,8 @@ struct GeodesicPathFinder::Impl
   std::optional<std::vector<int>> otherSide(const Strip& strip, const Flip& flip) const;
   bool applyFlips(Strip& strip, const std::vector<Flip>& flips) const;
   std::vector<PathPoint> trace(const Development& d, const std::vector<int>& bends) const;
-  PathPoint crossing(const Development& d, int portal, const Eigen::Vector2d& from,
-    const Eigen::Vector2d& to) const;
+  PathPoint crossing(
+    const Development& d, int portal, const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
   GeodesicPath straighten(Strip strip) const;
   GeodesicPath smoothPath(int from, int to) const;
   GeodesicPath finish(const std::vector<PathPoint>& points) const;
@@ -260,10 +260,14 @@ GeodesicPathFinder::Impl::Impl(
   , cornerAngle(t.halfedgeCount(), 0.0)
   , edgeOfHalfedge(t.halfedgeCount(), -1)
 {
-  if (options.steinerPoints < 0)
+  if (options.steinerPoints < 0 || options.maxIterations < 1 || !(options.snapTolerance >= 0.0) ||
+    !(options.snapTolerance < 0.5))
   {
-    throw Error("geodesic path finder: steinerPoints must be >= 0, not " +
-      std::to_string(options.steinerPoints));
+    std::ostringstream message;
+    message << "geodesic path finder: options need steinerPoints >= 0 (not "
+            << options.steinerPoints << "), maxIterations >= 1 (not " << options.maxIterations
+            << ") and snapTolerance in [0, 0.5) (not " << options.snapTolerance << ")";
+    throw Error(message.str());
   }
   for (int h = 0; h < topology.halfedgeCount(); ++h)
   {
@@ -298,7 +302,7 @@ void GeodesicPathFinder::Impl::buildEdgeGraph()
     const double length = (point(b) - point(a)).norm();
     edges.emplace_back(a, b);
     edges.emplace_back(b, a);
-    lengths.insert(lengths.end(), { length, length });
+    lengths.insert(lengths.end(), {length, length});
   }
   graph = Graph(boost::edges_are_unsorted_multi_pass, edges.begin(), edges.end(), lengths.begin(),
     static_cast<std::size_t>(vertexCount()));
@@ -364,7 +368,7 @@ std::vector<int> GeodesicPathFinder::Impl::vertexPath(int from, int to) const
   }
   catch (const GoalReached&)
   {
-    std::vector<int> path{ to };
+    std::vector<int> path{to};
     for (GraphVertex v = goal; v != source; v = predecessor[v])
     {
       path.push_back(static_cast<int>(predecessor[v]));
@@ -381,7 +385,7 @@ GeodesicPath GeodesicPathFinder::Impl::edgePath(const std::vector<int>& vertices
   points.reserve(vertices.size());
   for (const int v : vertices)
   {
-    points.push_back(PathPoint{ v });
+    points.push_back(PathPoint{v});
   }
   return finish(points);
 }
@@ -400,21 +404,20 @@ PathPoint GeodesicPathFinder::Impl::nodePoint(int n) const
 {
   if (isVertexNode(n))
   {
-    return PathPoint{ n };
+    return PathPoint{n};
   }
   const int k = options.steinerPoints;
   const int h = edgeHalfedge[(n - vertexCount()) / k];
   const double t = static_cast<double>((n - vertexCount()) % k + 1) / (k + 1);
-  return PathPoint{ -1, topology.tail(h), topology.head(h), t };
+  return PathPoint{-1, topology.tail(h), topology.head(h), t};
 }
 
 bool GeodesicPathFinder::Impl::onFace(int n, int f) const
 {
   for (int c = 0; c < 3; ++c)
   {
-    const bool on = isVertexNode(n)
-      ? mesh.triangles(f, c) == n
-      : edgeOfHalfedge[HalfedgeTopology::halfedge(f, c)] ==
+    const bool on = isVertexNode(n) ? mesh.triangles(f, c) == n
+                                    : edgeOfHalfedge[HalfedgeTopology::halfedge(f, c)] ==
         (n - vertexCount()) / options.steinerPoints;
     if (on)
     {
@@ -442,7 +445,7 @@ int GeodesicPathFinder::Impl::commonFace(int a, int b) const
   const int h = edgeHalfedge[(a - vertexCount()) / options.steinerPoints];
   const int twin = topology.opposite(h);
   return onFace(b, HalfedgeTopology::face(h)) || twin < 0 ? HalfedgeTopology::face(h)
-                                                           : HalfedgeTopology::face(twin);
+                                                          : HalfedgeTopology::face(twin);
 }
 
 /// Nodes joined to n by a segment inside one triangle: the neighbours along
@@ -451,7 +454,8 @@ template <typename Visit>
 void GeodesicPathFinder::Impl::forEachNeighbour(int n, Visit&& visit) const
 {
   const int k = options.steinerPoints;
-  const auto visitInside = [&](int h) {
+  const auto visitInside = [&](int h)
+  {
     for (int j = 0; j < k; ++j)
     {
       visit(steinerNode(h, j));
@@ -478,7 +482,7 @@ void GeodesicPathFinder::Impl::forEachNeighbour(int n, Visit&& visit) const
   const int h = edgeHalfedge[e];
   visit(j == 0 ? topology.tail(h) : n - 1);
   visit(j == k - 1 ? topology.head(h) : n + 1);
-  for (const int g : { h, topology.opposite(h) })
+  for (const int g : {h, topology.opposite(h)})
   {
     if (g >= 0)
     {
@@ -514,26 +518,28 @@ std::vector<int> GeodesicPathFinder::Impl::steinerPath(int from, int to) const
     }
     settled[u] = 1;
     const Eigen::Vector3d at = nodePosition(u);
-    forEachNeighbour(u, [&](int v) {
-      if (settled[v])
+    forEachNeighbour(u,
+      [&](int v)
       {
-        return;
-      }
-      const Eigen::Vector3d x = nodePosition(v);
-      const double d = distance[u] + (x - at).norm();
-      if (d < distance[v])
-      {
-        distance[v] = d;
-        parent[v] = u;
-        open.emplace(d + (goal - x).norm(), v);
-      }
-    });
+        if (settled[v])
+        {
+          return;
+        }
+        const Eigen::Vector3d x = nodePosition(v);
+        const double d = distance[u] + (x - at).norm();
+        if (d < distance[v])
+        {
+          distance[v] = d;
+          parent[v] = u;
+          open.emplace(d + (goal - x).norm(), v);
+        }
+      });
   }
   if (!settled[to])
   {
     throw disconnected(from, to);
   }
-  std::vector<int> path{ to };
+  std::vector<int> path{to};
   while (path.back() != from)
   {
     path.push_back(parent[path.back()]);
@@ -590,8 +596,7 @@ std::optional<Walk> GeodesicPathFinder::Impl::walkAround(int w, int leave, int t
 /// The faces between faces `from` and `to` round their common vertex w, on
 /// the side of smaller angle (Xin & Wang's initial strip); none when no walk
 /// joins them (w is non-manifold).
-std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(
-  int w, int from, int to) const
+std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(int w, int from, int to) const
 {
   int h = HalfedgeTopology::halfedge(from, 0);
   while (topology.tail(h) != w)
@@ -600,7 +605,7 @@ std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(
   }
   std::optional<std::vector<int>> best;
   double bestAngle = 0.0;
-  for (const int leave : { h, HalfedgeTopology::prev(h) })
+  for (const int leave : {h, HalfedgeTopology::prev(h)})
   {
     auto walk = walkAround(w, leave, to);
     if (!walk)
@@ -628,9 +633,10 @@ std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(
 std::vector<Strip> GeodesicPathFinder::Impl::strips(const std::vector<int>& nodes) const
 {
   std::vector<Strip> result;
-  Strip strip{ nodes.front(), -1, {} };
+  Strip strip{nodes.front(), -1, {}};
   // A strip that steps back into the triangle it came from needs neither.
-  const auto append = [&](int f) {
+  const auto append = [&](int f)
+  {
     std::vector<int>& faces = strip.faces;
     if (!faces.empty() && faces.back() == f)
     {
@@ -658,7 +664,7 @@ std::vector<Strip> GeodesicPathFinder::Impl::strips(const std::vector<int>& node
       {
         strip.target = nodes[i];
         result.push_back(std::move(strip));
-        strip = Strip{ nodes[i], -1, {} };
+        strip = Strip{nodes[i], -1, {}};
       }
     }
     append(next);
@@ -704,7 +710,8 @@ Eigen::Vector2d unfoldCorner(const Eigen::Vector2d& pa, const Eigen::Vector2d& p
 Development GeodesicPathFinder::Impl::develop(const Strip& strip) const
 {
   Development d;
-  const auto addPoint = [&](int v, const Eigen::Vector2d& x) {
+  const auto addPoint = [&](int v, const Eigen::Vector2d& x)
+  {
     d.position.push_back(x);
     d.vertex.push_back(v);
     d.firstPortal.push_back(-1);
@@ -715,7 +722,7 @@ Development GeodesicPathFinder::Impl::develop(const Strip& strip) const
   const auto corner = [&](int f, int k) { return mesh.triangles(f, k); };
   const Eigen::Vector2d p0(0.0, 0.0);
   const Eigen::Vector2d p1((point(corner(f0, 1)) - point(corner(f0, 0))).norm(), 0.0);
-  std::array<int, 3> ids{ addPoint(corner(f0, 0), p0), addPoint(corner(f0, 1), p1), -1 };
+  std::array<int, 3> ids{addPoint(corner(f0, 0), p0), addPoint(corner(f0, 1), p1), -1};
   ids[2] = addPoint(corner(f0, 2),
     unfoldCorner(p0, p1, point(corner(f0, 0)), point(corner(f0, 1)), point(corner(f0, 2))));
   for (int k = 0; k < 3; ++k)
@@ -735,8 +742,8 @@ Development GeodesicPathFinder::Impl::develop(const Strip& strip) const
     const int headId = ids[(h % 3 + 1) % 3];
     // Crossing h out of its own triangle, its head is on the left.
     d.portalHalfedge.push_back(h);
-    d.portal.push_back({ headId, tailId });
-    for (const int p : { headId, tailId })
+    d.portal.push_back({headId, tailId});
+    for (const int p : {headId, tailId})
     {
       if (d.firstPortal[p] < 0)
       {
@@ -769,18 +776,20 @@ Development GeodesicPathFinder::Impl::develop(const Strip& strip) const
 /// by identity so that fans round a bend vertex need no special case).
 std::vector<int> GeodesicPathFinder::Impl::funnel(const Development& d) const
 {
-  std::vector<int> bends{ d.source };
+  std::vector<int> bends{d.source};
   const int portals = d.portalCount();
   int apex = d.source;
   int left = apex;
   int right = apex;
   int leftPortal = -1;
   int rightPortal = -1;
-  const auto side = [&](int tip, int p) {
+  const auto side = [&](int tip, int p)
+  {
     const Eigen::Vector2d& a = d.position[apex];
     return cross(d.position[tip] - a, d.position[p] - a);
   };
-  const auto bendAt = [&](int tip, int tipPortal) {
+  const auto bendAt = [&](int tip, int tipPortal)
+  {
     bends.push_back(tip);
     apex = tip;
     left = tip;
@@ -805,6 +814,7 @@ std::vector<int> GeodesicPathFinder::Impl::funnel(const Development& d) const
         continue;
       }
     }
+    // Only the target, ending both sides, can be the right tip already.
     if (pl != apex && pl != left && pl != right && (left == apex || side(left, pl) <= 0.0))
     {
       if (right == apex || side(right, pl) > 0.0)
@@ -853,8 +863,8 @@ std::vector<Flip> GeodesicPathFinder::Impl::flips(
       previous = direction;
     }
     stripAngle += angleBetween(previous, d.position[bends[k + 1]] - at);
-    const Flip flip{ w, d.firstPortal[p], d.lastPortal[p] + 1, d.portalHalfedge[d.firstPortal[p]],
-      d.portalHalfedge[d.lastPortal[p]] };
+    const Flip flip{w, d.firstPortal[p], d.lastPortal[p] + 1, d.portalHalfedge[d.firstPortal[p]],
+      d.portalHalfedge[d.lastPortal[p]]};
     if (totalAngle[w] - stripAngle < kPi - kFlipAngleTolerance &&
       (result.empty() || result.back().last < flip.first))
     {
@@ -870,8 +880,8 @@ std::vector<Flip> GeodesicPathFinder::Impl::flips(
 std::optional<std::vector<int>> GeodesicPathFinder::Impl::otherSide(
   const Strip& strip, const Flip& flip) const
 {
-  auto walk = walkAround(flip.vertex, otherEdgeAt(flip.firstPortal, flip.vertex),
-    strip.faces[flip.last]);
+  auto walk =
+    walkAround(flip.vertex, otherEdgeAt(flip.firstPortal, flip.vertex), strip.faces[flip.last]);
   if (!walk || walk->arrival == topology.opposite(flip.lastPortal))
   {
     return std::nullopt;
@@ -912,22 +922,14 @@ PathPoint GeodesicPathFinder::Impl::crossing(
   const Eigen::Vector2d direction = to - from;
   const double t =
     std::clamp(-cross(direction, tail - from) / cross(direction, head - tail), 0.0, 1.0);
-  if (t <= options.snapTolerance)
-  {
-    return PathPoint{ topology.tail(h) };
-  }
-  if (t >= 1.0 - options.snapTolerance)
-  {
-    return PathPoint{ topology.head(h) };
-  }
-  return PathPoint{ -1, topology.tail(h), topology.head(h), t };
+  return PathPoint{-1, topology.tail(h), topology.head(h), t};
 }
 
 /// The path's points: its bends and where its straight runs cross portals.
 std::vector<PathPoint> GeodesicPathFinder::Impl::trace(
   const Development& d, const std::vector<int>& bends) const
 {
-  std::vector<PathPoint> points{ PathPoint{ d.vertex[bends.front()] } };
+  std::vector<PathPoint> points{PathPoint{d.vertex[bends.front()]}};
   for (std::size_t k = 0; k + 1 < bends.size(); ++k)
   {
     const Eigen::Vector2d& from = d.position[bends[k]];
@@ -936,7 +938,7 @@ std::vector<PathPoint> GeodesicPathFinder::Impl::trace(
     {
       points.push_back(crossing(d, i, from, to));
     }
-    points.push_back(PathPoint{ d.vertex[bends[k + 1]] });
+    points.push_back(PathPoint{d.vertex[bends[k + 1]]});
   }
   return points;
 }
@@ -962,14 +964,19 @@ GeodesicPath GeodesicPathFinder::Impl::straighten(Strip strip) const
   return path;
 }
 
-/// Drops repeated points (snapping can make a crossing land on the vertex it
-/// grazes more than once: the loop between is cut) and measures the length.
+/// Snaps edge points near an end to it, drops repeated points (a path that
+/// grazes a vertex can snap to it more than once: the loop between is cut)
+/// and measures the length.
 GeodesicPath GeodesicPathFinder::Impl::finish(const std::vector<PathPoint>& points) const
 {
   GeodesicPath path;
   std::unordered_map<int, std::size_t> vertexAt;
-  for (const PathPoint& p : points)
+  for (PathPoint p : points)
   {
+    if (!p.isVertex() && (p.t <= options.snapTolerance || p.t >= 1.0 - options.snapTolerance))
+    {
+      p = PathPoint{p.t <= options.snapTolerance ? p.edgeTail : p.edgeHead};
+    }
     if (p.isVertex())
     {
       const auto seen = vertexAt.find(p.vertex);
@@ -1000,9 +1007,9 @@ GeodesicPath GeodesicPathFinder::Impl::smoothPath(int from, int to) const
 {
   std::vector<PathPoint> start;
   const std::vector<int> nodes = steinerPath(from, to);
-  std::transform(nodes.begin(), nodes.end(), std::back_inserter(start),
-    [&](int n) { return nodePoint(n); });
-  std::vector<PathPoint> points{ PathPoint{ from } };
+  std::transform(
+    nodes.begin(), nodes.end(), std::back_inserter(start), [&](int n) { return nodePoint(n); });
+  std::vector<PathPoint> points{PathPoint{from}};
   int iterations = 0;
   for (Strip& strip : strips(nodes))
   {
@@ -1044,14 +1051,14 @@ GeodesicPath GeodesicPathFinder::find(int from, int to, GeodesicMethod method) c
   if (from < 0 || from >= n || to < 0 || to >= n)
   {
     std::ostringstream message;
-    message << "geodesic path from vertex " << from << " to vertex " << to << ": the mesh has "
-            << n << " vertices";
+    message << "geodesic path from vertex " << from << " to vertex " << to << ": the mesh has " << n
+            << " vertices";
     throw Error(message.str());
   }
   if (from == to)
   {
     GeodesicPath path;
-    path.points.push_back(PathPoint{ from });
+    path.points.push_back(PathPoint{from});
     return path;
   }
   return method == GeodesicMethod::Smooth ? impl_->smoothPath(from, to)

@@ -41,21 +41,21 @@ constexpr int kLandmarks = 25;
 TriangleMesh bumpyEllipsoid(int frequency, double noise, densecorr::Points& directions)
 {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-  const std::array<Eigen::Vector3d, 12> corners{ { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 },
-    { 1, -g, 0 }, { 0, -1, g }, { 0, 1, g }, { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 },
-    { g, 0, 1 }, { -g, 0, -1 }, { -g, 0, 1 } } };
-  const std::array<std::array<int, 3>, 20> faces{ { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 },
-    { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 },
-    { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 },
-    { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } } };
+  const std::array<Eigen::Vector3d, 12> corners{
+    {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+      {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}}};
+  const std::array<std::array<int, 3>, 20> faces{{{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10},
+    {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2},
+    {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}}};
   // A lattice point shared by faces is keyed by its integer weights on the
   // icosahedron's corners, so that each face finds the same vertex.
   std::map<std::array<int, 6>, int> index;
   std::vector<Eigen::Vector3d> points;
   std::vector<Eigen::Vector3i> triangles;
-  const auto vertex = [&](const std::array<int, 3>& face, int i, int j) {
-    std::array<std::pair<int, int>, 3> weights{ { { face[0], frequency - i - j }, { face[1], i },
-      { face[2], j } } };
+  const auto vertex = [&](const std::array<int, 3>& face, int i, int j)
+  {
+    std::array<std::pair<int, int>, 3> weights{
+      {{face[0], frequency - i - j}, {face[1], i}, {face[2], j}}};
     std::sort(weights.begin(), weights.end());
     std::array<int, 6> key{};
     int slot = 0;
@@ -70,9 +70,9 @@ TriangleMesh bumpyEllipsoid(int frequency, double noise, densecorr::Points& dire
     const auto [it, added] = index.emplace(key, static_cast<int>(points.size()));
     if (added)
     {
-      points.push_back(((frequency - i - j) * corners[face[0]] + i * corners[face[1]] +
-        j * corners[face[2]])
-                         .normalized());
+      points.push_back(
+        ((frequency - i - j) * corners[face[0]] + i * corners[face[1]] + j * corners[face[2]])
+          .normalized());
     }
     return it->second;
   };
@@ -99,8 +99,8 @@ TriangleMesh bumpyEllipsoid(int frequency, double noise, densecorr::Points& dire
   for (std::size_t v = 0; v < points.size(); ++v)
   {
     const Eigen::Vector3d& d = points[v];
-    const double bump = 1.0 + 0.08 * std::sin(5 * d.x()) * std::sin(4 * d.y()) * std::sin(3 * d.z()) +
-      roughness(random);
+    const double bump = 1.0 +
+      0.08 * std::sin(5 * d.x()) * std::sin(4 * d.y()) * std::sin(3 * d.z()) + roughness(random);
     directions.row(v) = d.transpose();
     mesh.points.row(v) = (bump * d).cwiseProduct(Eigen::Vector3d(1.5, 1.0, 0.7)).transpose();
   }
@@ -153,30 +153,39 @@ const Surface& largeSurface(bool rough)
   return rough ? scan : smooth;
 }
 
-/// Joins the landmarks of the closed path, building the finder first.
-double joinLandmarks(const Surface& s, GeodesicMethod method, const GeodesicPathOptions& options)
-{
-  const GeodesicPathFinder finder(s.mesh, s.topology, options);
-  double length = 0.0;
-  for (int k = 0; k < kLandmarks; ++k)
-  {
-    length += finder.find(s.landmarks[k], s.landmarks[(k + 1) % kLandmarks], method).length;
-  }
-  return length;
-}
-
-/// state.range(0): 1 for the rough surface.
+/// Times joining the landmarks of the closed path, building the finder
+/// first; state.range(0): 1 for the rough surface. Counters: the time of the
+/// 25 queries alone, their worst, the total length and straightening passes.
 void benchmarkPath(benchmark::State& state, GeodesicMethod method, GeodesicPathOptions options)
 {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds = [](Clock::duration d) { return std::chrono::duration<double>(d).count(); };
   const Surface& s = largeSurface(state.range(0) != 0);
   double length = 0.0;
+  double queries = 0.0;
+  double slowest = 0.0;
+  int passes = 0;
   for (auto _ : state)
   {
-    length = joinLandmarks(s, method, options);
+    const GeodesicPathFinder finder(s.mesh, s.topology, options);
+    length = 0.0;
+    passes = 0;
+    for (int k = 0; k < kLandmarks; ++k)
+    {
+      const auto start = Clock::now();
+      const auto path = finder.find(s.landmarks[k], s.landmarks[(k + 1) % kLandmarks], method);
+      const double elapsed = seconds(Clock::now() - start);
+      queries += elapsed;
+      slowest = std::max(slowest, elapsed);
+      length += path.length;
+      passes = std::max(passes, path.iterations);
+    }
     benchmark::DoNotOptimize(length);
   }
-  state.counters["faces"] = s.mesh.triangleCount();
-  state.counters["pathLength"] = length;
+  state.counters["queries_ms"] = 1e3 * queries / state.iterations();
+  state.counters["slowest_ms"] = 1e3 * slowest;
+  state.counters["length"] = length;
+  state.counters["maxPasses"] = passes;
 }
 
 void BM_Construction(benchmark::State& state)
@@ -205,8 +214,8 @@ GeodesicPathOptions withDijkstra()
 
 using ExactKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using CgalMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
-using ShortestPaths = CGAL::Surface_mesh_shortest_path<
-  CGAL::Surface_mesh_shortest_path_traits<ExactKernel, CgalMesh>>;
+using ShortestPaths =
+  CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<ExactKernel, CgalMesh>>;
 
 CgalMesh toCgal(const TriangleMesh& mesh)
 {
@@ -270,8 +279,8 @@ std::vector<double> exactDistances(
 
 /// Mean and max of `length(pair) / exact - 1` over the pairs.
 template <typename Length>
-std::pair<double, double> excess(const std::vector<std::pair<int, int>>& pairs,
-  const std::vector<double>& exact, Length length)
+std::pair<double, double> excess(
+  const std::vector<std::pair<int, int>>& pairs, const std::vector<double>& exact, Length length)
 {
   double sum = 0.0;
   double max = 0.0;
@@ -286,7 +295,7 @@ std::pair<double, double> excess(const std::vector<std::pair<int, int>>& pairs,
       ++count;
     }
   }
-  return { sum / count, max };
+  return {sum / count, max};
 }
 
 /// Smooth's (and the edge path's) length excess over the exact geodesics on
@@ -303,13 +312,13 @@ void reportAccuracy(int frequency, double noise, int randomSources)
   std::printf("%d faces, noise %.1f, %zu pairs, exact in %.1f s; EdgeDijkstra: mean %.2f%%, "
               "max %.2f%%\n",
     s.mesh.triangleCount(), noise, pairs.size(), exactSeconds, 100.0 * edgeMean, 100.0 * edgeMax);
-  for (const int k : { 0, 1, 2, 3, 4 })
+  for (const int k : {0, 1, 2, 3, 4})
   {
     const GeodesicPathFinder finder(s.mesh, s.topology, withSteinerPoints(k));
     const auto [mean, max] =
       excess(pairs, exact, [&](int a, int b) { return finder.find(a, b).length; });
-    std::printf("  Smooth, %d Steiner points: mean %.4f%%, max %.4f%%\n", k, 100.0 * mean,
-      100.0 * max);
+    std::printf(
+      "  Smooth, %d Steiner points: mean %.4f%%, max %.4f%%\n", k, 100.0 * mean, 100.0 * max);
   }
 }
 
@@ -324,13 +333,13 @@ BENCHMARK_CAPTURE(benchmarkPath, Smooth25FromEdgePath, GeodesicMethod::Smooth, w
   ->Arg(0)
   ->Arg(1)
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(benchmarkPath, EdgeDijkstra25AStar, GeodesicMethod::EdgeDijkstra,
-  GeodesicPathOptions{})
+BENCHMARK_CAPTURE(
+  benchmarkPath, EdgeDijkstra25AStar, GeodesicMethod::EdgeDijkstra, GeodesicPathOptions{})
   ->Arg(0)
   ->Arg(1)
   ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(benchmarkPath, EdgeDijkstra25Dijkstra, GeodesicMethod::EdgeDijkstra,
-  withDijkstra())
+BENCHMARK_CAPTURE(
+  benchmarkPath, EdgeDijkstra25Dijkstra, GeodesicMethod::EdgeDijkstra, withDijkstra())
   ->Arg(0)
   ->Arg(1)
   ->Unit(benchmark::kMillisecond);
@@ -340,7 +349,7 @@ int main(int argc, char** argv)
   benchmark::Initialize(&argc, argv);
   std::printf("Smooth's length excess over CGAL's exact geodesics (the landmark segments,\n"
               "then 5 random pairs from each of 5 random sources)\n");
-  for (const double noise : { 0.0, kScanNoise })
+  for (const double noise : {0.0, kScanNoise})
   {
     reportAccuracy(20, noise, 5);
   }

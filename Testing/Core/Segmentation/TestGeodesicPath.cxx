@@ -68,9 +68,8 @@ std::set<int> trianglesAt(const TriangleMesh& mesh, const PathPoint& p)
   std::set<int> faces;
   for (int f = 0; f < mesh.triangleCount(); ++f)
   {
-    const auto has = [&](int v) {
-      return mesh.triangles(f, 0) == v || mesh.triangles(f, 1) == v || mesh.triangles(f, 2) == v;
-    };
+    const auto has = [&](int v)
+    { return mesh.triangles(f, 0) == v || mesh.triangles(f, 1) == v || mesh.triangles(f, 2) == v; };
     if (p.isVertex() ? has(p.vertex) : has(p.edgeTail) && has(p.edgeHead))
     {
       faces.insert(f);
@@ -103,9 +102,9 @@ void expectValidPath(const TriangleMesh& mesh, const HalfedgeTopology& topology,
       continue;
     }
     const PathPoint& q = path.points[i - 1];
-    const bool same = p.isVertex() ? q.vertex == p.vertex
-                                   : !q.isVertex() && q.edgeTail == p.edgeTail &&
-        q.edgeHead == p.edgeHead && q.t == p.t;
+    const bool same = p.isVertex()
+      ? q.vertex == p.vertex
+      : !q.isVertex() && q.edgeTail == p.edgeTail && q.edgeHead == p.edgeHead && q.t == p.t;
     EXPECT_FALSE(same) << "points " << i - 1 << " and " << i << " are equal";
     std::vector<int> common;
     const std::set<int> a = trianglesAt(mesh, q);
@@ -125,29 +124,30 @@ std::pair<double, double> sideAngles(
 {
   const int w = path.points[i].vertex;
   const Eigen::Vector3d at = mesh.points.row(w).transpose();
-  const auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::atan2(a.cross(b).norm(), a.dot(b));
-  };
+  const auto angle = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+  { return std::atan2(a.cross(b).norm(), a.dot(b)); };
   // Polar angles round w of both neighbours, from the first outgoing edge.
   double total = 0.0;
-  std::array<double, 2> polar{ -1.0, -1.0 };
-  topology.forEachOutgoing(w, [&](int h) {
-    const int face = HalfedgeTopology::face(h);
-    const Eigen::Vector3d first = mesh.points.row(topology.head(h)).transpose() - at;
-    const Eigen::Vector3d second =
-      mesh.points.row(topology.tail(HalfedgeTopology::prev(h))).transpose() - at;
-    for (int k = 0; k < 2; ++k)
+  std::array<double, 2> polar{-1.0, -1.0};
+  topology.forEachOutgoing(w,
+    [&](int h)
     {
-      const PathPoint& p = path.points[i + 2 * k - 1];
-      if (polar[k] < 0.0 && trianglesAt(mesh, p).count(face))
+      const int face = HalfedgeTopology::face(h);
+      const Eigen::Vector3d first = mesh.points.row(topology.head(h)).transpose() - at;
+      const Eigen::Vector3d second =
+        mesh.points.row(topology.tail(HalfedgeTopology::prev(h))).transpose() - at;
+      for (int k = 0; k < 2; ++k)
       {
-        polar[k] = total + angle(first, position(mesh, p) - at);
+        const PathPoint& p = path.points[i + 2 * k - 1];
+        if (polar[k] < 0.0 && trianglesAt(mesh, p).count(face))
+        {
+          polar[k] = total + angle(first, position(mesh, p) - at);
+        }
       }
-    }
-    total += angle(first, second);
-  });
+      total += angle(first, second);
+    });
   const double oneWay = std::fmod(polar[1] - polar[0] + 2.0 * total, total);
-  return { oneWay, total - oneWay };
+  return {oneWay, total - oneWay};
 }
 
 /// An nx by ny grid of unit squares in the plane z = 0, split along
@@ -207,7 +207,7 @@ TriangleMesh keepTriangles(const TriangleMesh& mesh, Keep keep)
       kept.push_back(f);
     }
   }
-  TriangleMesh result{ mesh.points, densecorr::Triangles(kept.size(), 3) };
+  TriangleMesh result{mesh.points, densecorr::Triangles(kept.size(), 3)};
   for (std::size_t i = 0; i < kept.size(); ++i)
   {
     result.triangles.row(i) = mesh.triangles.row(kept[i]);
@@ -275,7 +275,7 @@ double distance(const TriangleMesh& mesh, int a, int b)
 
 TEST(GeodesicPath, SmoothIsWithinOnePercentOfExactGeodesicsOnCGALMeshes)
 {
-  for (const std::string name : { "sphere", "hand", "cow", "bull" })
+  for (const std::string name : {"sphere", "hand", "cow", "bull"})
   {
     const TriangleMesh mesh = densecorr::testing::cgalMesh(name);
     const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
@@ -312,7 +312,8 @@ TEST(GeodesicPath, IsLocallyShortest)
   // either way would be longer.
   GeodesicPathOptions options;
   options.snapTolerance = 0.0;
-  for (const std::string name : { "bull", "cow", "elephant-with-holes" })
+  int checked = 0;
+  for (const std::string name : {"bull", "cow", "elephant-with-holes"})
   {
     const TriangleMesh mesh = densecorr::testing::cgalMesh(name);
     const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
@@ -332,19 +333,22 @@ TEST(GeodesicPath, IsLocallyShortest)
           const auto [one, other] = sideAngles(mesh, topology, path, static_cast<int>(i));
           EXPECT_GE(std::min(one, other), kPi - 1e-6)
             << name << ": vertex " << from << " to " << to << " passes vertex " << w;
+          ++checked;
         }
       }
     }
   }
+  // Paths on scanned meshes do pass saddle vertices.
+  EXPECT_GT(checked, 10);
 }
 
 TEST(GeodesicPath, SatisfiesTheCutterContractOnOpenAndClosedMeshes)
 {
   GeodesicPathOptions fromEdges;
   fromEdges.steinerPoints = 0;
-  for (const auto& [name, options] : { std::pair{ "elephant", GeodesicPathOptions{} },
-         std::pair{ "cylinder", GeodesicPathOptions{} }, std::pair{ "hand", GeodesicPathOptions{} },
-         std::pair{ "hand", fromEdges } })
+  for (const auto& [name, options] :
+    {std::pair{"elephant", GeodesicPathOptions{}}, std::pair{"cylinder", GeodesicPathOptions{}},
+      std::pair{"hand", GeodesicPathOptions{}}, std::pair{"hand", fromEdges}})
   {
     const TriangleMesh mesh = densecorr::testing::cgalMesh(name);
     const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
@@ -359,7 +363,7 @@ TEST(GeodesicPath, SatisfiesTheCutterContractOnOpenAndClosedMeshes)
         std::to_string(to) + ", " + std::to_string(options.steinerPoints) + " Steiner points");
       const double edges = finder.find(from, to, GeodesicMethod::EdgeDijkstra).length;
       EXPECT_LE(finder.find(from, to).length, edges);
-      for (const auto method : { GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra })
+      for (const auto method : {GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra})
       {
         const GeodesicPath path = finder.find(from, to, method);
         expectValidPath(mesh, topology, path, from, to, finder.options().snapTolerance);
@@ -402,8 +406,8 @@ TEST(GeodesicPath, IsTheStraightSegmentOnAPlanarGrid)
   const TriangleMesh mesh = grid(20, 12, 0.0);
   const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
   const GeodesicPathFinder finder(mesh, topology);
-  const int from = vertexAt(mesh, { 0.0, 0.0, 0.0 });
-  const int to = vertexAt(mesh, { 17.0, 10.0, 0.0 });
+  const int from = vertexAt(mesh, {0.0, 0.0, 0.0});
+  const int to = vertexAt(mesh, {17.0, 10.0, 0.0});
   const GeodesicPath path = finder.find(from, to);
   expectValidPath(mesh, topology, path, from, to, finder.options().snapTolerance);
   const double straight = distance(mesh, from, to);
@@ -426,9 +430,9 @@ TEST(GeodesicPath, IsTheStraightSegmentOnAJitteredPlanarMesh)
   GeodesicPathOptions options;
   options.snapTolerance = 0.0;
   const GeodesicPathFinder finder(mesh, topology, options);
-  for (const auto& [a, b] : { std::pair{ Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(30, 20, 0) },
-         std::pair{ Eigen::Vector3d(30, 0, 0), Eigen::Vector3d(1, 19, 0) },
-         std::pair{ Eigen::Vector3d(4, 18, 0), Eigen::Vector3d(25, 3, 0) } })
+  for (const auto& [a, b] : {std::pair{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(30, 20, 0)},
+         std::pair{Eigen::Vector3d(30, 0, 0), Eigen::Vector3d(1, 19, 0)},
+         std::pair{Eigen::Vector3d(4, 18, 0), Eigen::Vector3d(25, 3, 0)}})
   {
     const int from = vertexAt(mesh, a);
     const int to = vertexAt(mesh, b);
@@ -447,9 +451,9 @@ TEST(GeodesicPath, BendsAtTheReflexCornerOfAnLShapedDomain)
     grid(20, 20, 0.0), [](const Eigen::Vector3d& c) { return c.x() < 10.0 || c.y() < 10.0; });
   const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
   const GeodesicPathFinder finder(mesh, topology);
-  const int from = vertexAt(mesh, { 19.0, 3.0, 0.0 });
-  const int to = vertexAt(mesh, { 3.0, 19.0, 0.0 });
-  const int corner = vertexAt(mesh, { 10.0, 10.0, 0.0 });
+  const int from = vertexAt(mesh, {19.0, 3.0, 0.0});
+  const int to = vertexAt(mesh, {3.0, 19.0, 0.0});
+  const int corner = vertexAt(mesh, {10.0, 10.0, 0.0});
   const GeodesicPath path = finder.find(from, to);
   expectValidPath(mesh, topology, path, from, to, finder.options().snapTolerance);
   const double expected = distance(mesh, from, corner) + distance(mesh, corner, to);
@@ -473,7 +477,7 @@ TEST(GeodesicPath, GoesHalfWayRoundAClosedCylinder)
   const double halfPerimeter = sides * std::sin(kPi / sides);
   const double expected = std::hypot(halfPerimeter, 2.0);
   EXPECT_NEAR(path.length, expected, 1e-9 * expected);
-  EXPECT_NEAR(exactDistances(mesh, from, { to }).front(), expected, 1e-9 * expected);
+  EXPECT_NEAR(exactDistances(mesh, from, {to}).front(), expected, 1e-9 * expected);
 }
 
 TEST(GeodesicPath, JoinsAntipodalPointsOfASphere)
@@ -489,7 +493,7 @@ TEST(GeodesicPath, JoinsAntipodalPointsOfASphere)
   const int to = static_cast<int>(bottom);
   const GeodesicPath path = finder.find(from, to);
   expectValidPath(mesh, topology, path, from, to, finder.options().snapTolerance);
-  const double exact = exactDistances(mesh, from, { to }).front();
+  const double exact = exactDistances(mesh, from, {to}).front();
   EXPECT_GE(path.length, exact * (1.0 - 1e-9));
   EXPECT_LE(path.length, exact * 1.01);
 }
@@ -504,7 +508,7 @@ TEST(GeodesicPath, ReportsDisconnectedAndInvalidVertices)
   mesh.triangles << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2, 4, 6, 5, 4, 5, 7, 5, 6, 7, 4, 7, 6;
   const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
   const GeodesicPathFinder finder(mesh, topology);
-  for (const auto method : { GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra })
+  for (const auto method : {GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra})
   {
     try
     {

@@ -40,11 +40,14 @@ enum class GeodesicMethod
   /// algorithm) is taken, and the strip moved to the other side of each
   /// vertex where the path bends but the other side is flatter than a
   /// straight line, until none is. It may pass through saddle and boundary
-  /// vertices. Typically within 0.5% of the exact geodesic on real meshes.
+  /// vertices. Never longer than EdgeDijkstra; typically within 0.5% of the
+  /// exact geodesic on real meshes (a locally shortest path can be a longer
+  /// one than the exact geodesic, wrapped differently round saddle vertices).
   Smooth
 };
 
-/// A polyline on the mesh. Consecutive points lie in one common triangle:
+/// A polyline on the mesh from the first point (vertex `from`) to the last
+/// (vertex `to`). Consecutive points lie in one common triangle:
 /// either they are on its boundary but not on a common edge (the segment
 /// crosses the triangle), or they are on one edge (the segment runs along it).
 /// No two consecutive points are equal.
@@ -71,10 +74,12 @@ struct GeodesicPathOptions
   Search search = Search::AStar;
   /// Smooth starts from a shortest path, found by A*, in the graph of the
   /// vertices and this many points inside each edge, joined across each
-  /// triangle. More points start it nearer the exact geodesic, so that
-  /// straightening less often ends in another local minimum (wrapped round
-  /// saddle vertices the exact path passes on their other side), at the cost
-  /// of search time; 0 starts from the edge path.
+  /// triangle (#V + steinerPoints * #edges nodes, built on the fly). More
+  /// points start it nearer the exact geodesic, so that straightening less
+  /// often ends in another local minimum (wrapped round saddle vertices the
+  /// exact path passes on their other side), at the cost of search time: 3
+  /// makes Smooth about 10 times slower than EdgeDijkstra, 0 (start from the
+  /// edge path) about 2 times.
   int steinerPoints = 3;
   /// A crossing closer to an edge end than this fraction of the edge's length
   /// becomes that vertex, so that cutting along the path makes no needle
@@ -89,12 +94,15 @@ struct GeodesicPathOptions
 };
 
 /// Shortest paths between vertices of one mesh. Builds the edge graph once,
-/// then answers many queries; find() is const and thread-safe.
+/// then answers many queries; find() is const and thread-safe. Degenerate
+/// triangles are tolerated (Smooth then keeps its start path where
+/// straightening fails).
 class GeodesicPathFinder
 {
 public:
   /// mesh: #V by 3 points, #F by 3 triangles; topology: built from
-  /// mesh.triangles and mesh.vertexCount(). Both are copied.
+  /// mesh.triangles and mesh.vertexCount(). Both are copied. Throws
+  /// densecorr::Error when an option is out of range.
   GeodesicPathFinder(const TriangleMesh& mesh, const HalfedgeTopology& topology,
     const GeodesicPathOptions& options = {});
   ~GeodesicPathFinder();

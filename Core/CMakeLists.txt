@@ -13,7 +13,7 @@ target_link_libraries(DenseCorrCore
 target_compile_options(DenseCorrCore PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 
 # Each area adds its sources and its public headers (include/densecorr/).
-foreach(area IN ITEMS Common Segmentation Parameterization)
+foreach(area IN ITEMS Common Segmentation Parameterization Correspondence)
   add_subdirectory(${area})
   target_include_directories(DenseCorrCore PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${area}/include>

@@ -1,3 +1,3 @@
-foreach(area IN ITEMS Common Segmentation Parameterization)
+foreach(area IN ITEMS Common Segmentation Parameterization Correspondence)
   add_subdirectory(${area})
 endforeach()

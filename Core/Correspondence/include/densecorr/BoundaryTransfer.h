@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef densecorr_BoundaryTransfer_h
+#define densecorr_BoundaryTransfer_h
+
+#include "densecorr/Mesh.h"
+
+#include <string>
+
+namespace densecorr
+{
+
+/// One flattened part: 3-D positions, planar positions, triangles and the
+/// landmark at each vertex (-1 for none). The matrices are referenced, not copied.
+struct FlatPart
+{
+  const Points& positions;    ///< #V by 3
+  const Points2& uv;          ///< #V by 2
+  const Triangles& triangles; ///< #F by 3, counter-clockwise, one disk
+  const Indices& landmark;    ///< #V
+};
+
+/// What transferBoundary did.
+struct BoundaryTransferResult
+{
+  /// #V by 2: the moving part's new planar positions, in the reference's frame.
+  Points2 uv;
+  /// Boundary vertices placed on the reference boundary.
+  int boundaryVertices = 0;
+  /// Flipped (or degenerate) triangles after the interior solve, before and after repair.
+  int flippedBeforeRepair = 0;
+  int flipped = 0;
+  /// Vertices the repair moved.
+  int repairedVertices = 0;
+};
+
+/// Places the boundary of `moving` on the planar boundary of `reference`
+/// (METHOD.md step 2): each boundary landmark on its partner, every boundary
+/// vertex between two landmarks at the point of the reference's arc between
+/// the same landmarks with the same fraction of 3-D arc length. The interior
+/// is then solved with the whole boundary pinned, keeping the moving part's
+/// own flattened shape: the least-squares reconstruction from the angles of
+/// its own flattening. Triangles that fold are repaired by relaxing the
+/// vertices around them (uniform convex combinations of their neighbours,
+/// in a growing region) until none folds or the whole interior is relaxed;
+/// `flipped` tells what is left.
+///
+/// Throws densecorr::Error naming the landmarks when the boundaries do not
+/// carry the same landmarks in the same cyclic order (a mirrored order is
+/// reported as a flipped correspondence).
+BoundaryTransferResult transferBoundary(const FlatPart& reference, const FlatPart& moving);
+
+/// Triangles of `uv` with non-positive signed area.
+int countFlipped(const Triangles& triangles, const Points2& uv);
+
+} // namespace densecorr
+
+#endif

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef densecorr_CageDeformer_h
+#define densecorr_CageDeformer_h
+
+#include "densecorr/Mesh.h"
+
+#include <functional>
+
+namespace densecorr
+{
+
+struct CageOptions
+{
+  /// Most steps the landmarks may take; the motion gives up (and says so in
+  /// CageResult::converged) rather than loop forever on a blocked motion.
+  int maxSteps = 2000;
+  /// Called with the fraction of the motion done, in [0, 1].
+  std::function<void(double)> progress;
+};
+
+struct CageResult
+{
+  /// #V by 2: the part's new planar positions.
+  Points2 uv;
+  /// Cage of the final step: its vertices (boundary and landmarks) and triangles.
+  int cageVertices = 0;
+  int cageTriangles = 0;
+  /// Steps taken, and how many times a step had to be shortened.
+  int steps = 0;
+  int shortenedSteps = 0;
+  /// Largest distance from an interior landmark to its target, before and after.
+  double residualBefore = 0.0;
+  double residualAfter = 0.0;
+  /// Part triangles with non-positive signed area after the deformation.
+  int flipped = 0;
+  /// Whether the landmarks reached their targets without any fold.
+  bool converged = false;
+};
+
+/// Moves a flattened part so that its interior landmarks land exactly on
+/// their targets (METHOD.md step 3), with a fold-over-free cage.
+///
+/// The cage is a constrained Delaunay triangulation of the part's boundary
+/// polygon (every boundary vertex, kept fixed) and of its interior landmarks,
+/// so every vertex of the part lies in a cage triangle. The landmarks travel
+/// from their positions to their targets along paths inside the polygon, in
+/// steps; in each step the cage keeps its connectivity and every part vertex
+/// moves with the barycentric coordinates of its cage triangle, and a step is
+/// taken only when no cage triangle and no part triangle folds, otherwise it
+/// is halved. Between steps the cage is triangulated anew at the new
+/// positions. The result is a composition of orientation-preserving
+/// piecewise-affine maps: the common refinement of the cages is a compatible
+/// triangulation of the source and target landmark configurations, built
+/// without fixing its Steiner points in advance, and no part triangle folds.
+///
+/// F: #F by 3 counter-clockwise triangles; uv: #V by 2, unfolded;
+/// boundary: the part's boundary loop, counter-clockwise; landmarks: #L
+/// interior vertex ids; targets: #L by 2 their destinations, inside the
+/// boundary polygon. Throws densecorr::Error when a target lies outside the
+/// polygon or two landmarks share a target.
+CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& boundary,
+  const Indices& landmarks, const Points2& targets, const CageOptions& options = {});
+
+} // namespace densecorr
+
+#endif

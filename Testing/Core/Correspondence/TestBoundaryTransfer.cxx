@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SyntheticMeshes.h"
+#include "densecorr/BoundaryTransfer.h"
+#include "densecorr/DiskTopology.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+using namespace densecorr;
+
+/// A bumpy disk part (a grid lifted by a smooth height) with landmarks at
+/// the four corners of its square boundary.
+struct Part
+{
+  Points positions;
+  Triangles triangles;
+  Indices landmark;
+};
+
+Part bumpySquare(int n)
+{
+  auto mesh = densecorr::testing::grid(n, n, 1.0 / n);
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    mesh.points(v, 2) = 0.1 * std::sin(3.0 * mesh.points(v, 0)) * std::cos(2.0 * mesh.points(v, 1));
+  }
+  Part part{mesh.points, mesh.triangles, Indices::Constant(mesh.vertexCount(), -1)};
+  const int corners[4] = {0, n, (n + 1) * (n + 1) - 1, n * (n + 1)};
+  for (int c = 0; c < 4; ++c)
+  {
+    part.landmark[corners[c]] = c;
+  }
+  return part;
+}
+} // namespace
+
+TEST(BoundaryTransfer, APartFlattenedTwiceUnderASimilarityComesBackExactly)
+{
+  const Part part = bumpySquare(12);
+  const Points2 reference = part.positions.leftCols<2>();
+  // The same flattening rotated, scaled and moved.
+  const double c = std::cos(0.7) * 1.8;
+  const double s = std::sin(0.7) * 1.8;
+  Points2 moved(reference.rows(), 2);
+  for (Eigen::Index v = 0; v < reference.rows(); ++v)
+  {
+    moved.row(v) << c * reference(v, 0) - s * reference(v, 1) + 3.0,
+      s * reference(v, 0) + c * reference(v, 1) - 1.0;
+  }
+  const FlatPart ref{part.positions, reference, part.triangles, part.landmark};
+  const FlatPart mov{part.positions, moved, part.triangles, part.landmark};
+  const auto result = transferBoundary(ref, mov);
+  EXPECT_EQ(result.flipped, 0);
+  EXPECT_EQ(result.boundaryVertices, 48);
+  EXPECT_LT((result.uv - reference).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(BoundaryTransfer, BoundaryLandsOnTheReferenceBoundaryAtTheSameArcLengthRatio)
+{
+  // Two different tessellations of one bumpy square: 12 and 17 segments a side.
+  const Part fine = bumpySquare(17);
+  const Part coarse = bumpySquare(12);
+  const Points2 fineUV = fine.positions.leftCols<2>();
+  const Points2 coarseUV = 0.5 * coarse.positions.leftCols<2>();
+  const auto result = transferBoundary({fine.positions, fineUV, fine.triangles, fine.landmark},
+    {coarse.positions, coarseUV, coarse.triangles, coarse.landmark});
+  EXPECT_EQ(result.flipped, 0);
+  // The reference boundary is the unit square's, and the grids are uniform:
+  // the coarse boundary vertices land on it at their own grid positions.
+  const Indices loop =
+    diskBoundaryLoop(coarse.triangles, static_cast<int>(coarse.positions.rows()));
+  for (Eigen::Index i = 0; i < loop.size(); ++i)
+  {
+    const Eigen::RowVector2d expected = coarse.positions.row(loop[i]).leftCols<2>();
+    EXPECT_LT((result.uv.row(loop[i]) - expected).norm(), 2e-2) << "boundary vertex " << loop[i];
+  }
+}
+
+TEST(BoundaryTransfer, MirroredLandmarkOrderIsAFlippedCorrespondence)
+{
+  const Part part = bumpySquare(6);
+  Part mirrored = part;
+  // Swap the landmarks of two opposite corners: the cyclic order reverses.
+  std::swap(mirrored.landmark[6], mirrored.landmark[48 - 6]);
+  const Points2 uv = part.positions.leftCols<2>();
+  try
+  {
+    transferBoundary({part.positions, uv, part.triangles, part.landmark},
+      {mirrored.positions, uv, mirrored.triangles, mirrored.landmark});
+    FAIL() << "a mirrored order was accepted";
+  }
+  catch (const Error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("flipped correspondence"), std::string::npos)
+      << error.what();
+  }
+}

@@ -96,6 +96,27 @@ void addPartTables(
   field->AddArray(intArray("PartGenus", genus));
 }
 
+/// The input's triangles and point count travel with the segmented mesh, so
+/// that the last stage can express its map on the input meshes.
+void addInputMesh(const densecorr::TriangleMesh& mesh, vtkFieldData* field)
+{
+  vtkNew<vtkIdTypeArray> triangles;
+  triangles->SetName("InputTriangles");
+  triangles->SetNumberOfComponents(3);
+  triangles->SetNumberOfTuples(mesh.triangleCount());
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      triangles->SetTypedComponent(f, k, mesh.triangles(f, k));
+    }
+  }
+  field->AddArray(triangles);
+  densecorr::Indices count(1);
+  count[0] = mesh.vertexCount();
+  field->AddArray(idArray("InputPointCount", count));
+}
+
 void fillPaths(const densecorr::CutResult& cut, vtkPolyData* paths)
 {
   vtkNew<vtkPoints> points;
@@ -192,6 +213,7 @@ void vtkDCPathCutter::ExecuteData(
   output->GetPointData()->AddArray(intArray("LandmarkId", cut.landmarkOfPoint));
   output->GetCellData()->SetActiveScalars("PartId");
   addPartTables(cut, landmarks, output->GetFieldData());
+  addInputMesh(mesh, output->GetFieldData());
   fillPaths(cut, vtkPolyData::GetData(outputVector, 1));
 }
 

@@ -17,7 +17,9 @@
  *   `LandmarkId` (-1 off landmarks), plus the input's point data
  *   interpolated;
  * - field data `LandmarkNames`, and per part `PartLandmarks`,
- *   `PartEulerCharacteristic`, `PartBoundaryLoops`, `PartGenus`.
+ *   `PartEulerCharacteristic`, `PartBoundaryLoops`, `PartGenus`; and the
+ *   input mesh's triangles `InputTriangles` (3 components) and
+ *   `InputPointCount`, so that later stages can speak of the input mesh.
  *
  * Output 1, the paths: one polyline per segment with cell data
  * `FromLandmark`, `ToLandmark`, `Length` and `ClosedPaths`.

@@ -22,7 +22,13 @@ double signedArea(const Triangles& F, const Points2& uv, int f)
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
-std::string landmarkCycle(const PartBoundary& boundary)
+std::string landmarkName(int landmark, const std::vector<std::string>& names)
+{
+  return landmark < static_cast<int>(names.size()) ? "'" + names[landmark] + "'"
+                                                    : std::to_string(landmark);
+}
+
+std::string landmarkCycle(const PartBoundary& boundary, const std::vector<std::string>& names)
 {
   std::ostringstream text;
   bool first = true;
@@ -30,7 +36,7 @@ std::string landmarkCycle(const PartBoundary& boundary)
   {
     if (boundary.landmark[i] >= 0)
     {
-      text << (first ? "" : " ") << boundary.landmark[i];
+      text << (first ? "" : " ") << landmarkName(boundary.landmark[i], names);
       first = false;
     }
   }
@@ -38,7 +44,8 @@ std::string landmarkCycle(const PartBoundary& boundary)
 }
 
 /// Each arc of `moving` must be an arc of `reference`, in the same direction.
-void requireSameCycle(const PartBoundary& reference, const PartBoundary& moving)
+void requireSameCycle(
+  const PartBoundary& reference, const PartBoundary& moving, const std::vector<std::string>& names)
 {
   for (int i = 0; i < moving.size(); ++i)
   {
@@ -60,8 +67,8 @@ void requireSameCycle(const PartBoundary& reference, const PartBoundary& moving)
       message << ", where they come in the opposite order (a flipped correspondence: are both "
                  "meshes oriented the same way?)";
     }
-    message << "; landmarks around the boundaries: (" << landmarkCycle(moving) << ") and ("
-            << landmarkCycle(reference) << ")";
+    message << "; landmarks around the boundaries: (" << landmarkCycle(moving, names) << ") and ("
+            << landmarkCycle(reference, names) << ")";
     throw Error(message.str());
   }
 }
@@ -152,13 +159,14 @@ int countFlipped(const Triangles& triangles, const Points2& uv)
   return flipped;
 }
 
-BoundaryTransferResult transferBoundary(const FlatPart& reference, const FlatPart& moving)
+BoundaryTransferResult transferBoundary(
+  const FlatPart& reference, const FlatPart& moving, const std::vector<std::string>& names)
 {
   const PartBoundary referenceBoundary =
     partBoundary(reference.positions, reference.triangles, reference.landmark);
   const PartBoundary movingBoundary =
     partBoundary(moving.positions, moving.triangles, moving.landmark);
-  requireSameCycle(referenceBoundary, movingBoundary);
+  requireSameCycle(referenceBoundary, movingBoundary, names);
 
   BoundaryTransferResult result;
   const int boundarySize = movingBoundary.size();

@@ -1,9 +1,10 @@
 set(classes
   vtkDCAlgorithm
-  vtkDCMeshReader)
+  vtkDCMeshReader
+  vtkDCPairAlgorithm)
 vtk_module_add_module(DenseCorr::Common
   CLASSES ${classes}
-  SOURCES vtkDCPolyDataConversion.cxx
-  NOWRAP_HEADERS vtkDCPolyDataConversion.h)
+  SOURCES vtkDCPolyDataConversion.cxx vtkDCParts.cxx
+  NOWRAP_HEADERS vtkDCPolyDataConversion.h vtkDCParts.h)
 # Core's types appear in the unwrapped conversion header, so Core is public.
 vtk_module_link(DenseCorr::Common PUBLIC DenseCorr::Core)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkDCABFFlattener.h"
 
+#include "vtkDCParts.h"
 #include "vtkDCPolyDataConversion.h"
 
 #include "densecorr/ABF.h"
@@ -26,61 +27,6 @@ vtkStandardNewMacro(vtkDCABFFlattener);
 namespace
 {
 using densecorr::Indices;
-
-/// The triangles of each part, as indices into the whole mesh's triangles.
-std::vector<std::vector<int>> trianglesOfParts(vtkPolyData* mesh, int triangles)
-{
-  vtkDataArray* partIds = mesh->GetCellData()->GetArray("PartId");
-  std::vector<std::vector<int>> parts(1);
-  for (int f = 0; f < triangles; ++f)
-  {
-    const int part = partIds ? static_cast<int>(partIds->GetComponent(f, 0)) : 0;
-    if (part < 0)
-    {
-      throw densecorr::Error(
-        "cell " + std::to_string(f) + " has the negative PartId " + std::to_string(part));
-    }
-    if (part >= static_cast<int>(parts.size()))
-    {
-      parts.resize(part + 1);
-    }
-    parts[part].push_back(f);
-  }
-  return parts;
-}
-
-/// One part as a mesh of its own: its points renumbered in order of first use.
-struct PartMesh
-{
-  densecorr::TriangleMesh mesh;
-  std::vector<int> globalPoint;
-};
-
-PartMesh extractPart(const densecorr::TriangleMesh& whole, const std::vector<int>& triangles)
-{
-  PartMesh part;
-  std::vector<int> local(whole.vertexCount(), -1);
-  part.mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      int& id = local[whole.triangles(triangles[t], k)];
-      if (id < 0)
-      {
-        id = static_cast<int>(part.globalPoint.size());
-        part.globalPoint.push_back(whole.triangles(triangles[t], k));
-      }
-      part.mesh.triangles(static_cast<Eigen::Index>(t), k) = id;
-    }
-  }
-  part.mesh.points.resize(static_cast<Eigen::Index>(part.globalPoint.size()), 3);
-  for (std::size_t v = 0; v < part.globalPoint.size(); ++v)
-  {
-    part.mesh.points.row(static_cast<Eigen::Index>(v)) = whole.points.row(part.globalPoint[v]);
-  }
-  return part;
-}
 
 /// Per-part figures, gathered into field data arrays at the end.
 struct PartTable
@@ -148,7 +94,7 @@ void vtkDCABFFlattener::ExecuteData(
   vtkPolyData* rawInput = vtkPolyData::GetData(inputVector[0], 0);
   auto input = densecorr::vtk::triangulateInOrder(rawInput);
   const auto mesh = densecorr::vtk::toTriangleMesh(input, "flattener input");
-  const auto parts = trianglesOfParts(input, mesh.triangleCount());
+  const auto parts = densecorr::vtk::trianglesOfParts(input);
 
   densecorr::ABFOptions options;
   options.maxIterations = this->MaxIterations;
@@ -162,31 +108,24 @@ void vtkDCABFFlattener::ExecuteData(
   PartTable table;
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
-    if (parts[p].empty())
-    {
-      throw densecorr::Error(
-        "part " + std::to_string(p) + " has no triangles (PartId values must be 0, 1, 2, ...)");
-    }
-    const PartMesh part = extractPart(mesh, parts[p]);
+    const auto part = densecorr::vtk::indexPart(mesh.triangles, mesh.vertexCount(), parts[p]);
+    const densecorr::Points positions = part.gather(mesh.points);
     densecorr::FlattenResult flat;
     try
     {
-      flat = densecorr::flattenABF(part.mesh.points, part.mesh.triangles, options);
+      flat = densecorr::flattenABF(positions, part.triangles, options);
     }
     catch (const densecorr::Error& error)
     {
       throw densecorr::Error("part " + std::to_string(p) + ": " + error.what());
     }
     const auto distortion =
-      densecorr::measureDistortion(part.mesh.points, part.mesh.triangles, flat.uv);
+      densecorr::measureDistortion(positions, part.triangles, flat.uv);
     if (flat.method != densecorr::FlattenMethod::ABF)
     {
       vtkWarningMacro(<< "part " << p << ": " << flat.note);
     }
-    for (std::size_t v = 0; v < part.globalPoint.size(); ++v)
-    {
-      uv.row(part.globalPoint[v]) = flat.uv.row(static_cast<Eigen::Index>(v));
-    }
+    part.scatter(flat.uv, uv);
     for (std::size_t t = 0; t < parts[p].size(); ++t)
     {
       faceL2[parts[p][t]] = distortion.faceStretchL2[static_cast<Eigen::Index>(t)];
@@ -207,14 +146,7 @@ void vtkDCABFFlattener::ExecuteData(
 
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->ShallowCopy(input);
-  vtkNew<vtkPoints> planar;
-  planar->SetDataTypeToDouble();
-  planar->SetNumberOfPoints(mesh.vertexCount());
-  for (int v = 0; v < mesh.vertexCount(); ++v)
-  {
-    planar->SetPoint(v, uv(v, 0), uv(v, 1), 0.0);
-  }
-  output->SetPoints(planar);
+  densecorr::vtk::setPlanarPoints(output, uv);
   output->GetPointData()->AddArray(densecorr::vtk::doubleArray("Position3D", mesh.points));
   output->GetCellData()->AddArray(densecorr::vtk::doubleArray("StretchL2", faceL2));
   output->GetCellData()->AddArray(densecorr::vtk::doubleArray("StretchLinf", faceLinf));

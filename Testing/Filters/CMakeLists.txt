@@ -1,5 +1,5 @@
 # GoogleTest programs for the VTK filters, one per module.
-foreach(area IN ITEMS Common Segmentation Parameterization)
+foreach(area IN ITEMS Common Segmentation Parameterization Alignment)
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/Test*.cxx")
   if(area_tests)
     densecorr_add_gtest(TestFilters${area} SOURCES ${area_tests}

@@ -4,4 +4,6 @@ paraview_add_plugin(DenseCorrespondence
   SERVER_MANAGER_XML
     vtkDCMeshReader.xml
     vtkDCPathCutter.xml
-    vtkDCABFFlattener.xml)
+    vtkDCABFFlattener.xml
+    vtkDCBoundaryTransfer.xml
+    vtkDCCageDeformer.xml)

@@ -5,6 +5,7 @@
 #include "densecorr/Mesh.h"
 
 #include <string>
+#include <vector>
 
 namespace densecorr
 {
@@ -46,8 +47,9 @@ struct BoundaryTransferResult
 ///
 /// Throws densecorr::Error naming the landmarks when the boundaries do not
 /// carry the same landmarks in the same cyclic order (a mirrored order is
-/// reported as a flipped correspondence).
-BoundaryTransferResult transferBoundary(const FlatPart& reference, const FlatPart& moving);
+/// reported as a flipped correspondence); `names` (#L, optional) names them.
+BoundaryTransferResult transferBoundary(
+  const FlatPart& reference, const FlatPart& moving, const std::vector<std::string>& names = {});
 
 /// Triangles of `uv` with non-positive signed area.
 int countFlipped(const Triangles& triangles, const Points2& uv);

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkDCBoundaryTransfer.h"
+
+#include "vtkDCFlatPair.h"
+#include "vtkDCPolyDataConversion.h"
+
+#include "densecorr/BoundaryTransfer.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+
+vtkStandardNewMacro(vtkDCBoundaryTransfer);
+
+namespace
+{
+using densecorr::Indices;
+
+/// Whether the target's flattening of a pair is the reference.
+bool targetIsReference(int rule, const densecorr::vtk::FlatPair& pair, int sourcePart, int targetPart)
+{
+  if (rule != vtkDCBoundaryTransfer::LOWER_DISTORTION)
+  {
+    return rule == vtkDCBoundaryTransfer::TARGET;
+  }
+  const double sourceL2 = pair.source.partValue("PartStretchL2", sourcePart);
+  const double targetL2 = pair.target.partValue("PartStretchL2", targetPart);
+  if (sourceL2 != targetL2)
+  {
+    return targetL2 < sourceL2;
+  }
+  return pair.target.partValue("PartStretchLinf", targetPart) <
+    pair.source.partValue("PartStretchLinf", sourcePart);
+}
+
+/// Per-part figures of one side, stored as field data at the end.
+struct SideTable
+{
+  explicit SideTable(std::size_t parts)
+    : gaveBoundary(Indices::Zero(static_cast<Eigen::Index>(parts)))
+    , flipped(Indices::Zero(static_cast<Eigen::Index>(parts)))
+    , repaired(Indices::Zero(static_cast<Eigen::Index>(parts)))
+    , partner(Indices::Zero(static_cast<Eigen::Index>(parts)))
+  {
+  }
+  Indices gaveBoundary, flipped, repaired, partner;
+
+  void store(vtkFieldData* field) const
+  {
+    field->AddArray(densecorr::vtk::intArray("PartGaveBoundary", gaveBoundary));
+    field->AddArray(densecorr::vtk::intArray("PartTransferFlipped", flipped));
+    field->AddArray(densecorr::vtk::intArray("PartTransferRepaired", repaired));
+    field->AddArray(densecorr::vtk::intArray("PartPartner", partner));
+  }
+};
+} // namespace
+
+void vtkDCBoundaryTransfer::ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const auto pair = densecorr::vtk::readFlatPair(
+    vtkPolyData::GetData(inputVector[0], 0), vtkPolyData::GetData(inputVector[1], 0));
+  densecorr::Points2 sourceUV = pair.source.uv;
+  densecorr::Points2 targetUV = pair.target.uv;
+  SideTable sourceTable(pair.source.parts.size());
+  SideTable targetTable(pair.target.parts.size());
+  const int parts = static_cast<int>(pair.source.parts.size());
+  for (int p = 0; p < parts; ++p)
+  {
+    const int q = pair.pairing.targetOfSource[p];
+    const bool fromTarget = targetIsReference(this->Reference, pair, p, q);
+    const auto& referenceSide = fromTarget ? pair.target : pair.source;
+    const auto& movingSide = fromTarget ? pair.source : pair.target;
+    const auto& referencePart = referenceSide.parts[fromTarget ? q : p];
+    const auto& movingPart = movingSide.parts[fromTarget ? p : q];
+    const densecorr::Points referencePositions = referencePart.gather(referenceSide.positions);
+    const densecorr::Points2 referenceUV = referencePart.gather(referenceSide.uv);
+    const Indices referenceLandmarks = referencePart.gather(referenceSide.landmark);
+    const densecorr::Points movingPositions = movingPart.gather(movingSide.positions);
+    const densecorr::Points2 movingUV = movingPart.gather(movingSide.uv);
+    const Indices movingLandmarks = movingPart.gather(movingSide.landmark);
+    densecorr::BoundaryTransferResult result;
+    try
+    {
+      result = densecorr::transferBoundary(
+        { referencePositions, referenceUV, referencePart.triangles, referenceLandmarks },
+        { movingPositions, movingUV, movingPart.triangles, movingLandmarks }, pair.landmarkNames);
+    }
+    catch (const densecorr::Error& error)
+    {
+      throw densecorr::Error("source part " + std::to_string(p) + " and target part " +
+        std::to_string(q) + ": " + error.what());
+    }
+    movingPart.scatter(result.uv, fromTarget ? sourceUV : targetUV);
+    auto& movingTable = fromTarget ? sourceTable : targetTable;
+    const int movingIndex = fromTarget ? p : q;
+    (fromTarget ? targetTable : sourceTable).gaveBoundary[fromTarget ? q : p] = 1;
+    movingTable.flipped[movingIndex] = result.flipped;
+    movingTable.repaired[movingIndex] = result.repairedVertices;
+    sourceTable.partner[p] = q;
+    targetTable.partner[q] = p;
+    if (result.flipped > 0)
+    {
+      vtkWarningMacro(<< "source part " << p << " and target part " << q << ": " << result.flipped
+                      << " triangles stay folded after the boundary transfer");
+    }
+    this->UpdateProgress(static_cast<double>(p + 1) / parts);
+  }
+  auto source = densecorr::vtk::withPlanarPoints(pair.source, sourceUV);
+  auto target = densecorr::vtk::withPlanarPoints(pair.target, targetUV);
+  sourceTable.store(source->GetFieldData());
+  targetTable.store(target->GetFieldData());
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(source);
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(target);
+}
+
+void vtkDCBoundaryTransfer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* const rules[] = { "lower distortion", "source", "target" };
+  os << indent << "Reference: " << rules[this->Reference] << "\n";
+}

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkDCBoundaryTransfer
+ * @brief   aligns the boundaries of each pair of flattened parts
+ *
+ * Stage 3 of densecorr. Source on input 0 and target on input 1, both as
+ * vtkDCABFFlattener makes them. For each pair of parts (paired by their
+ * landmarks), the flattening with the lower distortion (Sander L2 stretch,
+ * then Linf) is kept as the reference; the other part's boundary is placed on
+ * the reference boundary (boundary landmarks on their partners, the vertices
+ * between two landmarks at the same fraction of 3-D arc length) and its
+ * interior solved again with that boundary pinned, keeping its own flattened
+ * shape; folds are repaired by local relaxation.
+ *
+ * Outputs: the source (0) and the target (1), points moved, with field data
+ * per part: `PartGaveBoundary` (1 for the reference side of its pair),
+ * `PartTransferFlipped` (folded triangles left after the repair),
+ * `PartTransferRepaired` (vertices the repair moved) and `PartPartner` (the
+ * paired part on the other side).
+ */
+#ifndef vtkDCBoundaryTransfer_h
+#define vtkDCBoundaryTransfer_h
+
+#include "DenseCorrAlignmentModule.h"
+#include "vtkDCPairAlgorithm.h"
+
+class DENSECORRALIGNMENT_EXPORT vtkDCBoundaryTransfer : public vtkDCPairAlgorithm
+{
+public:
+  static vtkDCBoundaryTransfer* New();
+  vtkTypeMacro(vtkDCBoundaryTransfer, vtkDCPairAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum ReferenceType
+  {
+    LOWER_DISTORTION = 0,
+    SOURCE = 1,
+    TARGET = 2
+  };
+  ///@{
+  /// Which flattening gives the boundary: the lower-distortion one of each
+  /// pair (the method's rule, the default), or always the source's or the target's.
+  vtkSetClampMacro(Reference, int, LOWER_DISTORTION, TARGET);
+  vtkGetMacro(Reference, int);
+  ///@}
+
+  vtkDCBoundaryTransfer(const vtkDCBoundaryTransfer&) = delete;
+  void operator=(const vtkDCBoundaryTransfer&) = delete;
+
+protected:
+  vtkDCBoundaryTransfer() = default;
+  ~vtkDCBoundaryTransfer() override = default;
+
+  void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
+
+private:
+  int Reference = LOWER_DISTORTION;
+};
+
+#endif

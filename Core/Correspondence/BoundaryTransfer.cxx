@@ -2,9 +2,13 @@
 #include "densecorr/BoundaryTransfer.h"
 
 #include "densecorr/AngleReconstruction.h"
+#include "densecorr/CageDeformer.h"
 #include "densecorr/PartBoundary.h"
 
+#include "FoldRepair.h"
+
 #include <algorithm>
+#include <complex>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -25,7 +29,7 @@ double signedArea(const Triangles& F, const Points2& uv, int f)
 std::string landmarkName(int landmark, const std::vector<std::string>& names)
 {
   return landmark < static_cast<int>(names.size()) ? "'" + names[landmark] + "'"
-                                                    : std::to_string(landmark);
+                                                   : std::to_string(landmark);
 }
 
 std::string landmarkCycle(const PartBoundary& boundary, const std::vector<std::string>& names)
@@ -73,79 +77,58 @@ void requireSameCycle(
   }
 }
 
-std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
+/// The moving part's flattening under the rotation, scale and translation
+/// that best carries its boundary onto the targets (least squares): folds
+/// cannot appear, and the motion left to the cage is as small as it gets.
+Points2 alignedToTargets(const Points2& uv, const Indices& pinned, const Points2& targets)
 {
-  std::vector<std::vector<int>> around(vertexCount);
-  for (int f = 0; f < F.rows(); ++f)
+  using Complex = std::complex<double>;
+  const auto count = static_cast<double>(pinned.size());
+  Complex from(0.0, 0.0), to(0.0, 0.0);
+  for (Eigen::Index i = 0; i < pinned.size(); ++i)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      around[F(f, k)].push_back(F(f, (k + 1) % 3));
-      around[F(f, k)].push_back(F(f, (k + 2) % 3));
-    }
+    from += Complex(uv(pinned[i], 0), uv(pinned[i], 1)) / count;
+    to += Complex(targets(i, 0), targets(i, 1)) / count;
   }
-  for (auto& list : around)
+  Complex numerator(0.0, 0.0);
+  double denominator = 0.0;
+  for (Eigen::Index i = 0; i < pinned.size(); ++i)
   {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
+    const Complex x = Complex(uv(pinned[i], 0), uv(pinned[i], 1)) - from;
+    const Complex y = Complex(targets(i, 0), targets(i, 1)) - to;
+    numerator += y * std::conj(x);
+    denominator += std::norm(x);
   }
-  return around;
+  const Complex scale = denominator > 0.0 ? numerator / denominator : Complex(1.0, 0.0);
+  Points2 aligned(uv.rows(), 2);
+  for (Eigen::Index v = 0; v < uv.rows(); ++v)
+  {
+    const Complex z = scale * (Complex(uv(v, 0), uv(v, 1)) - from) + to;
+    aligned.row(v) << z.real(), z.imag();
+  }
+  return aligned;
 }
 
-/// Relaxes the free vertices around folded triangles towards the average of
-/// their neighbours, growing the region ring by ring, until nothing folds.
-int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned)
+/// The interior solved anew with the boundary pinned, from the angles of
+/// the part's own flattening, then relaxed where it folds.
+Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Points2& pinnedUV,
+  BoundaryTransferResult& result)
 {
-  const int vertexCount = static_cast<int>(uv.rows());
-  const auto around = neighbours(F, vertexCount);
-  std::set<int> region;
-  for (int f = 0; f < F.rows(); ++f)
+  Points flat = Points::Zero(moving.uv.rows(), 3);
+  flat.leftCols<2>() = moving.uv;
+  Points2 uv =
+    reconstructFromAngles(moving.triangles, cornerAngles(flat, moving.triangles), pinned, pinnedUV);
+  result.flippedBeforeRepair = countFlipped(moving.triangles, uv);
+  if (result.flippedBeforeRepair > 0)
   {
-    if (signedArea(F, uv, f) <= 0.0)
+    std::vector<bool> isPinned(moving.uv.rows(), false);
+    for (Eigen::Index i = 0; i < pinned.size(); ++i)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        region.insert(F(f, k));
-      }
+      isPinned[pinned[i]] = true;
     }
+    result.repairedVertices = repairFolds(moving.triangles, uv, isPinned);
   }
-  std::set<int> moved;
-  for (int ring = 0; !region.empty() && countFlipped(F, uv) > 0; ++ring)
-  {
-    for (int sweep = 0; sweep < 100; ++sweep)
-    {
-      for (const int v : region)
-      {
-        if (pinned[v])
-        {
-          continue;
-        }
-        Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
-        for (const int w : around[v])
-        {
-          mean += uv.row(w);
-        }
-        uv.row(v) = mean / static_cast<double>(around[v].size());
-        moved.insert(v);
-      }
-      if (sweep % 10 == 9 && countFlipped(F, uv) == 0)
-      {
-        return static_cast<int>(moved.size());
-      }
-    }
-    const std::size_t before = region.size();
-    std::set<int> grown = region;
-    for (const int v : region)
-    {
-      grown.insert(around[v].begin(), around[v].end());
-    }
-    region.swap(grown);
-    if (region.size() == before && ring > 0)
-    {
-      break;
-    }
-  }
-  return static_cast<int>(moved.size());
+  return uv;
 }
 } // namespace
 
@@ -186,20 +169,20 @@ BoundaryTransferResult transferBoundary(
   }
   result.boundaryVertices = boundarySize;
 
-  // The shape to keep is the moving part's own flattening: its planar angles.
-  Points flat = Points::Zero(moving.uv.rows(), 3);
-  flat.leftCols<2>() = moving.uv;
-  result.uv =
-    reconstructFromAngles(moving.triangles, cornerAngles(flat, moving.triangles), pinned, pinnedUV);
-  result.flippedBeforeRepair = countFlipped(moving.triangles, result.uv);
-  if (result.flippedBeforeRepair > 0)
+  // The interior solved anew from the part's own angles keeps its shape best;
+  // where that folds beyond local repair, carry the part's own (unfolded)
+  // flattening onto the new boundary with the fold-guarded cage instead.
+  result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
+  if (countFlipped(moving.triangles, result.uv) > 0)
   {
-    std::vector<bool> isPinned(moving.uv.rows(), false);
-    for (int i = 0; i < boundarySize; ++i)
+    const Points2 aligned = alignedToTargets(moving.uv, pinned, pinnedUV);
+    const CageResult carried = moveBoundary(moving.triangles, aligned, pinned, pinnedUV);
+    if (carried.flipped < countFlipped(moving.triangles, result.uv))
     {
-      isPinned[pinned[i]] = true;
+      result.uv = carried.uv;
+      result.repairedVertices = carried.repairedVertices;
+      result.carriedByCage = true;
     }
-    result.repairedVertices = repairFolds(moving.triangles, result.uv, isPinned);
   }
   result.flipped = countFlipped(moving.triangles, result.uv);
   return result;

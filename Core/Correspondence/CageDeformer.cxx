@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/CageDeformer.h"
 
+#include "FoldRepair.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -473,6 +475,92 @@ void requireDistinctTargets(const Points2& targets)
     }
   }
 }
+/// Moves the cage vertices along their paths in steps that keep every cage
+/// triangle and (while `strict`) every part triangle positive, the other
+/// part vertices following their cage coordinates. Cage vertex c is the part
+/// vertex with cageOf == c; the first boundarySize of them bound the part.
+/// Returns the fraction of the motion done.
+double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundarySize,
+  Points2 cagePositions, const std::vector<Path>& paths, const CageOptions& options,
+  CageResult& result)
+{
+  const int moving = static_cast<int>(paths.size());
+  const int firstMoving = static_cast<int>(cagePositions.rows()) - moving;
+  double done = 0.0;
+  double step = 1.0;
+  bool strict = true;
+  CDT cage = triangulateCage(cagePositions, boundarySize);
+  auto coordinates = locate(cage, result.uv, cageOf);
+  while (done < 1.0 && result.steps < options.maxSteps)
+  {
+    const double next = std::min(1.0, done + step);
+    Points2 trial = cagePositions;
+    for (int m = 0; m < moving; ++m)
+    {
+      trial.row(firstMoving + m) = paths[m].at(next);
+    }
+    Points2 moved = follow(result.uv, coordinates, trial, cageOf);
+    if (!cagePositive(cage, trial) || (strict && flippedTriangles(F, moved) > 0))
+    {
+      ++result.shortenedSteps;
+      step *= 0.5;
+      if (step < 1e-9)
+      {
+        if (!strict)
+        {
+          break; // the cage itself cannot move on
+        }
+        // Blocked by the part's triangles: finish the motion guarding only
+        // the cage, and let the count of folds tell.
+        strict = false;
+        step = 1.0 - done;
+      }
+      continue;
+    }
+    result.uv = std::move(moved);
+    cagePositions = std::move(trial);
+    done = next;
+    step = std::min(2.0 * step, 1.0 - done);
+    ++result.steps;
+    if (options.progress)
+    {
+      options.progress(done);
+    }
+    if (done < 1.0)
+    {
+      cage = triangulateCage(cagePositions, boundarySize);
+      coordinates = locate(cage, result.uv, cageOf);
+    }
+  }
+  result.cageVertices = static_cast<int>(cage.number_of_vertices());
+  result.cageTriangles = 0;
+  for (auto f = cage.finite_faces_begin(); f != cage.finite_faces_end(); ++f)
+  {
+    result.cageTriangles += f->info() == 1 ? 1 : 0;
+  }
+  return done;
+}
+/// Where a blocked motion had to fold triangles, relax them locally with the
+/// boundary and the landmarks held.
+void repairWhatFolded(
+  const Triangles& F, const Indices& boundary, const Indices& landmarks, CageResult& result)
+{
+  result.flipped = flippedTriangles(F, result.uv);
+  if (result.flipped == 0)
+  {
+    return;
+  }
+  std::vector<bool> pinned(result.uv.rows(), false);
+  for (const Indices* held : {&boundary, &landmarks})
+  {
+    for (Eigen::Index i = 0; i < held->size(); ++i)
+    {
+      pinned[(*held)[i]] = true;
+    }
+  }
+  result.repairedVertices = repairFolds(F, result.uv, pinned);
+  result.flipped = flippedTriangles(F, result.uv);
+}
 } // namespace
 
 CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& boundary,
@@ -516,65 +604,44 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
     paths.push_back(landmarkPath(polygon, boundaryPositions, uv.row(landmarks[l]), targets.row(l)));
   }
 
-  double done = 0.0;
-  double step = 1.0;
-  bool strict = true;
-  CDT cage = triangulateCage(cagePositions, boundarySize);
-  auto coordinates = locate(cage, result.uv, cageOf);
-  while (done < 1.0 && result.steps < options.maxSteps)
-  {
-    const double next = std::min(1.0, done + step);
-    Points2 trial = cagePositions;
-    for (int l = 0; l < landmarkCount; ++l)
-    {
-      trial.row(boundarySize + l) = paths[l].at(next);
-    }
-    Points2 moved = follow(result.uv, coordinates, trial, cageOf);
-    if (!cagePositive(cage, trial) || (strict && flippedTriangles(F, moved) > 0))
-    {
-      ++result.shortenedSteps;
-      step *= 0.5;
-      if (step < 1e-9)
-      {
-        if (!strict)
-        {
-          break; // the cage itself cannot move on
-        }
-        // Blocked by the part's triangles: finish the motion guarding only
-        // the cage, and let the count of folds tell.
-        strict = false;
-        step = 1.0 - done;
-      }
-      continue;
-    }
-    result.uv = std::move(moved);
-    cagePositions = std::move(trial);
-    done = next;
-    step = std::min(2.0 * step, 1.0 - done);
-    ++result.steps;
-    if (options.progress)
-    {
-      options.progress(done);
-    }
-    if (done < 1.0)
-    {
-      cage = triangulateCage(cagePositions, boundarySize);
-      coordinates = locate(cage, result.uv, cageOf);
-    }
-  }
+  const double done = runMotion(F, cageOf, boundarySize, cagePositions, paths, options, result);
   for (int l = 0; l < landmarkCount && done >= 1.0; ++l)
   {
     // The paths end exactly at the targets; make it bitwise so.
     result.uv.row(landmarks[l]) = targets.row(l);
   }
-  result.cageVertices = static_cast<int>(cage.number_of_vertices());
-  result.cageTriangles = 0;
-  for (auto f = cage.finite_faces_begin(); f != cage.finite_faces_end(); ++f)
-  {
-    result.cageTriangles += f->info() == 1 ? 1 : 0;
-  }
   result.residualAfter = largestResidual(result.uv, landmarks, targets);
-  result.flipped = flippedTriangles(F, result.uv);
+  repairWhatFolded(F, boundary, landmarks, result);
+  result.converged = done >= 1.0 && result.flipped == 0;
+  return result;
+}
+
+CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& boundary,
+  const Points2& boundaryTargets, const CageOptions& options)
+{
+  CageResult result;
+  result.uv = uv;
+  result.residualBefore = largestResidual(uv, boundary, boundaryTargets);
+  const int boundarySize = static_cast<int>(boundary.size());
+  std::vector<int> cageOf(uv.rows(), -1);
+  Points2 cagePositions(boundarySize, 2);
+  std::vector<Path> paths;
+  for (int b = 0; b < boundarySize; ++b)
+  {
+    cageOf[boundary[b]] = b;
+    cagePositions.row(b) = uv.row(boundary[b]);
+    paths.push_back(polyline({uv.row(boundary[b]), boundaryTargets.row(b)}));
+  }
+  const double done = runMotion(F, cageOf, boundarySize, cagePositions, paths, options, result);
+  if (done >= 1.0)
+  {
+    for (int b = 0; b < boundarySize; ++b)
+    {
+      result.uv.row(boundary[b]) = boundaryTargets.row(b);
+    }
+  }
+  result.residualAfter = largestResidual(result.uv, boundary, boundaryTargets);
+  repairWhatFolded(F, boundary, Indices(), result);
   result.converged = done >= 1.0 && result.flipped == 0;
   return result;
 }

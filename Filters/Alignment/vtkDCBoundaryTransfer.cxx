@@ -8,8 +8,8 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkIntArray.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
@@ -20,7 +20,8 @@ namespace
 using densecorr::Indices;
 
 /// Whether the target's flattening of a pair is the reference.
-bool targetIsReference(int rule, const densecorr::vtk::FlatPair& pair, int sourcePart, int targetPart)
+bool targetIsReference(
+  int rule, const densecorr::vtk::FlatPair& pair, int sourcePart, int targetPart)
 {
   if (rule != vtkDCBoundaryTransfer::LOWER_DISTORTION)
   {
@@ -58,7 +59,8 @@ struct SideTable
 };
 } // namespace
 
-void vtkDCBoundaryTransfer::ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkDCBoundaryTransfer::ExecuteData(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const auto pair = densecorr::vtk::readFlatPair(
     vtkPolyData::GetData(inputVector[0], 0), vtkPolyData::GetData(inputVector[1], 0));
@@ -85,8 +87,8 @@ void vtkDCBoundaryTransfer::ExecuteData(vtkInformationVector** inputVector, vtkI
     try
     {
       result = densecorr::transferBoundary(
-        { referencePositions, referenceUV, referencePart.triangles, referenceLandmarks },
-        { movingPositions, movingUV, movingPart.triangles, movingLandmarks }, pair.landmarkNames);
+        {referencePositions, referenceUV, referencePart.triangles, referenceLandmarks},
+        {movingPositions, movingUV, movingPart.triangles, movingLandmarks}, pair.landmarkNames);
     }
     catch (const densecorr::Error& error)
     {
@@ -119,6 +121,6 @@ void vtkDCBoundaryTransfer::ExecuteData(vtkInformationVector** inputVector, vtkI
 void vtkDCBoundaryTransfer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  static const char* const rules[] = { "lower distortion", "source", "target" };
+  static const char* const rules[] = {"lower distortion", "source", "target"};
   os << indent << "Reference: " << rules[this->Reference] << "\n";
 }

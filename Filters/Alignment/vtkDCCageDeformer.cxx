@@ -9,8 +9,8 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkIntArray.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
@@ -67,7 +67,8 @@ struct CageTable
 };
 } // namespace
 
-void vtkDCCageDeformer::ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+void vtkDCCageDeformer::ExecuteData(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   const auto pair = densecorr::vtk::readFlatPair(
     vtkPolyData::GetData(inputVector[0], 0), vtkPolyData::GetData(inputVector[1], 0));
@@ -90,9 +91,9 @@ void vtkDCCageDeformer::ExecuteData(vtkInformationVector** inputVector, vtkInfor
       const auto partner = inTarget.find(landmark);
       if (partner == inTarget.end())
       {
-        throw densecorr::Error("landmark '" + pair.landmarkNames[landmark] + "' is inside source part " +
-          std::to_string(p) + " but on the boundary of target part " + std::to_string(q) +
-          ": a landmark must be on the paths on both meshes or on neither");
+        throw densecorr::Error("landmark '" + pair.landmarkNames[landmark] +
+          "' is inside source part " + std::to_string(p) + " but on the boundary of target part " +
+          std::to_string(q) + ": a landmark must be on the paths on both meshes or on neither");
       }
       moving.push_back(vertex);
       destinations.push_back(pair.target.uv.row(targetPart.globalPoint[partner->second]));
@@ -110,13 +111,15 @@ void vtkDCCageDeformer::ExecuteData(vtkInformationVector** inputVector, vtkInfor
     }
     densecorr::CageOptions options;
     options.maxSteps = this->MaximumSteps;
-    options.progress = this->ProgressRange(static_cast<double>(p) / parts, static_cast<double>(p + 1) / parts);
+    options.progress =
+      this->ProgressRange(static_cast<double>(p) / parts, static_cast<double>(p + 1) / parts);
     densecorr::CageResult result;
     try
     {
       result = densecorr::deformByCage(sourcePart.triangles, uv,
         densecorr::diskBoundaryLoop(sourcePart.triangles, static_cast<int>(uv.rows())),
-        Eigen::Map<const Indices>(moving.data(), static_cast<Eigen::Index>(moving.size())), targets, options);
+        Eigen::Map<const Indices>(moving.data(), static_cast<Eigen::Index>(moving.size())), targets,
+        options);
     }
     catch (const densecorr::Error& error)
     {
@@ -131,7 +134,8 @@ void vtkDCCageDeformer::ExecuteData(vtkInformationVector** inputVector, vtkInfor
     table.after[p] = result.residualAfter;
     if (!result.converged)
     {
-      vtkWarningMacro(<< "source part " << p << ": the cage could not carry every landmark without folding "
+      vtkWarningMacro(<< "source part " << p
+                      << ": the cage could not carry every landmark without folding "
                       << result.flipped << " triangles");
     }
   }

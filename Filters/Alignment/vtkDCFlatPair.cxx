@@ -36,12 +36,14 @@ FlatSide readSide(vtkPolyData* input, const std::string& name)
   vtkDataArray* landmarks = side.mesh->GetPointData()->GetArray("LandmarkId");
   if (!landmarks)
   {
-    throw Error(name + ": has no 'LandmarkId' point array; run the path cutter (vtkDCPathCutter) first");
+    throw Error(
+      name + ": has no 'LandmarkId' point array; run the path cutter (vtkDCPathCutter) first");
   }
   side.landmark = toIndices(landmarks);
   for (const auto& triangles : trianglesOfParts(side.mesh))
   {
-    side.parts.push_back(indexPart(side.triangles.triangles, side.triangles.vertexCount(), triangles));
+    side.parts.push_back(
+      indexPart(side.triangles.triangles, side.triangles.vertexCount(), triangles));
   }
   return side;
 }

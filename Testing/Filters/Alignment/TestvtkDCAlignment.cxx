@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Stages 3 and 4 on real pairs: the cow and the bull of Data/, and the sphere
-// mapped to itself.
+// Stages 3 and 4 on CGAL's sphere and ellipsoid (the sphere scaled by 0.4,
+// 0.6, 1: a non-isometric pair), and the sphere mapped to itself.
 #include "DenseCorrTestData.h"
 #include "vtkDCABFFlattener.h"
 #include "vtkDCBoundaryTransfer.h"
@@ -20,7 +20,8 @@
 namespace
 {
 /// Cuts and flattens one side of a pair.
-vtkSmartPointer<vtkPolyData> flattened(const std::string& mesh, const std::string& landmarks, int side)
+vtkSmartPointer<vtkPolyData> flattened(
+  const std::string& mesh, const std::string& landmarks, int side)
 {
   vtkNew<vtkDCPathCutter> cutter;
   cutter->SetInputData(densecorr::vtk::readMesh(mesh));
@@ -45,17 +46,19 @@ struct Pair
   vtkSmartPointer<vtkPolyData> source, target;
 };
 
-Pair cowAndBull()
+Pair sphereAndEllipsoid()
 {
-  const std::string landmarks = densecorr::testing::dataPath("cow_bull/cow_bull.landmarks.json");
-  return { flattened(densecorr::testing::dataPath("cow_bull/cow.off"), landmarks, vtkDCPathCutter::SOURCE),
-    flattened(densecorr::testing::dataPath("cow_bull/bull.off"), landmarks, vtkDCPathCutter::TARGET) };
+  // The same landmarks on both: the ellipsoid is the sphere's affine image.
+  const std::string landmarks =
+    densecorr::testing::testingDataPath("sphere_ellipsoid.landmarks.json");
+  return {flattened(densecorr::testing::cgalMeshPath("sphere"), landmarks, vtkDCPathCutter::SOURCE),
+    flattened(densecorr::testing::cgalMeshPath("ellipsoid"), landmarks, vtkDCPathCutter::TARGET)};
 }
 } // namespace
 
-TEST(vtkDCBoundaryTransfer, CowAndBullBoundariesAlignWithoutFolds)
+TEST(vtkDCBoundaryTransfer, SphereAndEllipsoidBoundariesAlignWithoutFolds)
 {
-  const Pair pair = cowAndBull();
+  const Pair pair = sphereAndEllipsoid();
   vtkNew<vtkDCBoundaryTransfer> transfer;
   transfer->SetSourceData(pair.source);
   transfer->SetTargetData(pair.target);
@@ -84,9 +87,9 @@ TEST(vtkDCBoundaryTransfer, CowAndBullBoundariesAlignWithoutFolds)
   EXPECT_NE(print.str().find("Reference: lower distortion"), std::string::npos);
 }
 
-TEST(vtkDCCageDeformer, CowAndBullInteriorLandmarksMeetWithoutFolds)
+TEST(vtkDCCageDeformer, SphereAndEllipsoidInteriorLandmarksMeetWithoutFolds)
 {
-  const Pair pair = cowAndBull();
+  const Pair pair = sphereAndEllipsoid();
   vtkNew<vtkDCBoundaryTransfer> transfer;
   transfer->SetSourceData(pair.source);
   transfer->SetTargetData(pair.target);
@@ -99,7 +102,7 @@ TEST(vtkDCCageDeformer, CowAndBullInteriorLandmarksMeetWithoutFolds)
   const double size = source->GetLength();
   for (vtkIdType p = 0; p < 2; ++p)
   {
-    // Each part holds one interior landmark: the muzzle or the rump.
+    // Each half holds one interior landmark: a pole.
     EXPECT_EQ(fieldValue(source, "PartInteriorLandmarks", p), 1.0);
     EXPECT_LT(fieldValue(source, "PartLandmarkResidualAfter", p), 1e-9 * size);
     EXPECT_EQ(fieldValue(source, "PartCageFlipped", p), 0.0);
@@ -112,7 +115,8 @@ TEST(vtkDCCageDeformer, PartsWithoutInteriorLandmarksPassThrough)
   // The sphere's landmarks: north and south are interior; without them the
   // parts would not pair. Map the sphere to itself: nothing moves.
   const std::string landmarks = densecorr::testing::testingDataPath("sphere.landmarks.json");
-  const auto sphere = flattened(densecorr::testing::cgalMeshPath("sphere"), landmarks, vtkDCPathCutter::SOURCE);
+  const auto sphere =
+    flattened(densecorr::testing::cgalMeshPath("sphere"), landmarks, vtkDCPathCutter::SOURCE);
   vtkNew<vtkDCBoundaryTransfer> transfer;
   transfer->SetSourceData(sphere);
   transfer->SetTargetData(sphere);
@@ -128,7 +132,7 @@ TEST(vtkDCCageDeformer, PartsWithoutInteriorLandmarksPassThrough)
     double a[3], b[3];
     source->GetPoint(i, a);
     sphere->GetPoint(i, b);
-    largest = std::max({ largest, std::abs(a[0] - b[0]), std::abs(a[1] - b[1]) });
+    largest = std::max({largest, std::abs(a[0] - b[0]), std::abs(a[1] - b[1])});
   }
   EXPECT_LT(largest, 1e-9);
   EXPECT_LT(fieldValue(source, "PartLandmarkResidualBefore", 0), 1e-12);

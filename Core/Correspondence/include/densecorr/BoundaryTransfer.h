@@ -32,18 +32,22 @@ struct BoundaryTransferResult
   int flipped = 0;
   /// Vertices the repair moved.
   int repairedVertices = 0;
+  /// Whether the part's own flattening was carried onto the new boundary by
+  /// the fold-guarded cage (the fallback) rather than solved anew.
+  bool carriedByCage = false;
 };
 
 /// Places the boundary of `moving` on the planar boundary of `reference`
 /// (METHOD.md step 2): each boundary landmark on its partner, every boundary
 /// vertex between two landmarks at the point of the reference's arc between
 /// the same landmarks with the same fraction of 3-D arc length. The interior
-/// is then solved with the whole boundary pinned, keeping the moving part's
-/// own flattened shape: the least-squares reconstruction from the angles of
-/// its own flattening. Triangles that fold are repaired by relaxing the
-/// vertices around them (uniform convex combinations of their neighbours,
-/// in a growing region) until none folds or the whole interior is relaxed;
-/// `flipped` tells what is left.
+/// is solved with the boundary pinned, keeping the moving part's own
+/// flattened shape (least-squares reconstruction from the angles of its own
+/// flattening), and folds are repaired by relaxing the vertices around them
+/// (uniform convex combinations of their neighbours, in a growing region).
+/// Where folds remain, the part's own unfolded flattening, moved by the
+/// closest similarity, is carried onto the new boundary by moveBoundary
+/// instead, if that folds less. `flipped` tells what is left.
 ///
 /// Throws densecorr::Error naming the landmarks when the boundaries do not
 /// carry the same landmarks in the same cyclic order (a mirrored order is

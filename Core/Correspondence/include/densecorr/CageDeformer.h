@@ -31,8 +31,10 @@ struct CageResult
   /// Largest distance from an interior landmark to its target, before and after.
   double residualBefore = 0.0;
   double residualAfter = 0.0;
-  /// Part triangles with non-positive signed area after the deformation.
+  /// Part triangles with non-positive signed area after the deformation, and
+  /// the vertices a local relaxation moved to undo folds a blocked motion left.
   int flipped = 0;
+  int repairedVertices = 0;
   /// Whether the landmarks reached their targets without any fold.
   bool converged = false;
 };
@@ -52,6 +54,10 @@ struct CageResult
 /// piecewise-affine maps: the common refinement of the cages is a compatible
 /// triangulation of the source and target landmark configurations, built
 /// without fixing its Steiner points in advance, and no part triangle folds.
+/// Only when the part is too coarse for the motion (a triangle straddling cage
+/// edges would have to fold, the paper's section 5.2) is the motion finished
+/// guarding the cage alone, and the folds relaxed away locally with the
+/// boundary and landmarks held; `flipped` counts what is left.
 ///
 /// F: #F by 3 counter-clockwise triangles; uv: #V by 2, unfolded;
 /// boundary: the part's boundary loop, counter-clockwise; landmarks: #L
@@ -60,6 +66,16 @@ struct CageResult
 /// polygon or two landmarks share a target.
 CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& boundary,
   const Indices& landmarks, const Points2& targets, const CageOptions& options = {});
+
+/// Moves the boundary of a flattened part onto new positions in the same
+/// stepped, fold-guarded way: the cage is the constrained triangulation of
+/// the boundary polygon alone, every boundary vertex travels straight to its
+/// target, and the interior follows. The motion stops (converged false) when
+/// the straight motion would make the polygon fold on itself.
+///
+/// F, uv, boundary as for deformByCage; boundaryTargets: #B by 2.
+CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& boundary,
+  const Points2& boundaryTargets, const CageOptions& options = {});
 
 } // namespace densecorr
 

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "FoldRepair.h"
+
+#include "densecorr/BoundaryTransfer.h"
+
+#include <algorithm>
+#include <set>
+
+namespace densecorr
+{
+
+namespace
+{
+double signedArea(const Triangles& F, const Points2& uv, int f)
+{
+  const Eigen::Vector2d a = uv.row(F(f, 0));
+  const Eigen::Vector2d b = uv.row(F(f, 1));
+  const Eigen::Vector2d c = uv.row(F(f, 2));
+  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+}
+
+std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
+{
+  std::vector<std::vector<int>> around(vertexCount);
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      around[F(f, k)].push_back(F(f, (k + 1) % 3));
+      around[F(f, k)].push_back(F(f, (k + 2) % 3));
+    }
+  }
+  for (auto& list : around)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return around;
+}
+
+} // namespace
+
+int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned)
+{
+  const int vertexCount = static_cast<int>(uv.rows());
+  const auto around = neighbours(F, vertexCount);
+  std::set<int> region;
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    if (signedArea(F, uv, f) <= 0.0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        region.insert(F(f, k));
+      }
+    }
+  }
+  std::set<int> moved;
+  for (int ring = 0; !region.empty() && countFlipped(F, uv) > 0; ++ring)
+  {
+    for (int sweep = 0; sweep < 100; ++sweep)
+    {
+      for (const int v : region)
+      {
+        if (pinned[v])
+        {
+          continue;
+        }
+        Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
+        for (const int w : around[v])
+        {
+          mean += uv.row(w);
+        }
+        uv.row(v) = mean / static_cast<double>(around[v].size());
+        moved.insert(v);
+      }
+      if (sweep % 10 == 9 && countFlipped(F, uv) == 0)
+      {
+        return static_cast<int>(moved.size());
+      }
+    }
+    const std::size_t before = region.size();
+    std::set<int> grown = region;
+    for (const int v : region)
+    {
+      grown.insert(around[v].begin(), around[v].end());
+    }
+    region.swap(grown);
+    if (region.size() == before && ring > 0)
+    {
+      break;
+    }
+  }
+  return static_cast<int>(moved.size());
+}
+
+} // namespace densecorr

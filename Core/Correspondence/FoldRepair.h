@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Private to the alignment stages: undoing the few folds a planar map can
+// leave, by local convex combinations.
+#ifndef densecorr_FoldRepair_h
+#define densecorr_FoldRepair_h
+
+#include "densecorr/Mesh.h"
+
+#include <vector>
+
+namespace densecorr
+{
+
+/// Relaxes the free vertices around folded triangles of `uv` towards the
+/// average of their neighbours (a local Tutte embedding), growing the region
+/// ring by ring, until nothing folds or the region stops growing. Returns
+/// the number of vertices moved.
+int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned);
+
+} // namespace densecorr
+
+#endif

@@ -9,6 +9,13 @@ target_compile_features(DenseCorrCore PUBLIC cxx_std_17)
 target_link_libraries(DenseCorrCore
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json)
+# ABF++'s reduced system is factorised by CHOLMOD's supernodal Cholesky: with
+# OpenBLAS it is 3-5 times faster than Eigen's own on 200k-face parts.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+target_include_directories(DenseCorrCore PRIVATE "${CHOLMOD_INCLUDE_DIR}")
+target_link_libraries(DenseCorrCore PRIVATE "${CHOLMOD_LIBRARY}" "${SUITESPARSECONFIG_LIBRARY}")
 # CGAL's exact predicates need a strict floating point model.
 target_compile_options(DenseCorrCore PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 

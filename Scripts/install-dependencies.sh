@@ -15,4 +15,5 @@ apt-get install -y -q --no-install-recommends \
   libutfcpp-dev libavcodec-dev libavformat-dev libavutil-dev \
   libswscale-dev python3-dev python3-numpy libgl-dev libboost-dev \
   libcgal-dev libeigen3-dev libboost-graph-dev libgtest-dev libbenchmark-dev \
+  libsuitesparse-dev libopenblas-dev \
   nlohmann-json3-dev xvfb xauth

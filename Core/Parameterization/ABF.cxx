@@ -6,15 +6,12 @@
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/DiskTopology.h"
 
-#include <Eigen/SparseCholesky>
-#include <unsupported/Eigen/SparseExtra>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>//DEBUG
 
 namespace densecorr
 {
@@ -24,6 +21,13 @@ namespace
 constexpr double pi = 3.14159265358979323846;
 /// Fraction of the distance to 0 or pi that one step may cover.
 constexpr double stepToBoundary = 0.9;
+/// Halvings of a step that does not decrease the residual enough.
+constexpr int maxHalvings = 12;
+/// Conjugate gradients preconditioned by an earlier factorisation must reach
+/// this relative residual within this many iterations, else the reduced
+/// system is factorised anew.
+constexpr double reuseTolerance = 1e-12;
+constexpr int reuseIterations = 10;
 
 using Clock = std::chrono::steady_clock;
 
@@ -56,6 +60,8 @@ struct Residual
   double gradientNorm = 0.0;
   double constraintError = 0.0;
   double stationarity = 0.0;
+  /// Sum of the absolute constraint residuals, for the merit function.
+  double constraintSum = 0.0;
 };
 
 /// Conjugate gradients on A x = b, A symmetric positive definite given by
@@ -93,12 +99,12 @@ bool preconditionedCG(const Eigen::SparseMatrix<double>& A, const Eigen::VectorX
 /// Newton's method of ABF++ on the angles of one disk. Unknowns: the angles
 /// alpha, one multiplier per triangle (angle sum) and two per interior vertex
 /// (planarity at 2c, wheel at 2c + 1). In log form each wheel term depends on
-/// one angle, so the Hessian of the Lagrangian is diagonal and exact:
-/// ABF++'s elimination of the angles and then the triangle multipliers, face
-/// by face, costs no approximation, and leaves a symmetric positive definite
-/// system in the vertex multipliers whose pattern never changes. Its
-/// factorisation is kept and reused, as the preconditioner of conjugate
-/// gradients, while the system changes little from one step to the next.
+/// one angle, so the Hessian of the Lagrangian is diagonal, and ABF++'s
+/// elimination of the angles and then of the triangle multipliers, face by
+/// face, is exact; it leaves a symmetric positive definite system in the
+/// vertex multipliers whose pattern never changes. Its factorisation is kept
+/// and reused as the preconditioner of conjugate gradients while they
+/// converge fast, since the system changes little from one step to the next.
 class ABFNewton
 {
 public:
@@ -119,6 +125,8 @@ public:
   const Eigen::VectorXd& angles() const { return alpha_; }
   int factorizations() const { return factorizations_; }
 
+  /// The residuals at the current state; also updates the cotangents that
+  /// the next step linearises the wheel constraints with.
   Residual residual()
   {
     updateCotangents();
@@ -128,6 +136,7 @@ public:
     if (vertexResidual.size() > 0)
     {
       result.constraintError = vertexResidual.cwiseAbs().maxCoeff();
+      result.constraintSum = vertexResidual.cwiseAbs().sum();
     }
     for (int f = 0; f < faceCount_; ++f)
     {
@@ -140,37 +149,69 @@ public:
       const double triangle = alpha_.segment<3>(3 * f).sum() - pi;
       squares += triangle * triangle;
       result.constraintError = std::max(result.constraintError, std::abs(triangle));
+      result.constraintSum += std::abs(triangle);
     }
     result.gradientNorm = std::sqrt(squares);
     return result;
   }
 
-  /// One Newton step from the state residual() last saw; false when the
-  /// reduced system is not positive definite.
-  bool step()
+  /// One Newton step from the state that `current` (the last residual())
+  /// describes, shortened to keep every angle inside (0, pi), then halved
+  /// until it decreases, by Armijo's rule, either the l1 merit function
+  /// energy + mu * sum |constraints| (for which the step of a positive
+  /// definite Hessian is a descent direction once mu exceeds the multipliers)
+  /// or the norm of the gradient of the Lagrangian (which near the solution
+  /// accepts the full steps that the merit function may refuse); when no
+  /// halving does, the shortest is kept. Returns the residual at the new
+  /// state, or nothing when the reduced system is not positive definite.
+  std::optional<Residual> step(const Residual& current)
   {
-    clampedCount_ = 0;
     updateHessian();
     const Eigen::VectorXd rhs = assemble();
     Eigen::VectorXd lambdaVertex = lambdaVertex_;
     if (rhs.size() > 0 && !solve(rhs, lambdaVertex))
     {
-      return false;
+      return std::nullopt;
     }
-    backSubstitute(lambdaVertex);
-    return true;
+    Eigen::VectorXd lambdaTriangle(faceCount_);
+    const Eigen::VectorXd delta = angleStep(lambdaVertex, lambdaTriangle);
+    const double largestMultiplier = std::max(lambdaTriangle.cwiseAbs().maxCoeff(),
+      lambdaVertex.size() > 0 ? lambdaVertex.cwiseAbs().maxCoeff() : 0.0);
+    meritWeight_ = std::max(meritWeight_, 2.0 * largestMultiplier);
+    const double merit = energy() + meritWeight_ * current.constraintSum;
+    const double slope = energyGradient().dot(delta) - meritWeight_ * current.constraintSum;
+
+    const Eigen::VectorXd alpha = alpha_;
+    const Eigen::VectorXd lambdaTriangleOld = lambdaTriangle_;
+    const Eigen::VectorXd lambdaVertexOld = lambdaVertex_;
+    double fraction = std::min(1.0, stepToBoundary * distanceToBoundary(alpha, delta));
+    Residual next;
+    for (int halving = 0; halving <= maxHalvings; ++halving, fraction *= 0.5)
+    {
+      alpha_ = alpha + fraction * delta;
+      lambdaTriangle_ = lambdaTriangleOld + fraction * (lambdaTriangle - lambdaTriangleOld);
+      lambdaVertex_ = lambdaVertexOld + fraction * (lambdaVertex - lambdaVertexOld);
+      next = residual();
+      const bool meritDecreases =
+        energy() + meritWeight_ * next.constraintSum <= merit + 1e-4 * fraction * slope;
+      const bool gradientDecreases =
+        next.gradientNorm <= (1.0 - 1e-4 * fraction) * current.gradientNorm;
+      if (meritDecreases || gradientDecreases)
+      {
+        break;
+      }
+    }
+    return next;
   }
 
 private:
-  void updateCotangents()
-  {
-    cotangent_ = alpha_.array().tan().inverse();
-  }
+  void updateCotangents() { cotangent_ = alpha_.array().tan().inverse(); }
 
   /// Diagonal of the Hessian of the Lagrangian: the energy's 2 / beta^2 plus
   /// the wheel multipliers times the second derivative -1 / sin^2 of each log
   /// sine, kept from falling below a tenth of the energy's so that the reduced
-  /// system stays positive definite far from the solution.
+  /// system stays positive definite (where the floor holds, convergence is
+  /// linear instead of quadratic).
   void updateHessian()
   {
     for (int f = 0; f < faceCount_; ++f)
@@ -185,10 +226,16 @@ private:
         const double sine = std::sin(alpha_[c]);
         const double curvature = energyCurvature_[c] + wheel / (sine * sine);
         inverseHessian_[c] = 1.0 / std::max(curvature, 0.1 * energyCurvature_[c]);
-        clampedCount_ += curvature < 0.1 * energyCurvature_[c];
       }
     }
   }
+
+  double energy() const
+  {
+    return 0.5 * (energyCurvature_.array() * (alpha_ - beta_).array().square()).sum();
+  }
+
+  Eigen::VectorXd energyGradient() const { return energyCurvature_.cwiseProduct(alpha_ - beta_); }
 
   Eigen::Vector3d energyGradient(int f) const
   {
@@ -296,7 +343,7 @@ private:
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution)
   {
     if (factorizations_ > 0 &&
-      preconditionedCG(schur_.matrix(), rhs, solver_, 1e-12, 10, solution))
+      preconditionedCG(schur_.matrix(), rhs, solver_, reuseTolerance, reuseIterations, solution))
     {
       return true;
     }
@@ -314,48 +361,48 @@ private:
     return solution.allFinite();
   }
 
-  /// The angle step and triangle multipliers from the vertex multipliers,
-  /// then the update, shortened to keep every angle inside (0, pi).
-  void backSubstitute(const Eigen::VectorXd& lambdaVertex)
+  /// The angle step, and the triangle multipliers, from the vertex multipliers.
+  Eigen::VectorXd angleStep(
+    const Eigen::VectorXd& lambdaVertex, Eigen::VectorXd& lambdaTriangle) const
   {
     Eigen::VectorXd delta(alpha_.size());
-    Eigen::VectorXd lambdaTriangle(faceCount_);
-    double fraction = 1.0;
     for (int f = 0; f < faceCount_; ++f)
     {
       const Eigen::Vector3d d = inverseHessian_.segment<3>(3 * f);
-      const Eigen::Vector3d a = alpha_.segment<3>(3 * f);
       const Eigen::Vector3d b1 = -energyGradient(f);
-      const double b2 = pi - a.sum();
+      const double b2 = pi - alpha_.segment<3>(3 * f).sum();
       const Eigen::Matrix<double, 6, 3> J = jacobian(f);
       const Eigen::Matrix<double, 6, 1> lambda = gather(lambdaVertex, f);
       const Eigen::Matrix<double, 6, 1> j = (J * d.asDiagonal()).rowwise().sum();
       lambdaTriangle[f] = (d.dot(b1) - b2 - j.dot(lambda)) / d.sum();
-      const Eigen::Vector3d step = d.cwiseProduct(
-        b1 - Eigen::Vector3d::Constant(lambdaTriangle[f]) - J.transpose() * lambda);
-      delta.segment<3>(3 * f) = step;
-      for (int k = 0; k < 3; ++k)
+      delta.segment<3>(3 * f) =
+        d.cwiseProduct(b1 - Eigen::Vector3d::Constant(lambdaTriangle[f]) - J.transpose() * lambda);
+    }
+    return delta;
+  }
+
+  /// The largest t for which alpha + t delta stays inside [0, pi].
+  static double distanceToBoundary(const Eigen::VectorXd& alpha, const Eigen::VectorXd& delta)
+  {
+    double t = std::numeric_limits<double>::infinity();
+    for (Eigen::Index c = 0; c < alpha.size(); ++c)
+    {
+      if (delta[c] < 0.0)
       {
-        if (step[k] < 0.0)
-        {
-          fraction = std::min(fraction, stepToBoundary * a[k] / -step[k]);
-        }
-        else if (step[k] > 0.0)
-        {
-          fraction = std::min(fraction, stepToBoundary * (pi - a[k]) / step[k]);
-        }
+        t = std::min(t, alpha[c] / -delta[c]);
+      }
+      else if (delta[c] > 0.0)
+      {
+        t = std::min(t, (pi - alpha[c]) / delta[c]);
       }
     }
-    if (std::getenv("ABF_DEBUG")) std::fprintf(stderr, "  fraction %.3g clamped %d\n", fraction, clampedCount_);
-    alpha_ += fraction * delta;
-    lambdaTriangle_ += fraction * (lambdaTriangle - lambdaTriangle_);
-    lambdaVertex_ += fraction * (lambdaVertex - lambdaVertex_);
+    return t;
   }
 
   detail::FaceBlockMatrix schur_;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+  detail::SparseCholesky solver_;
   int factorizations_ = 0;
-  int clampedCount_ = 0;
+  double meritWeight_ = 0.0;
   Eigen::VectorXd beta_;
   Eigen::VectorXd alpha_;
   Eigen::VectorXd energyCurvature_;
@@ -418,18 +465,13 @@ void fallBack(const Points& V, const Triangles& F, const Indices& boundary,
   const Quality quality = checkFlattening(V, F, result.uv);
   result.note = why + "; fell back to LSCM, which has " + quality.describe();
 }
-} // namespace
 
-FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& options)
+/// Runs ABF++ and reconstructs its angles into result; returns why its
+/// flattening cannot be used, or nothing when it can.
+std::string flattenWithABF(const Points& V, const Triangles& F, const Indices& boundary,
+  const Eigen::VectorXd& angles3d, const ABFOptions& options, FlattenResult& result)
 {
-  const auto start = Clock::now();
-  const int vertexCount = static_cast<int>(V.rows());
-  const Indices boundary = diskBoundaryLoop(F, vertexCount);
-  if (!V.allFinite())
-  {
-    throw Error("flattenABF: a vertex position is not finite");
-  }
-  std::vector<int> interiorOfVertex(vertexCount, 0);
+  std::vector<int> interiorOfVertex(V.rows(), 0);
   for (Eigen::Index i = 0; i < boundary.size(); ++i)
   {
     interiorOfVertex[boundary[i]] = -1;
@@ -442,69 +484,81 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
       interior = interiorCount++;
     }
   }
-
-  const Eigen::VectorXd angles3d = cornerAngles(V, F);
   ABFNewton newton(
     F, optimalAngles(angles3d, F, interiorOfVertex, options), interiorOfVertex, interiorCount);
-  FlattenResult result;
-  const auto newtonStart = Clock::now();
+
+  const auto start = Clock::now();
   Residual residual = newton.residual();
-  bool solved = true;
-  const auto convergedNow = [&]
+  const auto converged = [&]
   {
     return residual.constraintError <= options.constraintTolerance &&
       residual.stationarity <= options.stationarityTolerance;
   };
-  while (!convergedNow() && result.iterations < options.maxIterations)
+  bool solved = true;
+  while (solved && !converged() && result.iterations < options.maxIterations)
   {
-    solved = newton.step();
+    const std::optional<Residual> next = newton.step(residual);
     ++result.iterations;
-    if (!solved)
+    solved = next.has_value();
+    if (solved)
     {
-      break;
+      residual = *next;
     }
-    residual = newton.residual();
-    if (std::getenv("ABF_DEBUG")) std::fprintf(stderr, "it %d grad %.3e cons %.3e stat %.3e fact %d t %.3f\n", result.iterations, residual.gradientNorm, residual.constraintError, residual.stationarity, newton.factorizations(), secondsSince(newtonStart));
   }
-  result.converged = solved && convergedNow();
+  result.converged = solved && converged();
   result.gradientNorm = residual.gradientNorm;
   result.constraintError = residual.constraintError;
   result.secondsPerIteration =
-    result.iterations > 0 ? secondsSince(newtonStart) / result.iterations : 0.0;
+    result.iterations > 0 ? secondsSince(start) / result.iterations : 0.0;
 
-  std::ostringstream why;
+  std::ostringstream state;
+  state << "largest constraint residual " << residual.constraintError << ", stationarity "
+        << residual.stationarity << ", " << newton.factorizations() << " factorisations";
   if (!solved)
   {
-    why << "ABF++ stopped at iteration " << result.iterations
-        << ": its reduced system is not positive definite";
+    return "ABF++ stopped at iteration " + std::to_string(result.iterations) +
+      ": its reduced system is not positive definite (or gave non-finite multipliers)";
   }
-  else if (!result.converged)
+  if (!result.converged)
   {
-    why << "ABF++ did not converge in " << options.maxIterations
-        << " iterations (largest constraint residual " << residual.constraintError
-        << ", stationarity " << residual.stationarity << ")";
+    return "ABF++ did not converge in " + std::to_string(options.maxIterations) + " iterations (" +
+      state.str() + ")";
   }
-  else
+  const std::string summary =
+    "ABF++ converged in " + std::to_string(result.iterations) + " iterations (" + state.str() + ")";
+  try
   {
-    result.angles = newton.angles();
-    result.uv = detail::flattenFreeBoundary(V, F, result.angles, boundary);
-    const Quality quality = checkFlattening(V, F, result.uv);
-    std::ostringstream note;
-    note << "ABF++ converged in " << result.iterations << " iterations (largest constraint residual "
-         << residual.constraintError << ", stationarity " << residual.stationarity << ")";
-    if (quality.usable())
-    {
-      note << "; its reconstruction has " << quality.describe();
-      result.note = note.str();
-    }
-    else
-    {
-      why << note.str() << " but its reconstruction has " << quality.describe();
-    }
+    result.uv = detail::flattenFreeBoundary(V, F, newton.angles(), boundary);
   }
-  if (result.note.empty())
+  catch (const Error& error)
   {
-    fallBack(V, F, boundary, angles3d, why.str(), result);
+    return summary + " but its reconstruction failed: " + error.what();
+  }
+  const Quality quality = checkFlattening(V, F, result.uv);
+  if (!quality.usable())
+  {
+    return summary + " but its reconstruction has " + quality.describe();
+  }
+  result.angles = newton.angles();
+  result.note = summary + "; its reconstruction has " + quality.describe();
+  return {};
+}
+} // namespace
+
+FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& options)
+{
+  const auto start = Clock::now();
+  const Indices boundary = diskBoundaryLoop(F, static_cast<int>(V.rows()));
+  if (!V.allFinite())
+  {
+    throw Error("flattenABF: a vertex position is not finite");
+  }
+  const Eigen::VectorXd angles3d = cornerAngles(V, F);
+  FlattenResult result;
+  const std::string failure = flattenWithABF(V, F, boundary, angles3d, options, result);
+  if (!failure.empty())
+  {
+    fallBack(V, F, boundary, angles3d, failure, result);
   }
   result.seconds = secondsSince(start);
   return result;

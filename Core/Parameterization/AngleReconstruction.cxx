@@ -6,15 +6,11 @@
 #include "densecorr/DiskTopology.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
-#include <chrono>
-#include <cstdio>
-#include <unsupported/Eigen/SparseExtra>//DEBUG
 
 namespace densecorr
 {
@@ -213,14 +209,7 @@ Points2 reconstructFromAngles(
     }
   }
 
-  auto t0 = std::chrono::steady_clock::now();
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-  solver.analyzePattern(normal.matrix());
-  auto t1 = std::chrono::steady_clock::now();
-  solver.factorize(normal.matrix());
-  auto t2 = std::chrono::steady_clock::now();
-  if (std::getenv("ABF_DEBUG")) std::fprintf(stderr, "recon analyze %.3f factorize %.3f nnzL %ld\n", std::chrono::duration<double>(t1-t0).count(), std::chrono::duration<double>(t2-t1).count(), (long)solver.matrixL().nestedExpression().nonZeros());
-  if (std::getenv("ABF_DUMPR")) Eigen::saveMarket(normal.matrix(), std::getenv("ABF_DUMPR"));
+  const detail::SparseCholesky solver(normal.matrix());
   if (solver.info() != Eigen::Success)
   {
     throw Error("reconstructFromAngles: the least-squares system is singular (are the pins on "

@@ -6,13 +6,21 @@
 
 #include "densecorr/Mesh.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include <array>
 #include <vector>
 
 namespace densecorr::detail
 {
+
+/// The sparse Cholesky factorisation of both systems (lower triangles):
+/// CHOLMOD's supernodal one, which with OpenBLAS factorises the ABF++ system
+/// of a 205k-triangle part about 4 times faster than Eigen's simplicial LLT
+/// and grows less with size (measured with BenchmarkABF).
+using SparseCholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
 
 /// Lower triangle of a symmetric sparse matrix with two rows and columns per
 /// unknown vertex (block c owns rows 2c and 2c + 1), summed from one 6 by 6

@@ -4,8 +4,10 @@
 // triangles. Each flattening runs in a child process of its own so that its
 // peak memory (ru_maxrss) is its alone.
 //
-//   BenchmarkABF            both sizes, table on stdout
-//   BenchmarkABF <cells>    one size: a grid of cells x cells squares
+//   BenchmarkABF                    both sizes, table on stdout
+//   BenchmarkABF <cells>            one size: a grid of cells x cells squares
+//   BenchmarkABF <cells> abf|cgal   one size, one method, in this process
+//                                   (for a profiler)
 #include "densecorr/ABF.h"
 #include "densecorr/Distortion.h"
 
@@ -41,9 +43,9 @@ densecorr::TriangleMesh bumpyCap(int cells)
   const int side = cells + 1;
   densecorr::TriangleMesh mesh;
   mesh.points.resize(side * side, 3);
-  const std::array<std::array<double, 3>, 7> bumps{ { { 0.0, 0.0, 0.08 }, { 0.5, 0.3, -0.06 },
-    { -0.4, 0.5, 0.07 }, { -0.5, -0.4, 0.05 }, { 0.35, -0.55, -0.07 }, { 0.8, 0.0, 0.04 },
-    { 0.0, -0.85, 0.05 } } };
+  const std::array<std::array<double, 3>, 7> bumps{
+    {{0.0, 0.0, 0.08}, {0.5, 0.3, -0.06}, {-0.4, 0.5, 0.07}, {-0.5, -0.4, 0.05},
+      {0.35, -0.55, -0.07}, {0.8, 0.0, 0.04}, {0.0, -0.85, 0.05}}};
   for (int j = 0; j < side; ++j)
   {
     for (int i = 0; i < side; ++i)
@@ -123,9 +125,9 @@ Run runABF(const densecorr::TriangleMesh& mesh)
   {
     std::fprintf(stderr, "ABF++: %s\n", result.note.c_str());
   }
-  return { result.seconds, result.iterations, result.secondsPerIteration, distortion.stretchL2,
+  return {result.seconds, result.iterations, result.secondsPerIteration, distortion.stretchL2,
     distortion.stretchLinf, distortion.angleErrorMean, distortion.flippedCount,
-    result.method == densecorr::FlattenMethod::ABF, 0 };
+    result.method == densecorr::FlattenMethod::ABF, 0};
 }
 
 Run runCGAL(const densecorr::TriangleMesh& mesh)
@@ -149,7 +151,8 @@ Run runCGAL(const densecorr::TriangleMesh& mesh)
   const auto start = std::chrono::steady_clock::now();
   const auto border = CGAL::Polygon_mesh_processing::longest_border(surface).first;
   auto uvMap = surface.add_property_map<Vertex, Kernel::Point_2>("v:uv").first;
-  const auto status = SMP::parameterize(surface, SMP::LSCM_parameterizer_3<SurfaceMesh>(), border, uvMap);
+  const auto status =
+    SMP::parameterize(surface, SMP::LSCM_parameterizer_3<SurfaceMesh>(), border, uvMap);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (status != SMP::OK)
@@ -162,8 +165,8 @@ Run runCGAL(const densecorr::TriangleMesh& mesh)
     uv.row(v) << uvMap[vertices[v]].x(), uvMap[vertices[v]].y();
   }
   const auto distortion = densecorr::measureDistortion(mesh.points, mesh.triangles, uv);
-  return { seconds, 1, seconds, distortion.stretchL2, distortion.stretchLinf,
-    distortion.angleErrorMean, distortion.flippedCount, 0, 0 };
+  return {seconds, 1, seconds, distortion.stretchL2, distortion.stretchLinf,
+    distortion.angleErrorMean, distortion.flippedCount, 0, 0};
 }
 
 /// Runs one flattening in a child process and reads back its figures.
@@ -210,10 +213,21 @@ void printRow(const char* name, int faces, const Run& run)
 
 int main(int argc, char** argv)
 {
-  std::vector<int> sizes{ 160, 320 };
+  std::vector<int> sizes{160, 320};
   if (argc > 1)
   {
-    sizes = { std::atoi(argv[1]) };
+    sizes = {std::atoi(argv[1])};
+  }
+  if (argc > 2)
+  {
+    const auto mesh = bumpyCap(sizes[0]);
+    const bool abf = std::string(argv[2]) == "abf";
+    Run run = abf ? runABF(mesh) : runCGAL(mesh);
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    run.peakKiB = usage.ru_maxrss;
+    printRow(abf ? "ABF++" : "CGAL LSCM", mesh.triangleCount(), run);
+    return 0;
   }
   std::printf("%-9s %8s %9s %6s %10s %9s %9s %10s %7s %8s\n", "method", "faces", "time s", "iters",
     "s/iter", "L2", "Linf", "angle err", "flipped", "peak MB");
@@ -225,7 +239,8 @@ int main(int argc, char** argv)
     const Run cgal = inChild(cells, false);
     printRow(abf.usedABF ? "ABF++" : "ABF->LSCM", faces, abf);
     printRow("CGAL LSCM", faces, cgal);
-    std::printf("%-9s %8d time ABF++ / CGAL LSCM = %.2f\n", "ratio", faces, abf.seconds / cgal.seconds);
+    std::printf(
+      "%-9s %8d time ABF++ / CGAL LSCM = %.2f\n", "ratio", faces, abf.seconds / cgal.seconds);
     abfTimes.push_back(abf.seconds);
   }
   if (abfTimes.size() == 2)

@@ -62,7 +62,8 @@ densecorr::TriangleMesh geodesicDisk(const densecorr::TriangleMesh& mesh, int se
   std::vector<char> inside(mesh.triangleCount(), 0);
   std::vector<int> vertexUses(mesh.vertexCount(), 0);
   std::vector<int> region;
-  const auto add = [&](int f) {
+  const auto add = [&](int f)
+  {
     inside[f] = 1;
     region.push_back(f);
     for (int k = 0; k < 3; ++k)
@@ -135,6 +136,76 @@ densecorr::TriangleMesh geodesicDisk(const densecorr::TriangleMesh& mesh, int se
   return disk;
 }
 
+/// A torus or a cylinder (wrapT false) of n by m squares, two triangles each.
+densecorr::TriangleMesh wrappedGrid(int n, int m, bool wrapT)
+{
+  const int rows = wrapT ? m : m + 1;
+  densecorr::TriangleMesh mesh;
+  mesh.points.resize(n * rows, 3);
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double u = 2.0 * pi * i / n;
+      const double v = wrapT ? 2.0 * pi * j / m : double(j) / m;
+      mesh.points.row(j * n + i) = wrapT ? Eigen::RowVector3d((2.0 + std::cos(v)) * std::cos(u),
+                                             (2.0 + std::cos(v)) * std::sin(u), std::sin(v))
+                                         : Eigen::RowVector3d(std::cos(u), std::sin(u), v);
+    }
+  }
+  mesh.triangles.resize(2 * n * m, 3);
+  for (int j = 0, f = 0; j < m; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const int v00 = j * n + i;
+      const int v10 = j * n + (i + 1) % n;
+      const int v01 = ((j + 1) % rows) * n + i;
+      const int v11 = ((j + 1) % rows) * n + (i + 1) % n;
+      mesh.triangles.row(f++) << v00, v10, v11;
+      mesh.triangles.row(f++) << v00, v11, v01;
+    }
+  }
+  return mesh;
+}
+
+/// Splits the edge of face f that starts at its corner 0 at the fraction t
+/// from its start. With sliver false both triangles of the edge are split,
+/// making two needles when t is small; with sliver true only face f is, and
+/// the zero-area triangle that a T-junction repair leaves closes the gap.
+/// Returns false, changing nothing, for a boundary edge.
+bool splitEdge(densecorr::TriangleMesh& mesh, int f, double t, bool sliver)
+{
+  const densecorr::HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  const int h = densecorr::HalfedgeTopology::halfedge(f, 0);
+  const int twin = topology.opposite(h);
+  if (twin < 0)
+  {
+    return false;
+  }
+  const int a = topology.oppositeVertex(h);
+  const int b = topology.tail(h);
+  const int c = topology.head(h);
+  const int m = mesh.vertexCount();
+  mesh.points.conservativeResize(m + 1, 3);
+  mesh.points.row(m) = mesh.points.row(b) + t * (mesh.points.row(c) - mesh.points.row(b));
+  const int faceCount = mesh.triangleCount();
+  mesh.triangles.conservativeResize(faceCount + 2, 3);
+  mesh.triangles.row(f) << a, b, m;
+  mesh.triangles.row(faceCount) << a, m, c;
+  if (sliver)
+  {
+    mesh.triangles.row(faceCount + 1) << m, b, c;
+  }
+  else
+  {
+    const int d = topology.oppositeVertex(twin);
+    mesh.triangles.row(densecorr::HalfedgeTopology::face(twin)) << c, m, d;
+    mesh.triangles.row(faceCount + 1) << m, b, d;
+  }
+  return true;
+}
+
 void expectIsometric(const densecorr::TriangleMesh& mesh)
 {
   const auto result = densecorr::flattenABF(mesh.points, mesh.triangles);
@@ -186,28 +257,177 @@ void expectBetterAnglesThanLSCM(const densecorr::TriangleMesh& part, const std::
 
 TEST(ABF, CylinderPatchFlattensIsometrically)
 {
-  expectIsometric(gridSurface(24, 16, [](double s, double t) {
-    const double angle = 2.0 * s;
-    return Eigen::RowVector3d(std::cos(angle), std::sin(angle), 1.5 * t);
-  }));
+  expectIsometric(gridSurface(24, 16,
+    [](double s, double t)
+    {
+      const double angle = 2.0 * s;
+      return Eigen::RowVector3d(std::cos(angle), std::sin(angle), 1.5 * t);
+    }));
 }
 
 TEST(ABF, ConePatchFlattensIsometrically)
 {
   // Half-angle 30 degrees, away from the apex.
-  expectIsometric(gridSurface(20, 12, [](double s, double t) {
-    const double r = 0.5 + t;
-    const double angle = 3.0 * s;
-    return Eigen::RowVector3d(r * 0.5 * std::cos(angle), r * 0.5 * std::sin(angle), r * std::sqrt(0.75));
-  }));
+  expectIsometric(gridSurface(20, 12,
+    [](double s, double t)
+    {
+      const double r = 0.5 + t;
+      const double angle = 3.0 * s;
+      return Eigen::RowVector3d(
+        r * 0.5 * std::cos(angle), r * 0.5 * std::sin(angle), r * std::sqrt(0.75));
+    }));
 }
 
 TEST(ABF, CurvedPartsHaveLessAngleDistortionThanLSCM)
 {
   expectBetterAnglesThanLSCM(densecorr::testing::cgalMesh("nefertiti"), "nefertiti");
-  expectBetterAnglesThanLSCM(geodesicDisk(densecorr::testing::cgalMesh("bull"), 5000, 3000), "bull disk");
-  expectBetterAnglesThanLSCM(geodesicDisk(densecorr::testing::cgalMesh("cow"), 100, 2000), "cow disk");
-  expectBetterAnglesThanLSCM(geodesicDisk(densecorr::testing::cgalMesh("hand"), 500, 1500), "hand disk");
+  expectBetterAnglesThanLSCM(
+    geodesicDisk(densecorr::testing::cgalMesh("bull"), 5000, 3000), "bull disk");
+  expectBetterAnglesThanLSCM(
+    geodesicDisk(densecorr::testing::cgalMesh("cow"), 100, 2000), "cow disk");
+  expectBetterAnglesThanLSCM(
+    geodesicDisk(densecorr::testing::cgalMesh("hand"), 500, 1500), "hand disk");
   expectBetterAnglesThanLSCM(
     geodesicDisk(densecorr::testing::cgalMesh("mannequin-devil"), 5000, 5000), "mannequin disk");
+}
+
+TEST(ABF, ReportsConvergence)
+{
+  const auto mesh = densecorr::testing::cgalMesh("nefertiti");
+  const auto result = densecorr::flattenABF(mesh.points, mesh.triangles);
+  ASSERT_EQ(result.method, densecorr::FlattenMethod::ABF) << result.note;
+  EXPECT_TRUE(result.converged);
+  EXPECT_GT(result.iterations, 0);
+  EXPECT_LE(result.constraintError, densecorr::ABFOptions{}.constraintTolerance);
+  EXPECT_LT(result.gradientNorm, 1e-3);
+  EXPECT_GT(result.secondsPerIteration, 0.0);
+  EXPECT_GE(result.seconds, result.secondsPerIteration * result.iterations);
+  EXPECT_NE(result.note.find("ABF++ converged in"), std::string::npos) << result.note;
+  EXPECT_EQ(result.angles.size(), 3 * mesh.triangleCount());
+  // The angles reconstruct the same flattening with the caller's own pins.
+  densecorr::Indices pinned(2);
+  pinned << 0, 1;
+  const densecorr::Points2 again = densecorr::reconstructFromAngles(mesh.triangles, result.angles,
+    pinned, (densecorr::Points2(2, 2) << result.uv.row(0), result.uv.row(1)).finished());
+  EXPECT_LT((again - result.uv).cwiseAbs().maxCoeff(), 1e-6 * result.uv.cwiseAbs().maxCoeff());
+}
+
+TEST(ABF, FallsBackToLSCMAndSaysSoWhenTheIterationCapIsReached)
+{
+  const auto part = geodesicDisk(densecorr::testing::cgalMesh("hand"), 500, 800);
+  for (const int cap : {0, 2})
+  {
+    densecorr::ABFOptions options;
+    options.maxIterations = cap;
+    const auto result = densecorr::flattenABF(part.points, part.triangles, options);
+    EXPECT_EQ(result.method, densecorr::FlattenMethod::LSCM);
+    EXPECT_FALSE(result.converged);
+    EXPECT_EQ(result.iterations, cap);
+    EXPECT_NE(result.note.find("did not converge in " + std::to_string(cap) + " iterations"),
+      std::string::npos)
+      << result.note;
+    EXPECT_NE(result.note.find("fell back to LSCM"), std::string::npos) << result.note;
+    EXPECT_EQ(result.uv, densecorr::flattenLSCM(part.points, part.triangles));
+    EXPECT_EQ(result.angles, densecorr::cornerAngles(part.points, part.triangles));
+  }
+}
+
+TEST(ABF, NeedlesAndZeroAreaTrianglesDoNotStopIt)
+{
+  auto part = geodesicDisk(densecorr::testing::cgalMesh("hand"), 500, 800);
+  const int faceCount = part.triangleCount();
+  int splits = 0;
+  for (int f = 0; f < faceCount; f += 53)
+  {
+    splits += splitEdge(part, f, f % 2 == 0 ? 0.5 : 1e-6, f % 2 == 0);
+  }
+  ASSERT_GE(splits, 10);
+  const Eigen::VectorXd angles3d = densecorr::cornerAngles(part.points, part.triangles);
+  ASSERT_LT(angles3d.minCoeff(), 1e-5); // the part has needles and flat caps
+  ASSERT_GT(angles3d.maxCoeff(), pi - 1e-9);
+  const Comparison c = compareWithLSCM(part);
+  ASSERT_EQ(c.abf.method, densecorr::FlattenMethod::ABF) << c.abf.note;
+  EXPECT_TRUE(c.abf.converged);
+  EXPECT_EQ(c.abfDistortion.flippedCount, 0);
+  EXPECT_EQ(c.abfDistortion.degenerateCount, 0);
+  EXPECT_LT(c.abfDistortion.angleErrorMean, c.lscmDistortion.angleErrorMean);
+  EXPECT_LT(c.abfDistortion.stretchL2, c.lscmDistortion.stretchL2);
+}
+
+TEST(ABF, TubeLikePartStaysUnfolded)
+{
+  // Around the bull's vertex 0 the part runs up a narrow, strongly curved
+  // region that LSCM folds over; ABF++ keeps every triangle positive.
+  const auto part = geodesicDisk(densecorr::testing::cgalMesh("bull"), 0, 3000);
+  const Comparison c = compareWithLSCM(part);
+  ASSERT_EQ(c.abf.method, densecorr::FlattenMethod::ABF) << c.abf.note;
+  EXPECT_EQ(c.abfDistortion.flippedCount, 0);
+  EXPECT_GT(c.lscmDistortion.flippedCount, 0);
+}
+
+TEST(ABF, TinyParts)
+{
+  densecorr::Points V(3, 3);
+  V << 0, 0, 0, 2, 0, 1, 0, 1, 3;
+  densecorr::Triangles F(1, 3);
+  F << 0, 1, 2;
+  const auto single = densecorr::flattenABF(V, F);
+  EXPECT_EQ(single.method, densecorr::FlattenMethod::ABF) << single.note;
+  EXPECT_EQ(single.iterations, 0);
+  EXPECT_NEAR(densecorr::measureDistortion(V, F, single.uv).stretchLinf, 1.0, 1e-12);
+
+  // A fan of six triangles around a raised apex: one interior vertex whose
+  // angles sum to less than 2 pi.
+  densecorr::Points fan(7, 3);
+  fan.row(0) << 0, 0, 0.8;
+  for (int k = 0; k < 6; ++k)
+  {
+    fan.row(k + 1) << std::cos(k * pi / 3), std::sin(k * pi / 3), 0;
+  }
+  densecorr::Triangles fanTriangles(6, 3);
+  for (int k = 0; k < 6; ++k)
+  {
+    fanTriangles.row(k) << 0, k + 1, (k + 1) % 6 + 1;
+  }
+  const auto result = densecorr::flattenABF(fan, fanTriangles);
+  ASSERT_EQ(result.method, densecorr::FlattenMethod::ABF) << result.note;
+  EXPECT_TRUE(result.converged);
+  double apex = 0.0;
+  for (int k = 0; k < 6; ++k)
+  {
+    apex += result.angles[3 * k];
+  }
+  EXPECT_NEAR(apex, 2.0 * pi, 1e-9);
+  EXPECT_EQ(densecorr::measureDistortion(fan, fanTriangles, result.uv).flippedCount, 0);
+}
+
+TEST(ABF, RejectsPartsThatAreNotDisks)
+{
+  const auto expectError = [](const densecorr::TriangleMesh& mesh, const std::string& words)
+  {
+    try
+    {
+      densecorr::flattenABF(mesh.points, mesh.triangles);
+      ADD_FAILURE() << "no error; expected one saying '" << words << "'";
+    }
+    catch (const densecorr::Error& error)
+    {
+      EXPECT_NE(std::string(error.what()).find(words), std::string::npos) << error.what();
+    }
+  };
+  expectError(densecorr::testing::cgalMesh("sphere"), "closed");
+  expectError(wrappedGrid(12, 4, false), "2 boundary loops");
+  auto punctured = wrappedGrid(12, 8, true);
+  punctured.triangles.conservativeResize(punctured.triangleCount() - 1, 3);
+  expectError(punctured, "1 handle");
+  densecorr::TriangleMesh twoPieces;
+  twoPieces.points.resize(6, 3);
+  twoPieces.points << 0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0;
+  twoPieces.triangles.resize(2, 3);
+  twoPieces.triangles << 0, 1, 2, 3, 4, 5;
+  expectError(twoPieces, "2 connected components");
+  auto notFinite =
+    gridSurface(2, 2, [](double s, double t) { return Eigen::RowVector3d(s, t, 0); });
+  notFinite.points(4, 2) = std::nan("");
+  expectError(notFinite, "not finite");
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/AngleReconstruction.h"
-#include "densecorr/Distortion.h"
 #include "densecorr/DiskTopology.h"
+#include "densecorr/Distortion.h"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +72,8 @@ TEST(AngleReconstruction, ReproducesAPlanarMeshFromTwoPins)
   const Eigen::VectorXd angles = densecorr::cornerAngles(mesh.points, mesh.triangles);
   densecorr::Indices pinned(2);
   pinned << 0, mesh.vertexCount() - 1;
-  const auto uv = densecorr::reconstructFromAngles(mesh.triangles, angles, pinned, pinnedRows(truth, pinned));
+  const auto uv =
+    densecorr::reconstructFromAngles(mesh.triangles, angles, pinned, pinnedRows(truth, pinned));
   EXPECT_LT((uv - truth).cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -82,7 +83,8 @@ TEST(AngleReconstruction, ReproducesASimilarityImageFromAllBoundaryPins)
   const Eigen::Matrix2d similarity = 2.5 * Eigen::Rotation2Dd(1.2).toRotationMatrix();
   const densecorr::Points2 truth =
     (mesh.points.leftCols<2>() * similarity.transpose()).rowwise() + Eigen::RowVector2d(4.0, -1.0);
-  const densecorr::Indices boundary = densecorr::diskBoundaryLoop(mesh.triangles, mesh.vertexCount());
+  const densecorr::Indices boundary =
+    densecorr::diskBoundaryLoop(mesh.triangles, mesh.vertexCount());
   const auto uv = densecorr::reconstructFromAngles(mesh.triangles,
     densecorr::cornerAngles(mesh.points, mesh.triangles), boundary, pinnedRows(truth, boundary));
   EXPECT_LT((uv - truth).cwiseAbs().maxCoeff(), 1e-11);
@@ -124,7 +126,7 @@ TEST(AngleReconstruction, NeedleAnglesStayFinite)
 {
   const auto mesh = jitteredGrid(4);
   Eigen::VectorXd angles = densecorr::cornerAngles(mesh.points, mesh.triangles);
-  angles.segment<3>(0) << 0.0, 0.0, pi; // a collapsed triangle
+  angles.segment<3>(0) << 0.0, 0.0, pi;         // a collapsed triangle
   angles.segment<3>(3) << 1e-9, pi / 2, pi / 2; // a needle
   densecorr::Indices pinned(2);
   pinned << 0, 24;
@@ -137,18 +139,20 @@ TEST(AngleReconstruction, RejectsBadPins)
 {
   const auto mesh = jitteredGrid(3);
   const Eigen::VectorXd angles = densecorr::cornerAngles(mesh.points, mesh.triangles);
-  const auto reconstruct = [&](std::initializer_list<int> pins, const densecorr::Points2& where) {
+  const auto reconstruct = [&](std::initializer_list<int> pins, const densecorr::Points2& where)
+  {
     densecorr::Indices pinned(static_cast<Eigen::Index>(pins.size()));
     std::copy(pins.begin(), pins.end(), pinned.data());
     return densecorr::reconstructFromAngles(mesh.triangles, angles, pinned, where);
   };
   const densecorr::Points2 two = (densecorr::Points2(2, 2) << 0, 0, 1, 0).finished();
-  EXPECT_THROW(reconstruct({ 0 }, two.topRows<1>()), densecorr::Error);
-  EXPECT_THROW(reconstruct({ 0, 0 }, two), densecorr::Error);
-  EXPECT_THROW(reconstruct({ 0, 16 }, two), densecorr::Error);
-  EXPECT_THROW(reconstruct({ 0, 1, 2 }, two), densecorr::Error);
-  EXPECT_THROW(reconstruct({ 0, 1 }, densecorr::Points2::Zero(2, 2)), densecorr::Error);
-  EXPECT_THROW(densecorr::reconstructFromAngles(mesh.triangles, angles.head(5), densecorr::Indices::LinSpaced(2, 0, 1), two),
+  EXPECT_THROW(reconstruct({0}, two.topRows<1>()), densecorr::Error);
+  EXPECT_THROW(reconstruct({0, 0}, two), densecorr::Error);
+  EXPECT_THROW(reconstruct({0, 16}, two), densecorr::Error);
+  EXPECT_THROW(reconstruct({0, 1, 2}, two), densecorr::Error);
+  EXPECT_THROW(reconstruct({0, 1}, densecorr::Points2::Zero(2, 2)), densecorr::Error);
+  EXPECT_THROW(densecorr::reconstructFromAngles(
+                 mesh.triangles, angles.head(5), densecorr::Indices::LinSpaced(2, 0, 1), two),
     densecorr::Error);
-  EXPECT_NO_THROW(reconstruct({ 0, 15 }, two));
+  EXPECT_NO_THROW(reconstruct({0, 15}, two));
 }

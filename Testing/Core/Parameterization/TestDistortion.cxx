@@ -18,7 +18,8 @@ densecorr::TriangleMesh planarGrid(int n)
   {
     for (int i = 0; i <= n; ++i)
     {
-      const double jitter = (i > 0 && i < n && j > 0 && j < n) ? 0.2 * std::sin(7.0 * i + 3.0 * j) : 0.0;
+      const double jitter =
+        (i > 0 && i < n && j > 0 && j < n) ? 0.2 * std::sin(7.0 * i + 3.0 * j) : 0.0;
       mesh.points.row(j * (n + 1) + i) << (i + jitter) / n, (j - jitter) / n, 0.0;
     }
   }
@@ -46,7 +47,8 @@ TEST(Distortion, IsometryIsExactlyOne)
   const auto mesh = planarGrid(8);
   const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(0.7).toRotationMatrix();
   // A similarity: the area normalisation removes its scale.
-  const auto d = densecorr::measureDistortion(mesh.points, mesh.triangles, affineImage(mesh.points, 3.0 * rotation));
+  const auto d = densecorr::measureDistortion(
+    mesh.points, mesh.triangles, affineImage(mesh.points, 3.0 * rotation));
   EXPECT_NEAR(d.stretchL2, 1.0, 1e-12);
   EXPECT_NEAR(d.stretchLinf, 1.0, 1e-12);
   EXPECT_NEAR(d.angleErrorMax, 0.0, 1e-12);
@@ -63,7 +65,8 @@ TEST(Distortion, AffineMapHasItsSingularValues)
   const auto mesh = planarGrid(6);
   const Eigen::Matrix2d A = Eigen::Rotation2Dd(0.4).toRotationMatrix() *
     Eigen::Vector2d(3.0, 1.5).asDiagonal() * Eigen::Rotation2Dd(-1.1).toRotationMatrix();
-  const auto d = densecorr::measureDistortion(mesh.points, mesh.triangles, affineImage(mesh.points, A));
+  const auto d =
+    densecorr::measureDistortion(mesh.points, mesh.triangles, affineImage(mesh.points, A));
   const double l2 = std::sqrt((2.0 + 0.5) / 2.0);
   for (int f = 0; f < mesh.triangleCount(); ++f)
   {
@@ -94,8 +97,9 @@ TEST(Distortion, PartStretchIsAreaWeighted)
   // Face 0: the plane-to-3-D Jacobian is diag(1 / 2, 2) / s.
   EXPECT_NEAR(d.faceStretchLinf[0], 2.0 / s, 1e-12);
   EXPECT_NEAR(d.faceStretchL2[0], std::sqrt((0.25 + 4.0) / 2.0) / s, 1e-12);
-  const double expected = std::sqrt(
-    (0.5 * d.faceStretchL2[0] * d.faceStretchL2[0] + 2.0 * d.faceStretchL2[1] * d.faceStretchL2[1]) / 2.5);
+  const double expected = std::sqrt((0.5 * d.faceStretchL2[0] * d.faceStretchL2[0] +
+                                      2.0 * d.faceStretchL2[1] * d.faceStretchL2[1]) /
+    2.5);
   EXPECT_NEAR(d.stretchL2, expected, 1e-12);
   EXPECT_DOUBLE_EQ(d.stretchLinf, std::max(d.faceStretchLinf[0], d.faceStretchLinf[1]));
 }
@@ -120,6 +124,7 @@ TEST(Distortion, CountsFlippedAndDegenerateTriangles)
 TEST(Distortion, RejectsMismatchedSizes)
 {
   const auto mesh = planarGrid(2);
-  EXPECT_THROW(densecorr::measureDistortion(mesh.points, mesh.triangles, densecorr::Points2::Zero(3, 2)),
+  EXPECT_THROW(
+    densecorr::measureDistortion(mesh.points, mesh.triangles, densecorr::Points2::Zero(3, 2)),
     densecorr::Error);
 }

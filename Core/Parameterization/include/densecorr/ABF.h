@@ -18,11 +18,12 @@ struct ABFOptions
   int maxIterations = 20;
   /// Converged when every constraint residual is at most this: triangle and
   /// planarity sums in radians, wheel conditions as the log of the ratio of
-  /// sine products (a relative error in edge lengths).
+  /// sine products (a relative error in edge lengths) ...
   double constraintTolerance = 1e-9;
-  /// ... and the energy is stationary: the largest entry of the gradient of
-  /// the Lagrangian with respect to the angles, each scaled by its optimal
-  /// angle (a relative angle change), is at most this.
+  /// ... and the energy is stationary: every entry of the gradient of the
+  /// Lagrangian with respect to the angles, divided by the energy's second
+  /// derivative 2 / beta^2 (so: the angle change it asks for, in radians), is
+  /// at most this.
   double stationarityTolerance = 1e-6;
   /// The optimal angles are clamped into [minimumAngle, maximumAngle]
   /// (radians), so that needles and caps get bounded weights 1/angle^2.
@@ -72,22 +73,29 @@ struct FlattenResult
 /// vertex to sum to 2 pi and clamped to the options' range, subject to: each
 /// triangle's angles sum to pi; each interior vertex's angles sum to 2 pi;
 /// each interior vertex's wheel closes (law of sines, in log form: the sum of
-/// log sin of the angles facing its outgoing edges equals that of the angles
-/// facing its incoming edges). Newton's method on the Lagrangian, with the
-/// Hessian approximated by the energy's (diagonal, as in ABF++), reduced as
-/// in ABF++ to a sparse symmetric positive definite system of two unknowns
-/// per interior vertex, solved by sparse Cholesky (AMD ordering, analysed
-/// once). Steps are shortened when needed to keep every angle in (0, pi).
-/// The angles are then turned into positions by reconstructFromAngles
-/// pinning two far-apart boundary vertices.
+/// log sin of the angles facing its incoming edges equals that of the angles
+/// facing its outgoing edges).
+///
+/// Newton's method on the Lagrangian from alpha = beta. In log form the
+/// Hessian is diagonal (floored at a tenth of the energy's to stay positive
+/// definite), so ABF++'s reduction to a sparse symmetric positive definite
+/// system of two unknowns per interior vertex is exact. That system is
+/// factorised by sparse Cholesky (AMD ordering, analysed once); later steps
+/// reuse the factorisation as the preconditioner of conjugate gradients and
+/// factorise anew only when those do not converge in 10 iterations. Steps
+/// keep every angle inside (0, pi) and are halved until they decrease an l1
+/// merit function or the gradient norm. The angles are then turned into
+/// positions by reconstructFromAngles pinning two far-apart boundary
+/// vertices, and scaled to the 3-D area.
 ///
 /// Falls back to flattenLSCM, saying why in `note`, when Newton does not
-/// converge within maxIterations, the system cannot be factorised, or the
-/// reconstruction has a flipped or degenerate triangle.
+/// converge within maxIterations, the reduced system is not positive
+/// definite, or the reconstruction fails or has a flipped triangle (signed
+/// area <= 0). Nearly degenerate triangles are only counted in the note.
 ///
 /// V: #V by 3; F: #F by 3 counter-clockwise triangles forming one disk.
-/// Throws densecorr::Error when the part is not a disk (see diskBoundaryLoop)
-/// or a position is not finite.
+/// Throws densecorr::Error when the part is not a disk (see diskBoundaryLoop),
+/// a position is not finite, or even the LSCM system cannot be factorised.
 FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& options = {});
 
 } // namespace densecorr

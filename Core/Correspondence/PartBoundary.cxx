@@ -59,17 +59,22 @@ PartBoundary partBoundary(const Points& V, const Triangles& F, const Indices& la
   {
     const int end = boundary.arcEnd(start);
     double length = 0.0;
-    for (int i = start; i != end; i = boundary.next(i))
+    // An arc may run all the way round, from a single landmark back to it.
+    int i = start;
+    do
     {
       length += boundary.edgeLength[i];
-    }
+      i = boundary.next(i);
+    } while (i != end);
     double along = 0.0;
-    for (int i = start; i != end; i = boundary.next(i))
+    i = start;
+    do
     {
       boundary.arcStart[i] = start;
       boundary.ratio[i] = length > 0.0 ? along / length : 0.0;
       along += boundary.edgeLength[i];
-    }
+      i = boundary.next(i);
+    } while (i != end);
     start = end;
     if (start == first)
     {

@@ -3,11 +3,12 @@
 #include "SyntheticMeshes.h"
 #include "densecorr/DiskTopology.h"
 #include "vtkDCABFFlattener.h"
+#include "vtkDCBoundaryTransfer.h"
+#include "vtkDCCageDeformer.h"
 #include "vtkDCCorrespondenceExtractor.h"
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
 
-#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
@@ -184,8 +185,8 @@ struct Extraction
 
 void extract(Extraction& run, vtkPolyData* source, vtkPolyData* target)
 {
-  run.extractor->SetInputData(0, source);
-  run.extractor->SetInputData(1, target);
+  run.extractor->SetSourceData(source);
+  run.extractor->SetTargetData(target);
   run.extractor->GlobalWarningDisplayOff();
   run.extractor->Update();
   run.extractor->GlobalWarningDisplayOn();
@@ -346,8 +347,8 @@ TEST(vtkDCCorrespondenceExtractor, FlattenedSphereMapsToItselfWithTheFormatsArra
   Extraction run;
   extract(run, flat, flat);
   ASSERT_EQ(run.error, "");
-  vtkPolyData* forward = run.extractor->GetSourceToTarget();
-  vtkPolyData* backward = run.extractor->GetTargetToSource();
+  vtkPolyData* forward = run.extractor->GetSourceOutput();
+  vtkPolyData* backward = run.extractor->GetTargetOutput();
   expectIdentity(sphere, forward, "Target");
   expectIdentity(sphere, backward, "Source");
   EXPECT_EQ(fieldValue(forward, "LocatedPointCount") + fieldValue(forward, "BoundaryPointCount") +
@@ -394,8 +395,8 @@ TEST(vtkDCCorrespondenceExtractor, CowWithAnInjectiveFlatteningMapsToItself)
   Extraction run;
   extract(run, flat, flat);
   ASSERT_EQ(run.error, "");
-  expectIdentity(cow, run.extractor->GetSourceToTarget(), "Target");
-  expectIdentity(cow, run.extractor->GetTargetToSource(), "Source");
+  expectIdentity(cow, run.extractor->GetSourceOutput(), "Target");
+  expectIdentity(cow, run.extractor->GetTargetOutput(), "Source");
 }
 
 TEST(vtkDCCorrespondenceExtractor, CowThroughTheABFFlattenerMapsToItselfWhereItDoesNotFold)
@@ -405,7 +406,7 @@ TEST(vtkDCCorrespondenceExtractor, CowThroughTheABFFlattenerMapsToItselfWhereItD
   Extraction run;
   extract(run, flat, flat);
   ASSERT_EQ(run.error, "");
-  vtkPolyData* forward = run.extractor->GetSourceToTarget();
+  vtkPolyData* forward = run.extractor->GetSourceOutput();
   expectInputMesh(forward, cow);
   const densecorr::Points images = expectImagesOnTheOtherMesh(forward, "Target", cow);
   const std::vector<bool> covered = coveredPoints(flat);
@@ -420,6 +421,50 @@ TEST(vtkDCCorrespondenceExtractor, CowThroughTheABFFlattenerMapsToItselfWhereItD
     }
   }
   EXPECT_GT(checked, 0.9 * cow->GetNumberOfPoints());
+}
+
+TEST(vtkDCCorrespondenceExtractor, SphereToEllipsoidThroughTheWholePipeline)
+{
+  // Stages 1-4 as filters, then the extractor: a non-isometric pair (the
+  // ellipsoid is the sphere scaled by 0.4, 0.6, 1), landmarks at equal ids.
+  const std::string landmarks = dt::testingDataPath("sphere_ellipsoid.landmarks.json");
+  auto sphere = densecorr::vtk::readMesh(dt::cgalMeshPath("sphere"));
+  auto ellipsoid = densecorr::vtk::readMesh(dt::cgalMeshPath("ellipsoid"));
+  vtkNew<vtkDCBoundaryTransfer> transfer;
+  transfer->SetSourceData(abfFlattened(cut(sphere, landmarks, 0)));
+  transfer->SetTargetData(abfFlattened(cut(ellipsoid, landmarks, 1)));
+  vtkNew<vtkDCCageDeformer> cage;
+  cage->SetSourceConnection(transfer->GetOutputPort(0));
+  cage->SetTargetConnection(transfer->GetOutputPort(1));
+  Extraction run;
+  run.extractor->SetSourceConnection(cage->GetOutputPort(0));
+  run.extractor->SetTargetConnection(cage->GetOutputPort(1));
+  run.extractor->Update();
+  ASSERT_STREQ(run.extractor->GetLastError(), "");
+  vtkPolyData* forward = run.extractor->GetSourceOutput();
+  vtkPolyData* backward = run.extractor->GetTargetOutput();
+  expectInputMesh(forward, sphere);
+  expectInputMesh(backward, ellipsoid);
+  const densecorr::Points onEllipsoid = expectImagesOnTheOtherMesh(forward, "Target", ellipsoid);
+  const densecorr::Points onSphere = expectImagesOnTheOtherMesh(backward, "Source", sphere);
+  // The landmarks, boundary (e0..e4) and interior (the poles), meet exactly.
+  for (vtkIdType landmark : {8, 11, 117, 0, 138, 70, 46})
+  {
+    EXPECT_LT(
+      (onEllipsoid.row(landmark) - Eigen::RowVector3d(ellipsoid->GetPoint(landmark))).norm(),
+      1e-9 * diagonal(ellipsoid))
+      << landmark;
+    EXPECT_LT((onSphere.row(landmark) - Eigen::RowVector3d(sphere->GetPoint(landmark))).norm(),
+      1e-9 * diagonal(sphere))
+      << landmark;
+  }
+  // Aligned parts: interior points fall inside their partners, up to a few
+  // boundary chords that cut a reflex corner.
+  for (vtkPolyData* output : {forward, backward})
+  {
+    EXPECT_LE(fieldValue(output, "ClosestPointCount"), 5);
+    EXPECT_LT(output->GetFieldData()->GetArray("MaxOutsideDistance")->GetComponent(0, 0), 1e-3);
+  }
 }
 
 TEST(vtkDCCorrespondenceExtractor, DifferentTriangulationsOfOneDiskMapByTheIdentity)
@@ -441,9 +486,9 @@ TEST(vtkDCCorrespondenceExtractor, DifferentTriangulationsOfOneDiskMapByTheIdent
   extract(run, withPlanarPoints(sourceCut, sourceUV), withPlanarPoints(targetCut, targetUV));
   ASSERT_EQ(run.error, "");
   const auto forward =
-    expectImagesOnTheOtherMesh(run.extractor->GetSourceToTarget(), "Target", target);
+    expectImagesOnTheOtherMesh(run.extractor->GetSourceOutput(), "Target", target);
   const auto backward =
-    expectImagesOnTheOtherMesh(run.extractor->GetTargetToSource(), "Source", source);
+    expectImagesOnTheOtherMesh(run.extractor->GetTargetOutput(), "Source", source);
   for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i)
   {
     ASSERT_LT(
@@ -454,8 +499,8 @@ TEST(vtkDCCorrespondenceExtractor, DifferentTriangulationsOfOneDiskMapByTheIdent
     ASSERT_LT(
       (backward.row(i) - Eigen::RowVector3d(target->GetPoint(i))).norm(), 1e-9 * diagonal(target));
   }
-  EXPECT_EQ(fieldValue(run.extractor->GetSourceToTarget(), "BoundaryPointCount"), 40);
-  EXPECT_EQ(fieldValue(run.extractor->GetTargetToSource(), "BoundaryPointCount"), 28);
+  EXPECT_EQ(fieldValue(run.extractor->GetSourceOutput(), "BoundaryPointCount"), 40);
+  EXPECT_EQ(fieldValue(run.extractor->GetTargetOutput(), "BoundaryPointCount"), 28);
 }
 
 TEST(vtkDCCorrespondenceExtractor, MissingArraysAndUnpairedPartsFailNamingTheCause)
@@ -467,7 +512,7 @@ TEST(vtkDCCorrespondenceExtractor, MissingArraysAndUnpairedPartsFailNamingTheCau
     Extraction run;
     extract(run, sphere, sphere);
     expectError(run.error, "source mesh: has no cell array 'PartId'; run the path cutter");
-    EXPECT_EQ(run.extractor->GetSourceToTarget()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(run.extractor->GetSourceOutput()->GetNumberOfPoints(), 0);
   }
   auto segmented = cut(sphere, dt::testingDataPath("sphere.landmarks.json"), 0);
   {

@@ -7,15 +7,17 @@
         by the ABF flattener and aligned pair by pair, so that partner parts share one plane
         frame. Parts are paired by the landmarks they contain. Each interior point of a part is
         located in its partner's planar triangulation (the closest triangle when it falls
-        outside by round-off); each boundary point keeps its arc between two landmarks and its
+        outside by round-off), except interior landmarks, which map onto their partners; each
+        boundary point keeps its arc between two landmarks and its
         ratio of 3-D arc length, so that the map is continuous across the cuts. The first output
         (source_to_target) is the source input mesh, points in input order, with the point
         arrays TargetCellId (a triangle of the target input mesh), TargetBarycentric (weights of
         its corners in cell order) and TargetPoint (the image on the target surface); the second
         output (target_to_source) is the target input mesh with SourceCellId, SourceBarycentric
         and SourcePoint. An input point no triangle uses gets cell id -1 and zero weights and
-        point. Field data on each output: LocatedPointCount, ClosestPointCount,
-        BoundaryPointCount and MaxOutsideDistance (relative to the partner part's size).
+        point. Field data on each output: LocatedPointCount, LandmarkPointCount,
+        ClosestPointCount, BoundaryPointCount and MaxOutsideDistance (relative to the partner
+        part's size).
       </Documentation>
       <InputProperty name="Source" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -45,7 +45,7 @@ endif()
 
 set(densecorr_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonSystem
-  FiltersCore FiltersGeneral FiltersModeling
+  FiltersCore FiltersGeneral FiltersModeling FiltersSources
   IOCore IOGeometry IOLegacy IOPLY IOXML IOImage
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle)
 if(DENSECORR_WRAP_PYTHON)

@@ -4,13 +4,26 @@ add_executable(densecorr
   CommandLine.cxx
   CutCommand.cxx
   FlattenCommand.cxx
+  MapCommand.cxx
+  MapPictures.cxx
   Output.cxx
   Progress.cxx)
+set(densecorr_app_modules
+  DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Pipeline)
 target_link_libraries(densecorr PRIVATE
-  ${densecorr_modules}
+  ${densecorr_app_modules}
   DenseCorr::Core
+  nlohmann_json::nlohmann_json
   VTK::CommonCore
   VTK::CommonDataModel
-  VTK::IOXML)
-vtk_module_autoinit(TARGETS densecorr MODULES ${densecorr_modules} VTK::IOXML)
+  VTK::FiltersCore
+  VTK::FiltersSources
+  VTK::IOImage
+  VTK::IOXML
+  VTK::RenderingCore
+  VTK::RenderingFreeType
+  VTK::InteractionStyle
+  VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS densecorr
+  MODULES ${densecorr_app_modules} VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 install(TARGETS densecorr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

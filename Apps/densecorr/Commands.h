@@ -23,6 +23,8 @@ int runCut(const std::vector<std::string>& args);
 extern const char* const cutUsage;
 int runFlatten(const std::vector<std::string>& args);
 extern const char* const flattenUsage;
+int runMap(const std::vector<std::string>& args);
+extern const char* const mapUsage;
 
 } // namespace densecorr::app
 

@@ -14,6 +14,8 @@ namespace
 using densecorr::app::Command;
 
 const Command commands[] = {
+  {"map", "the dense correspondence of two meshes from landmarks and closed paths",
+    densecorr::app::mapUsage, &densecorr::app::runMap},
   {"cut", "cut meshes along the closed paths of a landmark file into disk-like parts",
     densecorr::app::cutUsage, &densecorr::app::runCut},
   {"flatten", "flatten a disk mesh, or every part of a segmented mesh, with ABF++",

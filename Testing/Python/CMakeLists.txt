@@ -3,7 +3,8 @@
 set(python_test_environment
   ${densecorr_test_environment}
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${DENSECORR_PYTHON_DESTINATION}"
-  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
+  "DENSECORR_APP=$<TARGET_FILE:densecorr>")
 file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(test IN LISTS python_tests)
   get_filename_component(name "${test}" NAME_WE)

@@ -6,4 +6,6 @@ paraview_add_plugin(DenseCorrespondence
     vtkDCPathCutter.xml
     vtkDCABFFlattener.xml
     vtkDCBoundaryTransfer.xml
-    vtkDCCageDeformer.xml)
+    vtkDCCageDeformer.xml
+    vtkDCCorrespondenceExtractor.xml
+    vtkDCDenseCorrespondence.xml)

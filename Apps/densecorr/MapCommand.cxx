@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// densecorr map: the whole job, with its report (and pictures on request).
+#include "CommandLine.h"
+#include "Commands.h"
+#include "MapPictures.h"
+#include "Output.h"
+#include "Progress.h"
+
+#include "vtkDCDenseCorrespondence.h"
+#include "vtkDCPolyDataConversion.h"
+
+#include <nlohmann/json.hpp>
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+
+#include <chrono>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+namespace densecorr::app
+{
+
+const char* const mapUsage =
+  "usage: densecorr map SOURCE TARGET --landmarks L.json --output DIR\n"
+  "                     [--geodesic smooth|dijkstra] [--max-iterations N] [--pictures]\n"
+  "\n"
+  "Computes the dense correspondence of SOURCE and TARGET from the landmarks and\n"
+  "closed paths of L.json: cut, flatten, align boundaries, deform by cage, extract.\n"
+  "Writes DIR/source_to_target.vtp, DIR/target_to_source.vtp and DIR/report.json\n"
+  "(FORMATS.md); --pictures adds PNGs (needs a display: run under xvfb-run -a on a\n"
+  "headless machine). DIR appears only when the whole job succeeds.\n";
+
+namespace
+{
+using json = nlohmann::json;
+
+/// The per-part field arrays of `mesh` named here, as JSON values for part p.
+json partFigures(
+  vtkPolyData* mesh, int p, const std::vector<std::pair<const char*, const char*>>& names)
+{
+  json figures = json::object();
+  vtkFieldData* field = mesh->GetFieldData();
+  for (const auto& [array, key] : names)
+  {
+    if (auto* strings = vtkStringArray::SafeDownCast(field->GetAbstractArray(array)))
+    {
+      figures[key] = strings->GetValue(p);
+    }
+    else if (vtkDataArray* numbers = field->GetArray(array))
+    {
+      const double value = numbers->GetComponent(p, 0);
+      if (numbers->GetDataType() != VTK_DOUBLE && numbers->GetDataType() != VTK_FLOAT)
+      {
+        figures[key] = static_cast<long long>(value);
+      }
+      else
+      {
+        figures[key] = value;
+      }
+    }
+  }
+  return figures;
+}
+
+int flippedTriangles(vtkPolyData* planar)
+{
+  const auto mesh = densecorr::vtk::toTriangleMesh(planar, "aligned mesh");
+  int flipped = 0;
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    const Eigen::Vector3d a = mesh.points.row(mesh.triangles(f, 0));
+    const Eigen::Vector3d b = mesh.points.row(mesh.triangles(f, 1));
+    const Eigen::Vector3d c = mesh.points.row(mesh.triangles(f, 2));
+    flipped += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) <= 0.0 ? 1 : 0;
+  }
+  return flipped;
+}
+
+json partsReport(vtkDCDenseCorrespondence* job)
+{
+  vtkPolyData* segmented = job->GetSegmentedSource();
+  auto* landmarks =
+    vtkStringArray::SafeDownCast(segmented->GetFieldData()->GetAbstractArray("PartLandmarks"));
+  vtkPolyData* aligned = job->GetAlignedSource();
+  vtkPolyData* alignedTarget = job->GetAlignedTarget();
+  const std::vector<std::pair<const char*, const char*>> flattening = {{"PartMethod", "method"},
+    {"PartIterations", "iterations"}, {"PartConverged", "converged"},
+    {"PartStretchL2", "stretch_l2"}, {"PartStretchLinf", "stretch_linf"},
+    {"PartAngleErrorMean", "angle_error_mean"}, {"PartAngleErrorMax", "angle_error_max"},
+    {"PartFlipped", "flipped"}, {"PartSeconds", "seconds"}, {"PartNote", "note"}};
+  json parts = json::array();
+  for (vtkIdType p = 0; p < landmarks->GetNumberOfValues(); ++p)
+  {
+    const int q =
+      static_cast<int>(aligned->GetFieldData()->GetArray("PartPartner")->GetComponent(p, 0));
+    json part;
+    part["source_part"] = p;
+    part["target_part"] = q;
+    std::vector<std::string> names;
+    std::string list = landmarks->GetValue(p);
+    for (std::size_t start = 0; start < list.size();)
+    {
+      const std::size_t comma = std::min(list.find(',', start), list.size());
+      names.push_back(list.substr(start, comma - start));
+      start = comma + 1;
+    }
+    part["landmarks"] = names;
+    part["source_flattening"] = partFigures(job->GetFlatSource(), static_cast<int>(p), flattening);
+    part["target_flattening"] = partFigures(job->GetFlatTarget(), q, flattening);
+    const bool sourceGave =
+      aligned->GetFieldData()->GetArray("PartGaveBoundary")->GetComponent(p, 0) > 0;
+    part["boundary_from"] = sourceGave ? "source" : "target";
+    part["boundary_transfer"] =
+      partFigures(sourceGave ? alignedTarget : aligned, sourceGave ? q : static_cast<int>(p),
+        {{"PartTransferFlipped", "flipped"}, {"PartTransferRepaired", "repaired_vertices"}});
+    part["cage"] = partFigures(aligned, static_cast<int>(p),
+      {{"PartInteriorLandmarks", "interior_landmarks"}, {"PartCageTriangles", "cage_triangles"},
+        {"PartCageSteps", "steps"}, {"PartCageFlipped", "flipped"},
+        {"PartCageConverged", "converged"},
+        {"PartLandmarkResidualBefore", "landmark_residual_before"},
+        {"PartLandmarkResidualAfter", "landmark_residual_after"}});
+    parts.push_back(part);
+  }
+  return parts;
+}
+
+json extractionReport(vtkPolyData* mapped)
+{
+  json figures = json::object();
+  vtkFieldData* field = mapped->GetFieldData();
+  for (int a = 0; a < field->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = field->GetArray(a);
+    if (array && array->GetNumberOfTuples() == 1 && array->GetName())
+    {
+      figures[array->GetName()] = array->GetComponent(0, 0);
+    }
+  }
+  return figures;
+}
+
+json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double seconds)
+{
+  json stages = json::array();
+  for (int s = 0; s < vtkDCDenseCorrespondence::NUMBER_OF_STAGES; ++s)
+  {
+    stages.push_back(
+      {{"stage", vtkDCDenseCorrespondence::GetStageName(s)}, {"seconds", job->GetStageSeconds(s)}});
+  }
+  auto meshReport = [](const std::string& file, vtkPolyData* mapped)
+  {
+    return json{{"file", file}, {"points", mapped->GetNumberOfPoints()},
+      {"triangles", mapped->GetNumberOfCells()}};
+  };
+  return json{{"format", "densecorr-report"}, {"version", 1},
+    {"source", meshReport(line.positional()[0], job->GetSourceOutput())},
+    {"target", meshReport(line.positional()[1], job->GetTargetOutput())},
+    {"landmarks", line.required("landmarks")}, {"stages", stages}, {"total_seconds", seconds},
+    {"parts", partsReport(job)},
+    {"flipped_triangles",
+      {{"source", flippedTriangles(job->GetAlignedSource())},
+        {"target", flippedTriangles(job->GetAlignedTarget())}}},
+    {"extraction",
+      {{"source_to_target", extractionReport(job->GetSourceOutput())},
+        {"target_to_source", extractionReport(job->GetTargetOutput())}}}};
+}
+
+void printSummary(vtkDCDenseCorrespondence* job, const json& summary)
+{
+  std::cout << std::fixed << std::setprecision(3);
+  for (int s = 0; s < vtkDCDenseCorrespondence::NUMBER_OF_STAGES; ++s)
+  {
+    std::cout << std::setw(26) << std::left << vtkDCDenseCorrespondence::GetStageName(s)
+              << std::right << std::setw(8) << job->GetStageSeconds(s) << " s\n";
+  }
+  std::cout << std::setw(26) << std::left << "total" << std::right << std::setw(8)
+            << summary["total_seconds"].get<double>() << " s\n";
+  for (const auto& part : summary["parts"])
+  {
+    std::cout << "part " << part["source_part"] << " <-> " << part["target_part"] << ": stretch L2 "
+              << part["source_flattening"].value("stretch_l2", 0.0) << " / "
+              << part["target_flattening"].value("stretch_l2", 0.0) << ", boundary from "
+              << part["boundary_from"].get<std::string>() << ", cage folds "
+              << part["cage"].value("flipped", 0) << "\n";
+  }
+  std::cout << "flipped triangles: source " << summary["flipped_triangles"]["source"] << ", target "
+            << summary["flipped_triangles"]["target"] << "\n";
+}
+} // namespace
+
+int runMap(const std::vector<std::string>& args)
+{
+  const CommandLine line(args, {"landmarks", "output", "geodesic", "max-iterations"}, {"pictures"});
+  if (line.positional().size() != 2)
+  {
+    throw UsageError{"expected two meshes: SOURCE and TARGET"};
+  }
+  const std::string landmarks = line.required("landmarks");
+  StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
+  const auto start = std::chrono::steady_clock::now();
+  auto source = densecorr::vtk::readMesh(line.positional()[0]);
+  auto target = densecorr::vtk::readMesh(line.positional()[1]);
+  vtkNew<vtkDCDenseCorrespondence> job;
+  job->SetSourceData(source);
+  job->SetTargetData(target);
+  job->SetLandmarkFileName(landmarks.c_str());
+  job->SetGeodesicMethod(
+    line.choice("geodesic", {"smooth", "dijkstra"}, "smooth") == "smooth" ? 1 : 0);
+  job->SetMaxIterations(line.integer("max-iterations", 20, 0, 1000));
+  Progress progress;
+  progress.watch(job, "mapping");
+  job->Update();
+  progress.finish();
+  if (*job->GetLastError())
+  {
+    throw Error(job->GetLastError());
+  }
+  densecorr::vtk::writePolyData(
+    job->GetSourceOutput(), output.file("source_to_target.vtp").string());
+  densecorr::vtk::writePolyData(
+    job->GetTargetOutput(), output.file("target_to_source.vtp").string());
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  json summary = report(job, line, seconds);
+  if (line.has("pictures"))
+  {
+    summary["pictures"] = drawPictures(job, output.staging());
+  }
+  std::ofstream(output.file("report.json")) << summary.dump(2) << "\n";
+  output.commit();
+  printSummary(job, summary);
+  return 0;
+}
+
+} // namespace densecorr::app

@@ -1,0 +1,293 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "MapPictures.h"
+
+#include "vtkDCDenseCorrespondence.h"
+
+#include "densecorr/Mesh.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace densecorr::app
+{
+
+namespace
+{
+const double partPalette[][3] = {{0.90, 0.62, 0.35}, {0.45, 0.68, 0.85}, {0.60, 0.80, 0.50},
+  {0.85, 0.55, 0.70}, {0.75, 0.75, 0.45}, {0.55, 0.55, 0.80}};
+
+vtkSmartPointer<vtkRenderer> viewport(double x0, double x1)
+{
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetViewport(x0, 0.0, x1, 1.0);
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  return renderer;
+}
+
+void addMesh(vtkRenderer* renderer, vtkPolyData* mesh)
+{
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(mesh);
+  mapper->SetScalarModeToUsePointData();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+}
+
+/// A copy of `mesh` with RGB point colours from `colour(point id)`.
+template <typename Colour>
+vtkSmartPointer<vtkPolyData> coloured(vtkPolyData* mesh, Colour colour)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->CopyStructure(mesh);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("Colour");
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    const Eigen::Vector3d c = colour(i).cwiseMax(0.0).cwiseMin(1.0);
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb->SetTypedComponent(i, k, static_cast<unsigned char>(255.0 * c[k]));
+    }
+  }
+  copy->GetPointData()->SetScalars(rgb);
+  return copy;
+}
+
+Eigen::Vector3d point(vtkPolyData* mesh, vtkIdType i)
+{
+  double x[3];
+  mesh->GetPoint(i, x);
+  return Eigen::Vector3d(x[0], x[1], x[2]);
+}
+
+Eigen::Vector3d mappedPoint(vtkPolyData* mesh, const char* array, vtkIdType i)
+{
+  vtkDataArray* images = mesh->GetPointData()->GetArray(array);
+  return Eigen::Vector3d(
+    images->GetComponent(i, 0), images->GetComponent(i, 1), images->GetComponent(i, 2));
+}
+
+/// Colours given by position in the source's bounding box: neighbouring
+/// points look alike, so a good map carries smooth colours to smooth colours.
+struct PositionColour
+{
+  explicit PositionColour(vtkPolyData* source)
+  {
+    double bounds[6];
+    source->GetBounds(bounds);
+    low = Eigen::Vector3d(bounds[0], bounds[2], bounds[4]);
+    span = Eigen::Vector3d(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+             .cwiseMax(1e-12);
+  }
+  Eigen::Vector3d operator()(const Eigen::Vector3d& x) const
+  {
+    return (x - low).cwiseQuotient(span);
+  }
+  Eigen::Vector3d low, span;
+};
+
+/// A 3-D checkerboard of squares a tenth of the source's size.
+struct Checkerboard
+{
+  explicit Checkerboard(vtkPolyData* source)
+    : size(source->GetLength() / 12.0)
+  {
+  }
+  Eigen::Vector3d operator()(const Eigen::Vector3d& x) const
+  {
+    const long parity =
+      std::lround(std::floor(x.x() / size) + std::floor(x.y() / size) + std::floor(x.z() / size));
+    return parity % 2 == 0 ? Eigen::Vector3d(0.95, 0.95, 0.95) : Eigen::Vector3d(0.15, 0.25, 0.55);
+  }
+  double size;
+};
+
+void writePNG(vtkRenderWindow* window, const std::filesystem::path& file)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->Update();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(file.string().c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+}
+
+/// Renders source and target side by side, each from the same direction.
+void sideBySide(vtkPolyData* source, vtkPolyData* target, const std::filesystem::path& file,
+  const std::vector<vtkSmartPointer<vtkPolyData>>& sourceExtras = {},
+  const std::vector<vtkSmartPointer<vtkPolyData>>& targetExtras = {})
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(1400, 600);
+  auto left = viewport(0.0, 0.5);
+  auto right = viewport(0.5, 1.0);
+  addMesh(left, source);
+  addMesh(right, target);
+  for (const auto& extra : sourceExtras)
+  {
+    addMesh(left, extra);
+  }
+  for (const auto& extra : targetExtras)
+  {
+    addMesh(right, extra);
+  }
+  for (vtkRenderer* renderer : {left.Get(), right.Get()})
+  {
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Azimuth(30.0);
+    renderer->GetActiveCamera()->Elevation(15.0);
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Zoom(1.25);
+    window->AddRenderer(renderer);
+  }
+  writePNG(window, file);
+}
+
+vtkSmartPointer<vtkPolyData> partColoured(vtkPolyData* segmented)
+{
+  vtkDataArray* parts = segmented->GetCellData()->GetArray("PartId");
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->CopyStructure(segmented);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(segmented->GetNumberOfCells());
+  for (vtkIdType f = 0; f < segmented->GetNumberOfCells(); ++f)
+  {
+    const auto* c = partPalette[static_cast<int>(parts->GetComponent(f, 0)) % 6];
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb->SetTypedComponent(f, k, static_cast<unsigned char>(255.0 * c[k]));
+    }
+  }
+  copy->GetCellData()->SetScalars(rgb);
+  return copy;
+}
+
+vtkSmartPointer<vtkPolyData> tubes(vtkPolyData* paths, double radius)
+{
+  vtkNew<vtkTubeFilter> tube;
+  tube->SetInputData(paths);
+  tube->SetRadius(radius);
+  tube->SetNumberOfSides(8);
+  tube->Update();
+  auto result = vtkSmartPointer<vtkPolyData>::New();
+  result->CopyStructure(tube->GetOutput());
+  return result;
+}
+
+std::vector<vtkSmartPointer<vtkPolyData>> landmarkBalls(vtkPolyData* segmented, double radius)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> balls;
+  vtkDataArray* landmarks = segmented->GetPointData()->GetArray("LandmarkId");
+  std::vector<bool> drawn(1024, false);
+  for (vtkIdType i = 0; i < segmented->GetNumberOfPoints(); ++i)
+  {
+    const int l = static_cast<int>(landmarks->GetComponent(i, 0));
+    if (l < 0 || (l < 1024 && drawn[l]))
+    {
+      continue;
+    }
+    if (l < 1024)
+    {
+      drawn[l] = true;
+    }
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(segmented->GetPoint(i));
+    ball->SetRadius(radius);
+    ball->Update();
+    balls.push_back(
+      coloured(ball->GetOutput(), [](vtkIdType) { return Eigen::Vector3d(0.8, 0.1, 0.1); }));
+  }
+  return balls;
+}
+
+/// The aligned flattenings of each pair drawn over each other: source in
+/// red, target in blue, one pair beside the next.
+void overlaidFlattenings(
+  vtkPolyData* source, vtkPolyData* target, const std::filesystem::path& file)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(1400, 700);
+  auto renderer = viewport(0.0, 1.0);
+  for (const auto& [mesh, colour] : {std::make_pair(source, Eigen::Vector3d(0.85, 0.2, 0.2)),
+         std::make_pair(target, Eigen::Vector3d(0.2, 0.3, 0.85))})
+  {
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(mesh);
+    mapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetRepresentationToWireframe();
+    actor->GetProperty()->SetColor(colour.x(), colour.y(), colour.z());
+    actor->GetProperty()->SetOpacity(0.6);
+    renderer->AddActor(actor);
+  }
+  renderer->ResetCamera();
+  window->AddRenderer(renderer);
+  writePNG(window, file);
+}
+} // namespace
+
+nlohmann::json drawPictures(vtkDCDenseCorrespondence* job, const std::filesystem::path& directory)
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    throw Error("--pictures needs a display to render with; on a headless machine run the command "
+                "under 'xvfb-run -a'");
+  }
+  vtkPolyData* source = job->GetSourceOutput();
+  vtkPolyData* target = job->GetTargetOutput();
+  const double radius = 0.006 * source->GetLength();
+
+  vtkPolyData* segmentedSource = job->GetSegmentedSource();
+  vtkPolyData* segmentedTarget = job->GetSegmentedTarget();
+  auto sourceExtras = landmarkBalls(segmentedSource, 2 * radius);
+  sourceExtras.push_back(tubes(job->GetSourcePaths(), radius));
+  auto targetExtras =
+    landmarkBalls(segmentedTarget, 2 * radius * target->GetLength() / source->GetLength());
+  targetExtras.push_back(
+    tubes(job->GetTargetPaths(), radius * target->GetLength() / source->GetLength()));
+  sideBySide(partColoured(segmentedSource), partColoured(segmentedTarget), directory / "parts.png",
+    sourceExtras, targetExtras);
+
+  const Checkerboard checker(source);
+  sideBySide(coloured(source, [&](vtkIdType i) { return checker(point(source, i)); }),
+    coloured(target, [&](vtkIdType i) { return checker(mappedPoint(target, "SourcePoint", i)); }),
+    directory / "checkerboard.png");
+
+  const PositionColour colour(source);
+  sideBySide(coloured(source, [&](vtkIdType i) { return colour(point(source, i)); }),
+    coloured(target, [&](vtkIdType i) { return colour(mappedPoint(target, "SourcePoint", i)); }),
+    directory / "colours.png");
+
+  overlaidFlattenings(
+    job->GetAlignedSource(), job->GetAlignedTarget(), directory / "flattened.png");
+  return nlohmann::json::array({"parts.png", "checkerboard.png", "colours.png", "flattened.png"});
+}
+
+} // namespace densecorr::app

@@ -20,7 +20,7 @@ target_link_libraries(DenseCorrCore PRIVATE "${CHOLMOD_LIBRARY}" "${SUITESPARSEC
 target_compile_options(DenseCorrCore PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 
 # Each area adds its sources and its public headers (include/densecorr/).
-foreach(area IN ITEMS Common Segmentation Parameterization Correspondence)
+foreach(area IN ITEMS Common Segmentation Parameterization Correspondence Evaluation)
   add_subdirectory(${area})
   target_include_directories(DenseCorrCore PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${area}/include>

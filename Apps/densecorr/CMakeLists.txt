@@ -3,13 +3,17 @@ add_executable(densecorr
   main.cxx
   CommandLine.cxx
   CutCommand.cxx
+  EvaluateCommand.cxx
   FlattenCommand.cxx
   MapCommand.cxx
   MapPictures.cxx
   Output.cxx
-  Progress.cxx)
+  Pictures.cxx
+  Progress.cxx
+  SuiteCommand.cxx)
 set(densecorr_app_modules
-  DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Pipeline)
+  DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Pipeline
+  DenseCorr::Evaluation)
 target_link_libraries(densecorr PRIVATE
   ${densecorr_app_modules}
   DenseCorr::Core
@@ -21,6 +25,7 @@ target_link_libraries(densecorr PRIVATE
   VTK::IOImage
   VTK::IOXML
   VTK::RenderingCore
+  VTK::RenderingAnnotation
   VTK::RenderingFreeType
   VTK::InteractionStyle
   VTK::RenderingOpenGL2)

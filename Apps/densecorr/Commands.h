@@ -25,6 +25,10 @@ int runFlatten(const std::vector<std::string>& args);
 extern const char* const flattenUsage;
 int runMap(const std::vector<std::string>& args);
 extern const char* const mapUsage;
+int runEvaluate(const std::vector<std::string>& args);
+extern const char* const evaluateUsage;
+int runSuite(const std::vector<std::string>& args);
+extern const char* const suiteUsage;
 
 } // namespace densecorr::app
 

@@ -20,6 +20,10 @@ const Command commands[] = {
     densecorr::app::cutUsage, &densecorr::app::runCut},
   {"flatten", "flatten a disk mesh, or every part of a segmented mesh, with ABF++",
     densecorr::app::flattenUsage, &densecorr::app::runFlatten},
+  {"evaluate", "measure a mapping: isopoint error, and error against ground truth",
+    densecorr::app::evaluateUsage, &densecorr::app::runEvaluate},
+  {"suite", "write the benchmark pairs with exact ground truth", densecorr::app::suiteUsage,
+    &densecorr::app::runSuite},
 };
 
 void printHelp(std::ostream& out)

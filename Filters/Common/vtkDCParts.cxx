@@ -33,7 +33,8 @@ std::vector<std::vector<int>> trianglesOfParts(vtkPolyData* mesh)
   {
     if (parts[p].empty())
     {
-      throw Error("part " + std::to_string(p) + " has no triangles (PartId values must be 0, 1, 2, ...)");
+      throw Error(
+        "part " + std::to_string(p) + " has no triangles (PartId values must be 0, 1, 2, ...)");
     }
   }
   return parts;

@@ -36,6 +36,7 @@ struct vtkDCDenseCorrespondence::Internals
   vtkNew<vtkCallbackCommand> Warnings;
   vtkNew<vtkCallbackCommand> Silence;
   std::array<double, NUMBER_OF_STAGES> Seconds{};
+  /// The stage running now.
   int Running = 0;
 
   Internals()
@@ -48,6 +49,15 @@ struct vtkDCDenseCorrespondence::Internals
     this->Cage->SetTargetConnection(this->Transfer->GetOutputPort(1));
     this->Extractor->SetInputConnection(0, this->Cage->GetOutputPort(0));
     this->Extractor->SetInputConnection(1, this->Cage->GetOutputPort(1));
+  }
+
+  /// Updates stage s and times it.
+  void run(int s)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    this->stage(s)->Update();
+    this->Seconds[s] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
   vtkDCAlgorithm* stage(int s) const
@@ -79,29 +89,11 @@ vtkDCDenseCorrespondence::vtkDCDenseCorrespondence()
   : Stages(std::make_unique<Internals>())
 {
   this->Stages->Progress->SetClientData(this);
-  this->Stages->Progress->SetCallback(
-    [](vtkObject*, unsigned long, void* clientData, void* callData)
-    {
-      auto* self = static_cast<vtkDCDenseCorrespondence*>(clientData);
-      const int s = self->Stages->Running;
-      self->UpdateProgress(progressBefore(s) + stageWeight[s] * *static_cast<double*>(callData));
-    });
+  this->Stages->Progress->SetCallback(&vtkDCDenseCorrespondence::OnStageProgress);
   // The stages' warnings become this filter's, so that whoever watches it
   // hears them, named after their stage.
   this->Stages->Warnings->SetClientData(this);
-  this->Stages->Warnings->SetCallback(
-    [](vtkObject*, unsigned long, void* clientData, void* callData)
-    {
-      auto* self = static_cast<vtkDCDenseCorrespondence*>(clientData);
-      std::string text = callData ? static_cast<const char*>(callData) : "";
-      const auto start = text.find("): ");
-      text = start == std::string::npos ? text : text.substr(start + 3);
-      while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-      {
-        text.pop_back();
-      }
-      vtkWarningWithObjectMacro(self, << GetStageName(self->Stages->Running) << ": " << text);
-    });
+  this->Stages->Warnings->SetCallback(&vtkDCDenseCorrespondence::OnStageWarning);
   for (int s = 0; s < NUMBER_OF_STAGES; ++s)
   {
     this->Stages->stage(s)->AddObserver(vtkCommand::ProgressEvent, this->Stages->Progress);
@@ -187,21 +179,61 @@ void vtkDCDenseCorrespondence::ExecuteData(
   stages.FlattenSource->SetMaxIterations(this->MaxIterations);
   stages.FlattenTarget->SetMaxIterations(this->MaxIterations);
   stages.Seconds.fill(0.0);
+  // One stage at a time: the flattener's sparse Cholesky already keeps the
+  // cores busy (OpenBLAS), and two side by side were measured slower.
   for (int s = 0; s < NUMBER_OF_STAGES; ++s)
   {
     stages.Running = s;
-    const auto start = std::chrono::steady_clock::now();
-    vtkDCAlgorithm* stage = stages.stage(s);
-    stage->Update();
-    stages.Seconds[s] =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (*stage->GetLastError())
-    {
-      throw densecorr::Error(std::string(GetStageName(s)) + ": " + stage->GetLastError());
-    }
+    stages.run(s);
+    this->RequireSuccess(s);
   }
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(stages.Extractor->GetOutput(0));
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(stages.Extractor->GetOutput(1));
+}
+
+int vtkDCDenseCorrespondence::StageOf(vtkObject* caller) const
+{
+  int stage = 0;
+  while (stage + 1 < NUMBER_OF_STAGES && this->Stages->stage(stage) != caller)
+  {
+    ++stage;
+  }
+  return stage;
+}
+
+void vtkDCDenseCorrespondence::OnStageProgress(
+  vtkObject* caller, unsigned long, void* self, void* data)
+{
+  auto* job = static_cast<vtkDCDenseCorrespondence*>(self);
+  const int s = job->Stages->Running;
+  if (job->StageOf(caller) != s)
+  {
+    return;
+  }
+  job->UpdateProgress(progressBefore(s) + stageWeight[s] * *static_cast<double*>(data));
+}
+
+void vtkDCDenseCorrespondence::OnStageWarning(
+  vtkObject* caller, unsigned long, void* self, void* data)
+{
+  auto* job = static_cast<vtkDCDenseCorrespondence*>(self);
+  std::string text = data ? static_cast<const char*>(data) : "";
+  const auto start = text.find("): ");
+  text = start == std::string::npos ? text : text.substr(start + 3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  vtkWarningWithObjectMacro(job, << GetStageName(job->StageOf(caller)) << ": " << text);
+}
+
+void vtkDCDenseCorrespondence::RequireSuccess(int stage)
+{
+  const char* error = this->Stages->stage(stage)->GetLastError();
+  if (*error)
+  {
+    throw densecorr::Error(std::string(GetStageName(stage)) + ": " + error);
+  }
 }
 
 void vtkDCDenseCorrespondence::PrintSelf(ostream& os, vtkIndent indent)

@@ -86,6 +86,11 @@ protected:
   void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 private:
+  /// Throws the stage's error, named after it, if its last update failed.
+  void RequireSuccess(int stage);
+  int StageOf(vtkObject* caller) const;
+  static void OnStageProgress(vtkObject* caller, unsigned long event, void* self, void* data);
+  static void OnStageWarning(vtkObject* caller, unsigned long event, void* self, void* data);
   struct Internals;
   std::unique_ptr<Internals> Stages;
   char* LandmarkFileName = nullptr;

@@ -1,3 +1,3 @@
-foreach(area IN ITEMS Common Segmentation Parameterization Correspondence)
+foreach(area IN ITEMS Common Segmentation Parameterization Correspondence Evaluation)
   add_subdirectory(${area})
 endforeach()

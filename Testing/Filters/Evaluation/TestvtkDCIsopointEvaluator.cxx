@@ -4,7 +4,9 @@
 #include "vtkDCMeshMap.h"
 #include "vtkDCPolyDataConversion.h"
 
+#include "densecorr/GeodesicDistance.h"
 #include "densecorr/GroundTruth.h"
+#include "densecorr/SuiteGenerator.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -16,7 +18,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <sstream>
+#include <utility>
 
 namespace
 {
@@ -86,7 +90,7 @@ TEST(vtkDCIsopointEvaluator, IdentityMapHasZeroErrors)
   EXPECT_EQ(sourcePoints->GetFieldData()->GetArray("IsocurveLevels")->GetNumberOfTuples(), 7);
   EXPECT_LT(fieldValue(sourcePoints, "IsopointErrorMax"), 1e-12);
   EXPECT_EQ(fieldValue(sourcePoints, "GroundTruthErrorMax"), 0.0);
-  EXPECT_EQ(fieldValue(sourcePoints, "GroundTruthSampleCount"), 200);
+  EXPECT_EQ(fieldValue(sourcePoints, "GroundTruthSampleCount"), 1000);
   EXPECT_EQ(fieldValue(sourcePoints, "GroundTruthWithin", 0), 1.0);
   // The seed is the landmark's face point.
   const Eigen::Vector3d seed = densecorr::position(bull,
@@ -111,7 +115,7 @@ TEST(vtkDCIsopointEvaluator, IdentityMapHasZeroErrors)
   evaluator->Print(print);
   for (const char* parameter :
     {"LandmarkFileName", "SeedLandmark: tail", "SeedVertex: -1", "NumberOfIsocurves: 7",
-      "DistanceMethod: AUTOMATIC", "GroundTruthFileName", "GroundTruthSampleSize: 200"})
+      "DistanceMethod: AUTOMATIC", "GroundTruthFileName", "GroundTruthSampleSize: 1000"})
   {
     EXPECT_NE(print.str().find(parameter), std::string::npos) << parameter;
   }
@@ -148,5 +152,71 @@ TEST(vtkDCIsopointEvaluator, UnknownSeedLandmarkIsNamed)
   EXPECT_NE(
     std::string(evaluator->GetLastError()).find("has no landmark 'nose'"), std::string::npos)
     << evaluator->GetLastError();
+}
+} // namespace
+
+namespace
+{
+/// The small suite, evaluated through the filter with its exact maps: the
+/// ground-truth error is zero, and the isopoint error only what the two
+/// tessellations' piecewise-linear interpolation leaves (Core's
+/// TestIsopoints derives its bound, 2 eps_S + 3 eps_T).
+TEST(vtkDCIsopointEvaluator, SuiteExactMapsHaveZeroGroundTruthError)
+{
+  for (const auto& c : densecorr::generateSuite(densecorr::SuiteSize::Small))
+  {
+    SCOPED_TRACE(c.name);
+    const std::string gt = densecorr::testing::outputPath(c.name + ".gt.csv");
+    const std::string landmarks = densecorr::testing::outputPath(c.name + ".landmarks.json");
+    densecorr::writeGroundTruth(c.truth, c.target, gt);
+    densecorr::writeLandmarks(c.landmarks, landmarks);
+    vtkNew<vtkDCIsopointEvaluator> evaluator;
+    evaluator->SetInputData(
+      0, densecorr::vtk::mappingPolyData(c.source, c.sourceToTarget, "Target"));
+    evaluator->SetInputData(
+      1, densecorr::vtk::mappingPolyData(c.target, c.targetToSource, "Source"));
+    evaluator->SetLandmarkFileName(landmarks.c_str());
+    evaluator->SetGroundTruthFileName(gt.c_str());
+    evaluator->Update();
+    ASSERT_STREQ(evaluator->GetLastError(), "");
+    vtkPolyData* summary = evaluator->GetOutput(0);
+    EXPECT_LT(fieldValue(summary, "GroundTruthErrorMax"), 1e-12);
+    const double scale = std::sqrt(fieldValue(summary, "SourceArea"));
+    std::cout << c.name << ": " << summary->GetNumberOfPoints() << " isopoints, error mean "
+              << fieldValue(summary, "IsopointErrorMean") / scale << ", max "
+              << fieldValue(summary, "IsopointErrorMax") / scale << " (over sqrt(area))\n";
+    EXPECT_LT(fieldValue(summary, "IsopointErrorMax") / scale, 0.01);
+  }
+}
+} // namespace
+
+namespace
+{
+/// Each DistanceMethod reaches Core as the method it names.
+TEST(vtkDCIsopointEvaluator, DistanceMethodIsPassedOn)
+{
+  const TriangleMesh eight = densecorr::testing::cgalMesh("eight");
+  const MeshMap map = identityMap(eight);
+  const densecorr::SurfaceGeodesics geodesics(eight);
+  densecorr::SurfacePoint seed;
+  seed.vertex = 0;
+  seed.triangle = map.triangle[0];
+  for (const auto& [property, method] :
+    {std::pair{vtkDCIsopointEvaluator::EXACT, densecorr::DistanceMethod::Exact},
+      std::pair{vtkDCIsopointEvaluator::HEAT, densecorr::DistanceMethod::Heat}})
+  {
+    vtkNew<vtkDCIsopointEvaluator> evaluator;
+    evaluator->SetInputData(0, densecorr::vtk::mappingPolyData(eight, map, "Target"));
+    evaluator->SetInputData(1, densecorr::vtk::mappingPolyData(eight, map, "Source"));
+    evaluator->SetDistanceMethod(property);
+    evaluator->Update();
+    ASSERT_STREQ(evaluator->GetLastError(), "");
+    const Eigen::VectorXd expected = geodesics.distancesFrom(seed, method);
+    vtkDataArray* distance = evaluator->GetOutput(3)->GetPointData()->GetArray("SeedDistance");
+    for (int v = 0; v < eight.vertexCount(); ++v)
+    {
+      ASSERT_EQ(distance->GetComponent(v, 0), expected[v]) << "method " << property;
+    }
+  }
 }
 } // namespace

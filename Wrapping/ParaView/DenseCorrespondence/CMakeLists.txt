@@ -8,4 +8,5 @@ paraview_add_plugin(DenseCorrespondence
     vtkDCBoundaryTransfer.xml
     vtkDCCageDeformer.xml
     vtkDCCorrespondenceExtractor.xml
-    vtkDCDenseCorrespondence.xml)
+    vtkDCDenseCorrespondence.xml
+    vtkDCIsopointEvaluator.xml)

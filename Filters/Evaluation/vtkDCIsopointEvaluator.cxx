@@ -1,0 +1,327 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkDCIsopointEvaluator.h"
+
+#include "vtkDCMeshMap.h"
+#include "vtkDCPolyDataConversion.h"
+
+#include "densecorr/GeodesicDistance.h"
+#include "densecorr/GroundTruth.h"
+#include "densecorr/Isopoints.h"
+#include "densecorr/Landmarks.h"
+#include "densecorr/MeshValidation.h"
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkDCIsopointEvaluator);
+
+namespace
+{
+using densecorr::Error;
+using densecorr::MeshMap;
+using densecorr::TriangleMesh;
+
+TriangleMesh readMesh(vtkPolyData* polyData, const std::string& what)
+{
+  if (!polyData || polyData->GetNumberOfPolys() == 0)
+  {
+    throw Error(what + ": no triangles (expected " + what + ".vtp of a mapping directory)");
+  }
+  return densecorr::vtk::toTriangleMesh(densecorr::vtk::triangulateInOrder(polyData), what);
+}
+
+std::vector<densecorr::SurfacePoint> imagesOf(const MeshMap& map)
+{
+  std::vector<densecorr::SurfacePoint> images(static_cast<std::size_t>(map.triangle.size()));
+  for (Eigen::Index v = 0; v < map.triangle.size(); ++v)
+  {
+    images[v].triangle = map.triangle[v];
+    images[v].barycentric = map.barycentric.row(v).transpose();
+  }
+  return images;
+}
+
+/// RGB from the position in the mesh's bounding box: nearby points get
+/// nearby colours, so a map's distortion shows as smeared colours.
+Eigen::MatrixXd positionColours(const TriangleMesh& mesh)
+{
+  const Eigen::RowVector3d low = mesh.points.colwise().minCoeff();
+  const Eigen::RowVector3d size =
+    (mesh.points.colwise().maxCoeff() - low).cwiseMax(std::numeric_limits<double>::min());
+  return (mesh.points.rowwise() - low).array().rowwise() / size.array();
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> colourArray(const Eigen::MatrixXd& colours)
+{
+  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  array->SetName("VertexColor");
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(colours.rows());
+  for (Eigen::Index v = 0; v < colours.rows(); ++v)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      array->SetComponent(v, k, std::round(255.0 * std::clamp(colours(v, k), 0.0, 1.0)));
+    }
+  }
+  return array;
+}
+
+/// Point cloud with one vertex cell per point.
+vtkSmartPointer<vtkPolyData> pointCloud(const std::vector<Eigen::Vector3d>& points)
+{
+  auto cloud = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> coordinates;
+  coordinates->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> vertices;
+  for (const auto& p : points)
+  {
+    const vtkIdType id = coordinates->InsertNextPoint(p.data());
+    vertices->InsertNextCell(1, &id);
+  }
+  cloud->SetPoints(coordinates);
+  cloud->SetVerts(vertices);
+  return cloud;
+}
+
+void addIsopointArrays(vtkPolyData* cloud, const densecorr::IsopointEvaluation& result)
+{
+  densecorr::Indices isocurve(result.sourceIsopoints.size());
+  for (std::size_t i = 0; i < result.sourceIsopoints.size(); ++i)
+  {
+    isocurve[i] = result.sourceIsopoints[i].isocurve;
+  }
+  cloud->GetPointData()->AddArray(densecorr::vtk::doubleArray("IsopointError", result.errors));
+  cloud->GetPointData()->AddArray(densecorr::vtk::intArray("Isocurve", isocurve));
+}
+
+densecorr::DistanceMethod coreDistanceMethod(int method)
+{
+  switch (method)
+  {
+    case vtkDCIsopointEvaluator::EXACT:
+      return densecorr::DistanceMethod::Exact;
+    case vtkDCIsopointEvaluator::HEAT:
+      return densecorr::DistanceMethod::Heat;
+    default:
+      return densecorr::DistanceMethod::Automatic;
+  }
+}
+
+void addValue(vtkFieldData* field, const char* name, double value)
+{
+  field->AddArray(densecorr::vtk::doubleArray(name, Eigen::VectorXd::Constant(1, value)));
+}
+} // namespace
+
+vtkDCIsopointEvaluator::vtkDCIsopointEvaluator()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(4);
+}
+
+vtkDCIsopointEvaluator::~vtkDCIsopointEvaluator()
+{
+  this->SetLandmarkFileName(nullptr);
+  this->SetSeedLandmark(nullptr);
+  this->SetGroundTruthFileName(nullptr);
+}
+
+densecorr::SurfacePoint vtkDCIsopointEvaluator::Seed(const TriangleMesh& source) const
+{
+  densecorr::SurfacePoint seed;
+  const bool landmarks = this->LandmarkFileName && *this->LandmarkFileName;
+  if (this->SeedVertex >= 0 || !landmarks)
+  {
+    seed.vertex = static_cast<int>(std::max<vtkIdType>(this->SeedVertex, 0));
+    if (seed.vertex >= source.vertexCount())
+    {
+      throw Error("vtkDCIsopointEvaluator: SeedVertex " + std::to_string(seed.vertex) +
+        " is not a point of the source (" + std::to_string(source.vertexCount()) + " points)");
+    }
+    for (int f = 0; f < source.triangleCount() && seed.triangle < 0; ++f)
+    {
+      if ((source.triangles.row(f).array() == seed.vertex).any())
+      {
+        seed.triangle = f;
+      }
+    }
+    if (seed.triangle < 0)
+    {
+      throw Error("vtkDCIsopointEvaluator: seed vertex " + std::to_string(seed.vertex) +
+        " is used by no triangle of the source");
+    }
+    return seed;
+  }
+  const auto file = densecorr::readLandmarks(this->LandmarkFileName);
+  if (file.landmarks.empty())
+  {
+    throw Error(std::string(this->LandmarkFileName) + ": no landmark to use as the seed");
+  }
+  const std::string name =
+    this->SeedLandmark && *this->SeedLandmark ? this->SeedLandmark : file.landmarks.front().name;
+  const int index = file.indexOf(name);
+  if (index < 0)
+  {
+    throw Error(
+      std::string(this->LandmarkFileName) + ": has no landmark '" + name + "' (SeedLandmark)");
+  }
+  return densecorr::resolveLandmarks(
+    file, densecorr::Side::Source, source, "source_to_target")[index];
+}
+
+void vtkDCIsopointEvaluator::ExecuteData(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* sourceData = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* targetData = vtkPolyData::GetData(inputVector[1], 0);
+  const TriangleMesh source = readMesh(sourceData, "source_to_target");
+  const TriangleMesh target = readMesh(targetData, "target_to_source");
+  const MeshMap sourceToTarget =
+    densecorr::vtk::readMeshMap(sourceData, "Target", target.triangleCount(), "source_to_target");
+  const MeshMap targetToSource =
+    densecorr::vtk::readMeshMap(targetData, "Source", source.triangleCount(), "target_to_source");
+  densecorr::requireUsableMesh(source, "source_to_target");
+  densecorr::requireUsableMesh(target, "target_to_source");
+  const densecorr::SurfacePoint seed = this->Seed(source);
+  this->UpdateProgress(0.05);
+
+  const densecorr::SurfaceGeodesics geodesics(source);
+  const Eigen::VectorXd distance =
+    geodesics.distancesFrom(seed, coreDistanceMethod(this->DistanceMethod));
+  this->UpdateProgress(0.4);
+  densecorr::IsopointOptions options;
+  options.isocurves = this->NumberOfIsocurves;
+  const auto result =
+    densecorr::evaluateIsopoints(source, target, sourceToTarget, targetToSource, distance, options);
+  this->UpdateProgress(0.6);
+
+  vtkPolyData* sourcePoints = vtkPolyData::GetData(outputVector, 0);
+  std::vector<Eigen::Vector3d> positions;
+  for (const auto& p : result.sourceIsopoints)
+  {
+    positions.push_back(p.position);
+  }
+  sourcePoints->ShallowCopy(pointCloud(positions));
+  addIsopointArrays(sourcePoints, result);
+  vtkFieldData* summary = sourcePoints->GetFieldData();
+  const auto statistics = densecorr::summarizeErrors(result.errors);
+  summary->AddArray(densecorr::vtk::doubleArray("IsocurveLevels", result.levels));
+  addValue(summary, "IsopointErrorMean", statistics.mean);
+  addValue(summary, "IsopointErrorMedian", statistics.median);
+  addValue(summary, "IsopointErrorMax", statistics.max);
+  addValue(summary, "SourceArea", densecorr::surfaceArea(source));
+  summary->AddArray(
+    densecorr::vtk::doubleArray("SeedPoint", densecorr::position(source, seed).transpose()));
+
+  vtkPolyData* targetPoints = vtkPolyData::GetData(outputVector, 1);
+  targetPoints->ShallowCopy(pointCloud(result.targetPositions));
+  addIsopointArrays(targetPoints, result);
+  const MeshMap carried = [&]
+  {
+    MeshMap map;
+    map.triangle.resize(result.targetIsopoints.size());
+    map.barycentric.resize(result.targetIsopoints.size(), 3);
+    for (std::size_t i = 0; i < result.targetIsopoints.size(); ++i)
+    {
+      map.triangle[i] = result.targetIsopoints[i].triangle;
+      map.barycentric.row(i) = result.targetIsopoints[i].barycentric.transpose();
+    }
+    return map;
+  }();
+  targetPoints->GetPointData()->AddArray(densecorr::vtk::idArray("TargetCellId", carried.triangle));
+  targetPoints->GetPointData()->AddArray(
+    densecorr::vtk::doubleArray("TargetBarycentric", carried.barycentric));
+
+  const Eigen::MatrixXd sourceColours = positionColours(source);
+  vtkPolyData* deformed = vtkPolyData::GetData(outputVector, 2);
+  deformed->ShallowCopy(densecorr::vtk::toPolyData(result.deformed));
+  deformed->GetPointData()->AddArray(densecorr::vtk::doubleArray("TargetPosition", target.points));
+  Eigen::MatrixXd carriedColours = Eigen::MatrixXd::Zero(target.vertexCount(), 3);
+  for (int v = 0; v < target.vertexCount(); ++v)
+  {
+    for (int k = 0; k < 3 && targetToSource.triangle[v] >= 0; ++k)
+    {
+      carriedColours.row(v) += targetToSource.barycentric(v, k) *
+        sourceColours.row(source.triangles(targetToSource.triangle[v], k));
+    }
+  }
+  deformed->GetPointData()->AddArray(colourArray(carriedColours));
+
+  TriangleMesh movedSource = source;
+  for (int v = 0; v < source.vertexCount(); ++v)
+  {
+    if (sourceToTarget.triangle[v] >= 0)
+    {
+      movedSource.points.row(v) = sourceToTarget.point.row(v);
+    }
+  }
+  vtkPolyData* deformedSource = vtkPolyData::GetData(outputVector, 3);
+  deformedSource->ShallowCopy(densecorr::vtk::toPolyData(movedSource));
+  deformedSource->GetPointData()->AddArray(colourArray(sourceColours));
+  deformedSource->GetPointData()->AddArray(densecorr::vtk::doubleArray("SeedDistance", distance));
+
+  if (this->GroundTruthFileName && *this->GroundTruthFileName)
+  {
+    const auto truth =
+      densecorr::readGroundTruth(this->GroundTruthFileName, source.vertexCount(), target);
+    densecorr::GroundTruthOptions truthOptions;
+    truthOptions.sampleSize = this->GroundTruthSampleSize;
+    const auto measured =
+      densecorr::evaluateGroundTruth(target, imagesOf(sourceToTarget), truth, truthOptions);
+    Eigen::VectorXd perVertex =
+      Eigen::VectorXd::Constant(source.vertexCount(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < measured.sample.size(); ++i)
+    {
+      perVertex[measured.sample[i]] = measured.errors[static_cast<Eigen::Index>(i)];
+    }
+    deformedSource->GetPointData()->AddArray(
+      densecorr::vtk::doubleArray("GroundTruthError", perVertex));
+    const auto& s = measured.statistics;
+    addValue(summary, "GroundTruthErrorMean", s.mean);
+    addValue(summary, "GroundTruthErrorMedian", s.median);
+    addValue(summary, "GroundTruthErrorP90", s.p90);
+    addValue(summary, "GroundTruthErrorMax", s.max);
+    addValue(summary, "GroundTruthSampleCount", s.count);
+    Eigen::VectorXd within(3);
+    for (int k = 0; k < 3; ++k)
+    {
+      within[k] = s.fractionWithin(densecorr::groundTruthThresholds[k]);
+    }
+    summary->AddArray(densecorr::vtk::doubleArray("GroundTruthWithin", within));
+  }
+}
+
+void vtkDCIsopointEvaluator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  const auto text = [](const char* value) { return value && *value ? value : "(none)"; };
+  os << indent << "LandmarkFileName: " << text(this->LandmarkFileName) << "\n";
+  os << indent << "SeedLandmark: " << text(this->SeedLandmark) << "\n";
+  os << indent << "SeedVertex: " << this->SeedVertex << "\n";
+  os << indent << "NumberOfIsocurves: " << this->NumberOfIsocurves << "\n";
+  os << indent << "DistanceMethod: "
+     << (this->DistanceMethod == EXACT     ? "EXACT"
+            : this->DistanceMethod == HEAT ? "HEAT"
+                                           : "AUTOMATIC")
+     << "\n";
+  os << indent << "GroundTruthFileName: " << text(this->GroundTruthFileName) << "\n";
+  os << indent << "GroundTruthSampleSize: " << this->GroundTruthSampleSize << "\n";
+}

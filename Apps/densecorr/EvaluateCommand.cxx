@@ -43,7 +43,7 @@ const char* const evaluateUsage =
   "source (a landmark's source location: NAME, or the file's first; or vertex N;\n"
   "vertex 0 without either) give isopoints, carried to the target; the isopoint error\n"
   "is measured on the deformed target (target vertices at their images on the source).\n"
-  "With --ground-truth (docs/GROUND_TRUTH.md), also the geodesic distance on the\n"
+  "With --ground-truth (docs/FORMATS.md), also the geodesic distance on the\n"
   "target between mapped and true points over sqrt(target area), on a reproducible\n"
   "sample of --sample source vertices (0: all).\n"
   "\n"

@@ -23,7 +23,7 @@ const char* const suiteUsage =
   "\n"
   "Writes the benchmark suite: pairs of meshes with exact ground truth, each in\n"
   "DIR/CASE/: source.vtp, target.vtp, landmarks.json (for 'densecorr map'),\n"
-  "ground_truth.csv (docs/GROUND_TRUTH.md) and exact/ (the exact mapping, in the\n"
+  "ground_truth.csv (docs/FORMATS.md) and exact/ (the exact mapping, in the\n"
   "format of 'densecorr map --output', for 'densecorr evaluate --mapping'). Cases:\n"
   "torus (genus 1, non-isometric warp, 4 closed paths) and sheet_bend (a disk, bent\n"
   "and stretched). small: a few thousand vertices per mesh; full: 16 times more.\n";

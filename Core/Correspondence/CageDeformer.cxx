@@ -491,6 +491,9 @@ double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundar
   bool strict = true;
   CDT cage = triangulateCage(cagePositions, boundarySize);
   auto coordinates = locate(cage, result.uv, cageOf);
+  // Triangles folded before the motion (by an earlier stage) may stay so;
+  // a step must not fold any other.
+  const int foldedBefore = flippedTriangles(F, result.uv);
   while (done < 1.0 && result.steps < options.maxSteps)
   {
     const double next = std::min(1.0, done + step);
@@ -500,7 +503,7 @@ double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundar
       trial.row(firstMoving + m) = paths[m].at(next);
     }
     Points2 moved = follow(result.uv, coordinates, trial, cageOf);
-    if (!cagePositive(cage, trial) || (strict && flippedTriangles(F, moved) > 0))
+    if (!cagePositive(cage, trial) || (strict && flippedTriangles(F, moved) > foldedBefore))
     {
       ++result.shortenedSteps;
       step *= 0.5;

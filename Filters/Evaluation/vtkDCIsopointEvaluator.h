@@ -22,7 +22,7 @@
  * landmark SeedLandmark of LandmarkFileName (the file's first landmark when
  * SeedLandmark is empty); with neither, vertex 0.
  *
- * With GroundTruthFileName (docs/GROUND_TRUTH.md), Kim et al. 2011's error of
+ * With GroundTruthFileName (docs/FORMATS.md), Kim et al. 2011's error of
  * each sampled source vertex: exact geodesic distance on the target between
  * its image and its true point, over sqrt(target area).
  *
@@ -99,7 +99,7 @@ public:
   ///@}
 
   ///@{
-  /// The ground-truth CSV (docs/GROUND_TRUTH.md); empty: no ground truth.
+  /// The ground-truth CSV (docs/FORMATS.md); empty: no ground truth.
   vtkSetStringMacro(GroundTruthFileName);
   vtkGetStringMacro(GroundTruthFileName);
   ///@}

@@ -14,7 +14,7 @@
 namespace densecorr
 {
 
-/// For each source vertex, its true location on the target (docs/GROUND_TRUTH.md).
+/// For each source vertex, its true location on the target (docs/FORMATS.md).
 struct GroundTruth
 {
   /// One location on the target per source vertex, in source point order;
@@ -22,7 +22,7 @@ struct GroundTruth
   std::vector<SurfacePoint> truth;
 };
 
-/// Parses a ground-truth CSV (docs/GROUND_TRUTH.md). Throws densecorr::Error
+/// Parses a ground-truth CSV (docs/FORMATS.md). Throws densecorr::Error
 /// naming fileName and the line when the header, a row's fields, the row
 /// count (sourceVertices), a triangle index (target.triangleCount()) or the
 /// weights (each in [0, 1], summing to 1 within 1e-6) are wrong.

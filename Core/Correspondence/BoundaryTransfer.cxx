@@ -18,13 +18,6 @@ namespace densecorr
 
 namespace
 {
-double signedArea(const Triangles& F, const Points2& uv, int f)
-{
-  const Eigen::Vector2d a = uv.row(F(f, 0));
-  const Eigen::Vector2d b = uv.row(F(f, 1));
-  const Eigen::Vector2d c = uv.row(F(f, 2));
-  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-}
 
 std::string landmarkName(int landmark, const std::vector<std::string>& names)
 {

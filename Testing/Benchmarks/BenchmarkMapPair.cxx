@@ -5,6 +5,7 @@
 // closed path. benchmark-map.sh then times `densecorr map` on it.
 //
 // usage: BenchmarkMapPair DIR [vertices (default 100000)]
+#include "SyntheticMeshes.h"
 #include "densecorr/Landmarks.h"
 
 #include <cmath>
@@ -30,8 +31,6 @@ TriangleMesh sphere(int vertices, const Shape& shape)
 {
   const int around = static_cast<int>(std::sqrt(vertices * 1.6));
   const int rings = std::max(3, vertices / around + 1);
-  TriangleMesh mesh;
-  mesh.points.resize(2 + around * (rings - 1), 3);
   auto place = [&](double theta, double phi)
   {
     const double r =
@@ -40,33 +39,7 @@ TriangleMesh sphere(int vertices, const Shape& shape)
       shape.stretch[1] * r * std::sin(theta) * std::sin(phi),
       shape.stretch[2] * r * std::cos(theta));
   };
-  mesh.points.row(0) = place(0.0, 0.0);
-  mesh.points.row(1) = place(M_PI, 0.0);
-  auto vertex = [&](int ring, int i) { return 2 + (ring - 1) * around + (i % around); };
-  for (int ring = 1; ring < rings; ++ring)
-  {
-    for (int i = 0; i < around; ++i)
-    {
-      mesh.points.row(vertex(ring, i)) = place(M_PI * ring / rings, 2 * M_PI * i / around);
-    }
-  }
-  std::vector<Eigen::Vector3i> triangles;
-  for (int i = 0; i < around; ++i)
-  {
-    triangles.emplace_back(0, vertex(1, i), vertex(1, i + 1));
-    triangles.emplace_back(1, vertex(rings - 1, i + 1), vertex(rings - 1, i));
-    for (int ring = 1; ring + 1 < rings; ++ring)
-    {
-      triangles.emplace_back(vertex(ring, i), vertex(ring + 1, i), vertex(ring + 1, i + 1));
-      triangles.emplace_back(vertex(ring, i), vertex(ring + 1, i + 1), vertex(ring, i + 1));
-    }
-  }
-  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t f = 0; f < triangles.size(); ++f)
-  {
-    mesh.triangles.row(static_cast<Eigen::Index>(f)) = triangles[f].transpose();
-  }
-  return mesh;
+  return densecorr::testing::latitudeLongitudeSphere(around, rings, place);
 }
 
 void writeOFF(const TriangleMesh& mesh, const std::string& fileName)

@@ -3,6 +3,7 @@
 // landmarks, smooth geodesics included, should take under 1 s.
 //
 // usage: BenchmarkPathCutter [faces (default 100000)] [repeats (default 5)]
+#include "SyntheticMeshes.h"
 #include "densecorr/PathCutter.h"
 
 #include <Eigen/Geometry>
@@ -23,41 +24,13 @@ TriangleMesh bumpySphere(int faces)
 {
   const int around = static_cast<int>(std::sqrt(faces / 1.6));
   const int rings = std::max(3, faces / (2 * around));
-  TriangleMesh mesh;
-  mesh.points.resize(2 + around * (rings - 1), 3);
   auto place = [](double theta, double phi)
   {
     const double r = 1.0 + 0.05 * std::sin(5 * theta) * std::cos(7 * phi);
     return Eigen::RowVector3d(r * std::sin(theta) * std::cos(phi),
       r * std::sin(theta) * std::sin(phi), r * std::cos(theta));
   };
-  mesh.points.row(0) = place(0.0, 0.0);
-  mesh.points.row(1) = place(M_PI, 0.0);
-  auto vertex = [&](int ring, int i) { return 2 + (ring - 1) * around + (i % around); };
-  for (int ring = 1; ring < rings; ++ring)
-  {
-    for (int i = 0; i < around; ++i)
-    {
-      mesh.points.row(vertex(ring, i)) = place(M_PI * ring / rings, 2 * M_PI * i / around);
-    }
-  }
-  std::vector<Eigen::Vector3i> triangles;
-  for (int i = 0; i < around; ++i)
-  {
-    triangles.emplace_back(0, vertex(1, i), vertex(1, i + 1));
-    triangles.emplace_back(1, vertex(rings - 1, i + 1), vertex(rings - 1, i));
-    for (int ring = 1; ring + 1 < rings; ++ring)
-    {
-      triangles.emplace_back(vertex(ring, i), vertex(ring + 1, i), vertex(ring + 1, i + 1));
-      triangles.emplace_back(vertex(ring, i), vertex(ring + 1, i + 1), vertex(ring, i + 1));
-    }
-  }
-  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t f = 0; f < triangles.size(); ++f)
-  {
-    mesh.triangles.row(static_cast<Eigen::Index>(f)) = triangles[f].transpose();
-  }
-  return mesh;
+  return densecorr::testing::latitudeLongitudeSphere(around, rings, place);
 }
 
 /// 25 landmarks on a wavy loop around the sphere, at the nearest vertices,

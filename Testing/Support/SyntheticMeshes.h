@@ -67,6 +67,39 @@ inline TriangleMesh grid(int nx, int ny, double h)
   return mesh;
 }
 
+/// A latitude-longitude sphere with `around` points per ring and `rings`
+/// bands, point (theta, phi) placed at place(theta, phi) (a row vector), the
+/// poles first: a closed genus-0 mesh of 2 around (rings - 1) triangles.
+template <typename Place>
+TriangleMesh latitudeLongitudeSphere(int around, int rings, Place place)
+{
+  TriangleMesh mesh;
+  mesh.points.resize(2 + around * (rings - 1), 3);
+  mesh.points.row(0) = place(0.0, 0.0);
+  mesh.points.row(1) = place(M_PI, 0.0);
+  auto vertex = [&](int ring, int i) { return 2 + (ring - 1) * around + (i % around); };
+  for (int ring = 1; ring < rings; ++ring)
+  {
+    for (int i = 0; i < around; ++i)
+    {
+      mesh.points.row(vertex(ring, i)) = place(M_PI * ring / rings, 2 * M_PI * i / around);
+    }
+  }
+  mesh.triangles.resize(2 * around * (rings - 1), 3);
+  int f = 0;
+  for (int i = 0; i < around; ++i)
+  {
+    mesh.triangles.row(f++) << 0, vertex(1, i), vertex(1, i + 1);
+    mesh.triangles.row(f++) << 1, vertex(rings - 1, i + 1), vertex(rings - 1, i);
+    for (int ring = 1; ring + 1 < rings; ++ring)
+    {
+      mesh.triangles.row(f++) << vertex(ring, i), vertex(ring + 1, i), vertex(ring + 1, i + 1);
+      mesh.triangles.row(f++) << vertex(ring, i), vertex(ring + 1, i + 1), vertex(ring, i + 1);
+    }
+  }
+  return mesh;
+}
+
 /// Total area of the mesh's triangles.
 inline double surfaceArea(const TriangleMesh& mesh)
 {

@@ -101,4 +101,37 @@ int HalfedgeTopology::fanSize(int v) const
   return count;
 }
 
+int HalfedgeTopology::labelComponents(Indices& componentOfFace) const
+{
+  const int faces = faceCount();
+  componentOfFace.setConstant(faces, -1);
+  int count = 0;
+  std::vector<int> stack;
+  for (int seed = 0; seed < faces; ++seed)
+  {
+    if (componentOfFace[seed] >= 0)
+    {
+      continue;
+    }
+    componentOfFace[seed] = count;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const int twin = opposite_[halfedge(f, k)];
+        if (twin >= 0 && componentOfFace[face(twin)] < 0)
+        {
+          componentOfFace[face(twin)] = count;
+          stack.push_back(face(twin));
+        }
+      }
+    }
+    ++count;
+  }
+  return count;
+}
+
 } // namespace densecorr

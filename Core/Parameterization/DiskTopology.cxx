@@ -48,35 +48,8 @@ void checkTriangles(const Triangles& F, int vertexCount)
 
 int connectedComponentCount(const HalfedgeTopology& topology)
 {
-  const int faceCount = topology.faceCount();
-  std::vector<int> component(faceCount, -1);
-  std::vector<int> stack;
-  int count = 0;
-  for (int seed = 0; seed < faceCount; ++seed)
-  {
-    if (component[seed] >= 0)
-    {
-      continue;
-    }
-    component[seed] = count;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        const int twin = topology.opposite(HalfedgeTopology::halfedge(f, k));
-        if (twin >= 0 && component[HalfedgeTopology::face(twin)] < 0)
-        {
-          component[HalfedgeTopology::face(twin)] = count;
-          stack.push_back(HalfedgeTopology::face(twin));
-        }
-      }
-    }
-    ++count;
-  }
-  return count;
+  Indices component;
+  return topology.labelComponents(component);
 }
 
 void checkManifoldVertices(const HalfedgeTopology& topology, const Triangles& F)

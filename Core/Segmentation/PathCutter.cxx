@@ -366,33 +366,7 @@ std::vector<CutPart> findParts(
 {
   const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
   const int triangles = mesh.triangleCount();
-  partOfTriangle.setConstant(triangles, -1);
-  int parts = 0;
-  std::vector<int> stack;
-  for (int seed = 0; seed < triangles; ++seed)
-  {
-    if (partOfTriangle[seed] >= 0)
-    {
-      continue;
-    }
-    partOfTriangle[seed] = parts;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        const int twin = topology.opposite(HalfedgeTopology::halfedge(f, k));
-        if (twin >= 0 && partOfTriangle[HalfedgeTopology::face(twin)] < 0)
-        {
-          partOfTriangle[HalfedgeTopology::face(twin)] = parts;
-          stack.push_back(HalfedgeTopology::face(twin));
-        }
-      }
-    }
-    ++parts;
-  }
+  const int parts = topology.labelComponents(partOfTriangle);
   std::vector<CutPart> result(parts);
   std::vector<int> boundaryHalfedges(parts, 0);
   std::vector<int> partOfVertex(mesh.vertexCount(), -1);

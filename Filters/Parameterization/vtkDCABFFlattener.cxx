@@ -119,8 +119,7 @@ void vtkDCABFFlattener::ExecuteData(
     {
       throw densecorr::Error("part " + std::to_string(p) + ": " + error.what());
     }
-    const auto distortion =
-      densecorr::measureDistortion(positions, part.triangles, flat.uv);
+    const auto distortion = densecorr::measureDistortion(positions, part.triangles, flat.uv);
     if (flat.method != densecorr::FlattenMethod::ABF)
     {
       vtkWarningMacro(<< "part " << p << ": " << flat.note);

@@ -75,6 +75,10 @@ public:
   /// the number of triangles using v means v is a non-manifold vertex.
   int fanSize(int v) const;
 
+  /// Labels the triangles by edge-connected component, 0, 1, ... in order of
+  /// their first triangle; returns the number of components.
+  int labelComponents(Indices& componentOfFace) const;
+
   const Triangles& triangles() const { return triangles_; }
 
 private:

@@ -209,10 +209,7 @@ Points2 reconstructFromAngles(
     }
   }
 
-  // The normal equations square the condition number; Eigen's simplicial
-  // factorisation keeps them accurate where CHOLMOD's supernodal one was seen
-  // to lose pinned reconstructions of nearly folded parts.
-  const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver(normal.matrix());
+  const detail::SparseCholesky solver(normal.matrix());
   if (solver.info() != Eigen::Success)
   {
     throw Error("reconstructFromAngles: the least-squares system is singular (are the pins on "

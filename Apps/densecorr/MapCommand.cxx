@@ -7,7 +7,10 @@
 #include "Progress.h"
 
 #include "vtkDCDenseCorrespondence.h"
+#include "vtkDCParts.h"
 #include "vtkDCPolyDataConversion.h"
+
+#include "densecorr/BoundaryTransfer.h"
 
 #include <nlohmann/json.hpp>
 
@@ -69,16 +72,8 @@ json partFigures(
 
 int flippedTriangles(vtkPolyData* planar)
 {
-  const auto mesh = densecorr::vtk::toTriangleMesh(planar, "aligned mesh");
-  int flipped = 0;
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    const Eigen::Vector3d a = mesh.points.row(mesh.triangles(f, 0));
-    const Eigen::Vector3d b = mesh.points.row(mesh.triangles(f, 1));
-    const Eigen::Vector3d c = mesh.points.row(mesh.triangles(f, 2));
-    flipped += ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x()) <= 0.0 ? 1 : 0;
-  }
-  return flipped;
+  return densecorr::countFlipped(densecorr::vtk::toTriangleMesh(planar, "aligned mesh").triangles,
+    densecorr::vtk::planarPoints(planar));
 }
 
 json partsReport(vtkDCDenseCorrespondence* job)

@@ -34,10 +34,12 @@ struct GoalReached
 {
 };
 
-class StopAtGoalAStar : public boost::default_astar_visitor
+/// A search visitor (A* or Dijkstra, by its base) that stops at the goal.
+template <typename Visitor>
+class StopAtGoal : public Visitor
 {
 public:
-  explicit StopAtGoalAStar(GraphVertex goal)
+  explicit StopAtGoal(GraphVertex goal)
     : goal_(goal)
   {
   }
@@ -52,25 +54,8 @@ public:
 private:
   GraphVertex goal_;
 };
-
-class StopAtGoalDijkstra : public boost::default_dijkstra_visitor
-{
-public:
-  explicit StopAtGoalDijkstra(GraphVertex goal)
-    : goal_(goal)
-  {
-  }
-  void examine_vertex(GraphVertex u, const Graph&) const
-  {
-    if (u == goal_)
-    {
-      throw GoalReached{};
-    }
-  }
-
-private:
-  GraphVertex goal_;
-};
+using StopAtGoalAStar = StopAtGoal<boost::default_astar_visitor>;
+using StopAtGoalDijkstra = StopAtGoal<boost::default_dijkstra_visitor>;
 
 /// Admissible and consistent for Euclidean edge lengths: no edge path is
 /// shorter than the straight line.

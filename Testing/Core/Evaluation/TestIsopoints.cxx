@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DenseCorrTestData.h"
+#include "DenseCorrTestMaps.h"
 #include "SyntheticMeshes.h"
 #include "densecorr/GeodesicDistance.h"
 #include "densecorr/Isopoints.h"
@@ -15,24 +16,7 @@ namespace
 using densecorr::MeshMap;
 using densecorr::TriangleMesh;
 
-/// The identity map of a mesh: each vertex at a corner of one of its triangles.
-MeshMap identityMap(const TriangleMesh& mesh)
-{
-  MeshMap map;
-  map.triangle = densecorr::Indices::Constant(mesh.vertexCount(), -1);
-  map.barycentric = densecorr::Points::Zero(mesh.vertexCount(), 3);
-  map.point = mesh.points;
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int v = mesh.triangles(f, k);
-      map.triangle[v] = f;
-      map.barycentric.row(v) = Eigen::RowVector3d::Unit(k);
-    }
-  }
-  return map;
-}
+using densecorr::testing::identityMap;
 
 TEST(Isopoints, LevelsAreEvenlySpacedInsideTheRange)
 {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "SyntheticMeshes.h"
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/DiskTopology.h"
 #include "densecorr/Distortion.h"
@@ -16,8 +17,7 @@ constexpr double pi = 3.14159265358979323846;
 /// An irregular planar disk: a jittered n by n grid in the plane z = 0.
 densecorr::TriangleMesh jitteredGrid(int n)
 {
-  densecorr::TriangleMesh mesh;
-  mesh.points.resize((n + 1) * (n + 1), 3);
+  auto mesh = densecorr::testing::grid(n, n, 1.0 / n);
   for (int j = 0; j <= n; ++j)
   {
     for (int i = 0; i <= n; ++i)
@@ -25,16 +25,6 @@ densecorr::TriangleMesh jitteredGrid(int n)
       const double dx = 0.3 * std::sin(12.9898 * i + 78.233 * j);
       const double dy = 0.3 * std::cos(39.3468 * i + 11.135 * j);
       mesh.points.row(j * (n + 1) + i) << (i + dx) / n, (j + dy) / n, 0.0;
-    }
-  }
-  mesh.triangles.resize(2 * n * n, 3);
-  for (int j = 0, f = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const int v = j * (n + 1) + i;
-      mesh.triangles.row(f++) << v, v + 1, v + n + 2;
-      mesh.triangles.row(f++) << v, v + n + 2, v + n + 1;
     }
   }
   return mesh;

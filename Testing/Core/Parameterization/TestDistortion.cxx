@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "SyntheticMeshes.h"
 #include "densecorr/Distortion.h"
 
 #include <gtest/gtest.h>
@@ -12,8 +13,7 @@ namespace
 /// A jittered grid in the plane z = 0: n by n squares, two triangles each.
 densecorr::TriangleMesh planarGrid(int n)
 {
-  densecorr::TriangleMesh mesh;
-  mesh.points.resize((n + 1) * (n + 1), 3);
+  auto mesh = densecorr::testing::grid(n, n, 1.0 / n);
   for (int j = 0; j <= n; ++j)
   {
     for (int i = 0; i <= n; ++i)
@@ -21,16 +21,6 @@ densecorr::TriangleMesh planarGrid(int n)
       const double jitter =
         (i > 0 && i < n && j > 0 && j < n) ? 0.2 * std::sin(7.0 * i + 3.0 * j) : 0.0;
       mesh.points.row(j * (n + 1) + i) << (i + jitter) / n, (j - jitter) / n, 0.0;
-    }
-  }
-  mesh.triangles.resize(2 * n * n, 3);
-  for (int j = 0, f = 0; j < n; ++j)
-  {
-    for (int i = 0; i < n; ++i)
-    {
-      const int v = j * (n + 1) + i;
-      mesh.triangles.row(f++) << v, v + 1, v + n + 2;
-      mesh.triangles.row(f++) << v, v + n + 2, v + n + 1;
     }
   }
   return mesh;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DenseCorrTestData.h"
+#include "DenseCorrTestMaps.h"
 #include "vtkDCIsopointEvaluator.h"
 #include "vtkDCMeshMap.h"
 #include "vtkDCPolyDataConversion.h"
@@ -27,22 +28,7 @@ namespace
 using densecorr::MeshMap;
 using densecorr::TriangleMesh;
 
-MeshMap identityMap(const TriangleMesh& mesh)
-{
-  MeshMap map;
-  map.triangle = densecorr::Indices::Constant(mesh.vertexCount(), -1);
-  map.barycentric = densecorr::Points::Zero(mesh.vertexCount(), 3);
-  map.point = mesh.points;
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      map.triangle[mesh.triangles(f, k)] = f;
-      map.barycentric.row(mesh.triangles(f, k)) = Eigen::RowVector3d::Unit(k);
-    }
-  }
-  return map;
-}
+using densecorr::testing::identityMap;
 
 double fieldValue(vtkPolyData* data, const char* name, int component = 0)
 {

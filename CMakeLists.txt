@@ -31,6 +31,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.70 REQUIRED)
 find_package(CGAL 5.0 REQUIRED)
 find_package(nlohmann_json 3.9 REQUIRED)
+find_package(Threads REQUIRED)
 
 if(DENSECORR_CORE_ONLY)
   set(DENSECORR_USE_PARAVIEW OFF)

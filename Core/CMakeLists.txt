@@ -8,7 +8,7 @@ set_target_properties(DenseCorrCore PROPERTIES
 target_compile_features(DenseCorrCore PUBLIC cxx_std_17)
 target_link_libraries(DenseCorrCore
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json)
+  PRIVATE CGAL::CGAL Boost::boost nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
 # ABF++'s reduced system is factorised by CHOLMOD's supernodal Cholesky: with
 # OpenBLAS it is 3-5 times faster than Eigen's own on 200k-face parts.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)

@@ -5,6 +5,7 @@
 #include "vtkDCPolyDataConversion.h"
 
 #include "densecorr/BoundaryTransfer.h"
+#include "densecorr/Parallel.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -12,6 +13,8 @@
 #include <vtkIntArray.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
+
+#include <vector>
 
 vtkStandardNewMacro(vtkDCBoundaryTransfer);
 
@@ -36,6 +39,24 @@ bool targetIsReference(
   return pair.target.partValue("PartStretchLinf", targetPart) <
     pair.source.partValue("PartStretchLinf", sourcePart);
 }
+
+/// One part's points, gathered from its side, for a densecorr::FlatPart.
+struct GatheredPart
+{
+  GatheredPart(const densecorr::vtk::FlatSide& side, int part)
+    : positions(side.parts[part].gather(side.positions))
+    , uv(side.parts[part].gather(side.uv))
+    , landmark(side.parts[part].gather(side.landmark))
+    , triangles(side.parts[part].triangles)
+  {
+  }
+  densecorr::FlatPart view() const { return {positions, uv, triangles, landmark}; }
+
+  const densecorr::Points positions;
+  const densecorr::Points2 uv;
+  const Indices landmark;
+  const densecorr::Triangles& triangles;
+};
 
 /// Per-part figures of one side, stored as field data at the end.
 struct SideTable
@@ -69,36 +90,41 @@ void vtkDCBoundaryTransfer::ExecuteData(
   SideTable sourceTable(pair.source.parts.size());
   SideTable targetTable(pair.target.parts.size());
   const int parts = static_cast<int>(pair.source.parts.size());
+  std::vector<densecorr::BoundaryTransferResult> results(parts);
+  std::vector<char> fromTarget(parts);
+  densecorr::parallelFor(
+    parts,
+    [&](int p)
+    {
+      const int q = pair.pairing.targetOfSource[p];
+      fromTarget[p] = targetIsReference(this->Reference, pair, p, q);
+      const auto& referenceSide = fromTarget[p] ? pair.target : pair.source;
+      const auto& movingSide = fromTarget[p] ? pair.source : pair.target;
+      const GatheredPart reference(referenceSide, fromTarget[p] ? q : p);
+      const GatheredPart moving(movingSide, fromTarget[p] ? p : q);
+      try
+      {
+        results[p] =
+          densecorr::transferBoundary(reference.view(), moving.view(), pair.landmarkNames);
+      }
+      catch (const densecorr::Error& error)
+      {
+        throw densecorr::Error("source part " + std::to_string(p) + " and target part " +
+          std::to_string(q) + ": " + error.what());
+      }
+    },
+    [&](int done) { this->UpdateProgress(static_cast<double>(done) / parts); });
+
   for (int p = 0; p < parts; ++p)
   {
     const int q = pair.pairing.targetOfSource[p];
-    const bool fromTarget = targetIsReference(this->Reference, pair, p, q);
-    const auto& referenceSide = fromTarget ? pair.target : pair.source;
-    const auto& movingSide = fromTarget ? pair.source : pair.target;
-    const auto& referencePart = referenceSide.parts[fromTarget ? q : p];
-    const auto& movingPart = movingSide.parts[fromTarget ? p : q];
-    const densecorr::Points referencePositions = referencePart.gather(referenceSide.positions);
-    const densecorr::Points2 referenceUV = referencePart.gather(referenceSide.uv);
-    const Indices referenceLandmarks = referencePart.gather(referenceSide.landmark);
-    const densecorr::Points movingPositions = movingPart.gather(movingSide.positions);
-    const densecorr::Points2 movingUV = movingPart.gather(movingSide.uv);
-    const Indices movingLandmarks = movingPart.gather(movingSide.landmark);
-    densecorr::BoundaryTransferResult result;
-    try
-    {
-      result = densecorr::transferBoundary(
-        {referencePositions, referenceUV, referencePart.triangles, referenceLandmarks},
-        {movingPositions, movingUV, movingPart.triangles, movingLandmarks}, pair.landmarkNames);
-    }
-    catch (const densecorr::Error& error)
-    {
-      throw densecorr::Error("source part " + std::to_string(p) + " and target part " +
-        std::to_string(q) + ": " + error.what());
-    }
-    movingPart.scatter(result.uv, fromTarget ? sourceUV : targetUV);
-    auto& movingTable = fromTarget ? sourceTable : targetTable;
-    const int movingIndex = fromTarget ? p : q;
-    (fromTarget ? targetTable : sourceTable).gaveBoundary[fromTarget ? q : p] = 1;
+    const auto& result = results[p];
+    const int movingIndex = fromTarget[p] ? p : q;
+    (fromTarget[p] ? pair.source : pair.target)
+      .parts[movingIndex]
+      .scatter(result.uv, fromTarget[p] ? sourceUV : targetUV);
+    auto& movingTable = fromTarget[p] ? sourceTable : targetTable;
+    (fromTarget[p] ? targetTable : sourceTable).gaveBoundary[fromTarget[p] ? q : p] = 1;
     movingTable.flipped[movingIndex] = result.flipped;
     movingTable.repaired[movingIndex] = result.repairedVertices;
     sourceTable.partner[p] = q;
@@ -108,7 +134,6 @@ void vtkDCBoundaryTransfer::ExecuteData(
       vtkWarningMacro(<< "source part " << p << " and target part " << q << ": " << result.flipped
                       << " triangles stay folded after the boundary transfer");
     }
-    this->UpdateProgress(static_cast<double>(p + 1) / parts);
   }
   auto source = densecorr::vtk::withPlanarPoints(pair.source, sourceUV);
   auto target = densecorr::vtk::withPlanarPoints(pair.target, targetUV);

@@ -6,6 +6,7 @@
 
 #include "densecorr/ABF.h"
 #include "densecorr/Distortion.h"
+#include "densecorr/Parallel.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -105,33 +106,47 @@ void vtkDCABFFlattener::ExecuteData(
   Eigen::VectorXd faceL2 = Eigen::VectorXd::Zero(mesh.triangleCount());
   Eigen::VectorXd faceLinf = Eigen::VectorXd::Zero(mesh.triangleCount());
   Indices flippedFaces = Indices::Zero(mesh.triangleCount());
+  struct PartFlattening
+  {
+    densecorr::FlattenResult flat;
+    densecorr::Distortion distortion;
+  };
+  std::vector<PartFlattening> results(parts.size());
+  std::vector<densecorr::vtk::PartIndex> indices(parts.size());
+  densecorr::parallelFor(
+    static_cast<int>(parts.size()),
+    [&](int p)
+    {
+      indices[p] = densecorr::vtk::indexPart(mesh.triangles, mesh.vertexCount(), parts[p]);
+      const densecorr::Points positions = indices[p].gather(mesh.points);
+      try
+      {
+        results[p].flat = densecorr::flattenABF(positions, indices[p].triangles, options);
+      }
+      catch (const densecorr::Error& error)
+      {
+        throw densecorr::Error("part " + std::to_string(p) + ": " + error.what());
+      }
+      results[p].distortion =
+        densecorr::measureDistortion(positions, indices[p].triangles, results[p].flat.uv);
+    },
+    [&](int done) { this->UpdateProgress(static_cast<double>(done) / parts.size()); });
+
   PartTable table;
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
-    const auto part = densecorr::vtk::indexPart(mesh.triangles, mesh.vertexCount(), parts[p]);
-    const densecorr::Points positions = part.gather(mesh.points);
-    densecorr::FlattenResult flat;
-    try
-    {
-      flat = densecorr::flattenABF(positions, part.triangles, options);
-    }
-    catch (const densecorr::Error& error)
-    {
-      throw densecorr::Error("part " + std::to_string(p) + ": " + error.what());
-    }
-    const auto distortion = densecorr::measureDistortion(positions, part.triangles, flat.uv);
+    const auto& [flat, distortion] = results[p];
     if (flat.method != densecorr::FlattenMethod::ABF)
     {
       vtkWarningMacro(<< "part " << p << ": " << flat.note);
     }
-    part.scatter(flat.uv, uv);
+    indices[p].scatter(flat.uv, uv);
     for (std::size_t t = 0; t < parts[p].size(); ++t)
     {
       faceL2[parts[p][t]] = distortion.faceStretchL2[static_cast<Eigen::Index>(t)];
       faceLinf[parts[p][t]] = distortion.faceStretchLinf[static_cast<Eigen::Index>(t)];
     }
     table.add(flat, distortion);
-    this->UpdateProgress(static_cast<double>(p + 1) / parts.size());
   }
   // Flips are judged on the output itself, so that the array tells what a viewer sees.
   for (int f = 0; f < mesh.triangleCount(); ++f)

@@ -1,0 +1,163 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/Parallel.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace densecorr
+{
+
+namespace
+{
+/// OpenBLAS's thread count, found at run time so that any BLAS may be
+/// installed: with another one (or none loaded yet) this does nothing.
+class SingleThreadedBLAS
+{
+public:
+  SingleThreadedBLAS()
+  {
+    const auto get = reinterpret_cast<int (*)()>(find("openblas_get_num_threads"));
+    set_ = reinterpret_cast<void (*)(int)>(find("openblas_set_num_threads"));
+    if (get && set_)
+    {
+      saved_ = get();
+      set_(1);
+    }
+  }
+  ~SingleThreadedBLAS()
+  {
+    if (set_ && saved_ > 0)
+    {
+      set_(saved_);
+    }
+  }
+  SingleThreadedBLAS(const SingleThreadedBLAS&) = delete;
+  SingleThreadedBLAS& operator=(const SingleThreadedBLAS&) = delete;
+
+private:
+  /// OpenBLAS may have been loaded privately (a Python module opens its
+  /// libraries locally), where only a handle to the library itself finds it.
+  static void* find(const char* symbol)
+  {
+    if (void* address = dlsym(RTLD_DEFAULT, symbol))
+    {
+      return address;
+    }
+    for (const char* library : {"libblas.so.3", "libopenblas.so.0"})
+    {
+      if (void* handle = dlopen(library, RTLD_NOW | RTLD_NOLOAD))
+      {
+        void* address = dlsym(handle, symbol);
+        dlclose(handle);
+        if (address)
+        {
+          return address;
+        }
+      }
+    }
+    return nullptr;
+  }
+
+  void (*set_)(int) = nullptr;
+  int saved_ = 0;
+};
+
+int threadCount(int requested, int count)
+{
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::max(1, std::min(requested > 0 ? requested : hardware, count));
+}
+} // namespace
+
+void parallelFor(int count, const std::function<void(int)>& task,
+  const std::function<void(int)>& finished, int threads)
+{
+  std::vector<std::exception_ptr> errors(std::max(count, 0));
+  const int workers = threadCount(threads, count);
+  if (workers == 1)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      task(i);
+      if (finished)
+      {
+        finished(i + 1);
+      }
+    }
+    return;
+  }
+
+  const SingleThreadedBLAS singleThreadedBLAS;
+  std::atomic<int> next{0};
+  std::mutex mutex;
+  std::condition_variable ended;
+  int done = 0;
+  auto work = [&]
+  {
+    for (int i = next++; i < count; i = next++)
+    {
+      try
+      {
+        task(i);
+      }
+      catch (...)
+      {
+        errors[i] = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++done;
+      ended.notify_one();
+    }
+  };
+  {
+    // Joined however this block ends, even if `finished` throws.
+    struct Pool
+    {
+      std::vector<std::thread> threads;
+      ~Pool()
+      {
+        for (auto& thread : threads)
+        {
+          thread.join();
+        }
+      }
+    } pool;
+    for (int w = 0; w < workers; ++w)
+    {
+      pool.threads.emplace_back(work);
+    }
+    for (int reported = 0; reported < count;)
+    {
+      int now = 0;
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        ended.wait(lock, [&] { return done > reported; });
+        now = done;
+      }
+      while (reported < now)
+      {
+        ++reported;
+        if (finished)
+        {
+          finished(reported);
+        }
+      }
+    }
+  }
+  for (const auto& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
+  }
+}
+
+} // namespace densecorr

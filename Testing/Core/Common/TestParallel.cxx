@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/Parallel.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace
+{
+TEST(Parallel, RunsEveryTaskOnceAndReportsEachEndOnTheCallingThread)
+{
+  constexpr int count = 37;
+  std::vector<std::atomic<int>> runs(count);
+  std::mutex mutex;
+  std::set<std::thread::id> workers;
+  std::vector<int> reported;
+  const auto caller = std::this_thread::get_id();
+  bool reportedElsewhere = false;
+  densecorr::parallelFor(
+    count,
+    [&](int i)
+    {
+      ++runs[i];
+      const std::lock_guard<std::mutex> lock(mutex);
+      workers.insert(std::this_thread::get_id());
+    },
+    [&](int done)
+    {
+      reportedElsewhere |= std::this_thread::get_id() != caller;
+      reported.push_back(done);
+    },
+    4);
+  for (int i = 0; i < count; ++i)
+  {
+    EXPECT_EQ(runs[i], 1) << "task " << i;
+  }
+  ASSERT_EQ(reported.size(), static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i)
+  {
+    EXPECT_EQ(reported[i], i + 1);
+  }
+  EXPECT_FALSE(reportedElsewhere);
+  EXPECT_LE(workers.size(), 4u);
+  EXPECT_EQ(workers.count(caller), 0u) << "tasks run on the pool, not on the caller";
+}
+
+TEST(Parallel, TasksRunAtTheSameTime)
+{
+  // Two tasks that each wait for the other can only both end if they overlap.
+  std::atomic<int> started{0};
+  std::atomic<bool> bothStarted{false};
+  densecorr::parallelFor(
+    2,
+    [&](int)
+    {
+      ++started;
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+      while (started < 2 && std::chrono::steady_clock::now() < deadline)
+      {
+        std::this_thread::yield();
+      }
+      bothStarted = started == 2;
+    },
+    {}, 2);
+  EXPECT_TRUE(bothStarted);
+}
+
+TEST(Parallel, RethrowsTheLowestFailingTaskAfterAllHaveRun)
+{
+  std::atomic<int> runs{0};
+  try
+  {
+    densecorr::parallelFor(
+      10,
+      [&](int i)
+      {
+        ++runs;
+        if (i == 3 || i == 7)
+        {
+          throw std::runtime_error("task " + std::to_string(i));
+        }
+      },
+      {}, 3);
+    ADD_FAILURE() << "no exception";
+  }
+  catch (const std::runtime_error& error)
+  {
+    EXPECT_STREQ(error.what(), "task 3");
+  }
+  EXPECT_EQ(runs, 10);
+}
+
+TEST(Parallel, OneThreadRunsInOrderOnTheCaller)
+{
+  std::vector<int> order;
+  const auto caller = std::this_thread::get_id();
+  bool elsewhere = false;
+  densecorr::parallelFor(
+    5,
+    [&](int i)
+    {
+      order.push_back(i);
+      elsewhere |= std::this_thread::get_id() != caller;
+    },
+    {}, 1);
+  EXPECT_EQ(order, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_FALSE(elsewhere);
+}
+} // namespace

@@ -14,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -37,17 +38,18 @@ void printMetrics(vtkPolyData* flat)
   auto* note = vtkStringArray::SafeDownCast(field->GetAbstractArray("PartNote"));
   auto value = [&](const char* name, vtkIdType p)
   { return field->GetArray(name)->GetComponent(p, 0); };
+  auto count = [&](const char* name, vtkIdType p) { return std::lround(value(name, p)); };
   std::cout << "part  method  iterations  stretch L2  stretch Linf  angle error (mean, max deg)  "
                "flipped  time (s)\n";
   for (vtkIdType p = 0; p < method->GetNumberOfValues(); ++p)
   {
     std::cout << std::setw(4) << p << "  " << std::setw(6) << method->GetValue(p) << "  "
-              << std::setw(10) << value("PartIterations", p) << "  " << std::fixed
+              << std::setw(10) << count("PartIterations", p) << "  " << std::fixed
               << std::setprecision(4) << std::setw(10) << value("PartStretchL2", p) << "  "
               << std::setw(12) << value("PartStretchLinf", p) << "  " << std::setprecision(3)
               << std::setw(12) << value("PartAngleErrorMean", p) * 180.0 / M_PI << ", "
               << std::setw(8) << value("PartAngleErrorMax", p) * 180.0 / M_PI << "        "
-              << std::setw(7) << value("PartFlipped", p) << "  " << std::setw(8)
+              << std::setw(7) << count("PartFlipped", p) << "  " << std::setw(8)
               << value("PartSeconds", p) << "\n";
     if (method->GetValue(p) != "ABF++")
     {

@@ -102,6 +102,94 @@ Points2 alignedToTargets(const Points2& uv, const Indices& pinned, const Points2
   return aligned;
 }
 
+/// Lifts the ears that the pinned boundary flattens or folds. An ear is a
+/// triangle whose three corners are consecutive boundary vertices p, v, n:
+/// with all three pinned, neither the interior solve nor the repair can move
+/// it, and where the reference boundary runs straight or turns inwards under
+/// it (a sliver at the edge of the moving part, a nearly straight stretch of
+/// the reference) its pinned area is zero or negative. Its tip v (never a
+/// landmark) is moved off the reference boundary, outwards across the chord
+/// p-n, to the height the ear has in 3-D relative to its chord, keeping its
+/// position along the chord: the ear then has its own shape, and v lies
+/// within a sliver's height of the reference boundary (the extraction
+/// places it by the closest point). Ears whose pinned height is at least a
+/// tenth of their own stay on the boundary. Returns the tips moved.
+int liftFoldedEars(const FlatPart& moving, const PartBoundary& boundary, Points2& pinnedUV)
+{
+  const int size = boundary.size();
+  if (size < 4)
+  {
+    return 0;
+  }
+  std::vector<int> triangleCount(moving.uv.rows(), 0);
+  std::vector<int> lastTriangle(moving.uv.rows(), -1);
+  for (int f = 0; f < moving.triangles.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++triangleCount[moving.triangles(f, k)];
+      lastTriangle[moving.triangles(f, k)] = f;
+    }
+  }
+  int lifted = 0;
+  for (int i = 0; i < size; ++i)
+  {
+    const int previous = i == 0 ? size - 1 : i - 1;
+    const int following = boundary.next(i);
+    const int v = boundary.loop[i];
+    if (boundary.landmark[i] >= 0 || triangleCount[v] != 1)
+    {
+      continue;
+    }
+    const int p = boundary.loop[previous];
+    const int n = boundary.loop[following];
+    const int f = lastTriangle[v];
+    bool isEar = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int corner = moving.triangles(f, k);
+      isEar = isEar && (corner == v || corner == p || corner == n);
+    }
+    if (!isEar)
+    {
+      continue;
+    }
+    // The ear in 3-D: position s along its chord and height h off it.
+    const Eigen::RowVector3d chord3 = moving.positions.row(n) - moving.positions.row(p);
+    const double length3 = chord3.norm();
+    if (!(length3 > 0.0))
+    {
+      continue;
+    }
+    const Eigen::RowVector3d tip3 = moving.positions.row(v) - moving.positions.row(p);
+    const double height3 = (tip3 - (tip3.dot(chord3) / (length3 * length3)) * chord3).norm();
+    // The pinned ear: the triangle runs p, v, n counter-clockwise (the boundary
+    // has the triangles on its left), so a sound ear has its tip to the right
+    // of the chord p -> n, that is a positive cross product (v - p) x (n - p).
+    const Eigen::RowVector2d zp = pinnedUV.row(previous);
+    const Eigen::RowVector2d zn = pinnedUV.row(following);
+    const Eigen::RowVector2d zv = pinnedUV.row(i);
+    const Eigen::RowVector2d chord = zn - zp;
+    const double length = chord.norm();
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const double outwards =
+      ((zv - zp).x() * chord.y() - (zv - zp).y() * chord.x()) / length; // right of the chord
+    const double ownHeight = height3 * length / length3;
+    if (outwards >= 0.1 * ownHeight || !(ownHeight > 0.0))
+    {
+      continue;
+    }
+    const double along = std::clamp((zv - zp).dot(chord) / (length * length), 0.05, 0.95);
+    const Eigen::RowVector2d right(chord.y() / length, -chord.x() / length);
+    pinnedUV.row(i) = zp + along * chord + ownHeight * right;
+    ++lifted;
+  }
+  return lifted;
+}
+
 /// The interior solved anew with the boundary pinned, from the angles of
 /// the part's own flattening, then relaxed where it folds.
 Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Points2& pinnedUV,
@@ -161,6 +249,7 @@ BoundaryTransferResult transferBoundary(
     pinnedUV.row(i) = (1.0 - at.t) * from + at.t * to;
   }
   result.boundaryVertices = boundarySize;
+  liftFoldedEars(moving, movingBoundary, pinnedUV);
 
   // The interior solved anew from the part's own angles keeps its shape best;
   // where that folds beyond local repair, carry the part's own (unfolded)

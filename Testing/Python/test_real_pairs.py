@@ -1,0 +1,213 @@
+"""densecorr map on real meshes (CGAL's demo meshes) with hand-written landmarks.
+
+The hand case: CGAL's hand (1197 vertices) against a copy refined 64 times
+(linear subdivision, three times: 76k vertices, the original vertices first,
+in their order) and then bent and twisted smoothly, so that the true map of
+source vertex i is target vertex i. One closed path round the wrist cuts both
+into the hand and the forearm's stump (a part without interior landmarks);
+the hand part holds 80 interior landmarks.
+"""
+import json
+import math
+import os
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+APP = os.environ["DENSECORR_APP"]
+MESHES = os.environ["DENSECORR_CGAL_MESHES"]
+TESTING_DATA = os.environ["DENSECORR_TESTING_DATA"]
+
+
+def read_off(path):
+    """The points and triangles of an OFF file (polygons as fans)."""
+    with open(path) as f:
+        tokens = " ".join(line.split("#")[0] for line in f).split()
+    assert tokens[0].endswith("OFF")
+    point_count, face_count = int(tokens[1]), int(tokens[2])
+    at = 4
+    points = [tuple(float(x) for x in tokens[at + 3 * i:at + 3 * i + 3]) for i in range(point_count)]
+    at += 3 * point_count
+    triangles = []
+    for _ in range(face_count):
+        n = int(tokens[at])
+        corners = [int(x) for x in tokens[at + 1:at + 1 + n]]
+        at += 1 + n
+        triangles += [(corners[0], corners[k], corners[k + 1]) for k in range(1, n - 1)]
+    return points, triangles
+
+
+def bend(point):
+    """A smooth change of pose along the hand's long axis (z in [-0.5, 0.5]):
+    a twist of up to 0.5 rad about it and a sideways bend."""
+    x, y, z = point
+    s = z + 0.5
+    angle = 0.5 * s
+    c, t = math.cos(angle), math.sin(angle)
+    return (c * x - t * y + 0.25 * s * s, t * x + c * y, z)
+
+
+def resampled_hand(hand_off, output_vtp):
+    """Writes the refined, bent hand; returns its point count."""
+    points, triangles = read_off(hand_off)
+    mesh = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetDataTypeToDouble()
+    for p in points:
+        vtk_points.InsertNextPoint(p)
+    mesh.SetPoints(vtk_points)
+    cells = vtkCellArray()
+    for t in triangles:
+        cells.InsertNextCell(3, t)
+    mesh.SetPolys(cells)
+    refine = vtkLinearSubdivisionFilter()
+    refine.SetInputData(mesh)
+    refine.SetNumberOfSubdivisions(3)
+    refine.Update()
+    refined = refine.GetOutput()
+    moved = vtkPoints()
+    moved.SetDataTypeToDouble()
+    for i in range(refined.GetNumberOfPoints()):
+        # The first points are the original ones; keep their exact coordinates.
+        p = points[i] if i < len(points) else refined.GetPoint(i)
+        moved.InsertNextPoint(bend(p))
+    refined.SetPoints(moved)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetFileName(output_vtp)
+    writer.SetInputData(refined)
+    writer.SetDataModeToBinary()
+    assert writer.Write() == 1
+    return refined.GetNumberOfPoints()
+
+
+def read(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def distance(a, b):
+    return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
+
+
+class RealPairTest(unittest.TestCase):
+    def setUp(self):
+        self.scratch = tempfile.mkdtemp(dir=os.environ["DENSECORR_TEST_OUTPUT"])
+
+    def tearDown(self):
+        shutil.rmtree(self.scratch)
+
+    def map(self, source, target, landmarks):
+        output = os.path.join(self.scratch, "map")
+        result = subprocess.run([APP, "map", source, target, "--landmarks", landmarks,
+                                 "--output", output], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(output, "report.json")) as f:
+            report = json.load(f)
+        return (read(os.path.join(output, "source_to_target.vtp")),
+                read(os.path.join(output, "target_to_source.vtp")), report)
+
+    def assertLandmarksMeet(self, forward, landmarks, target_points, tolerance):
+        """Each source landmark (a vertex) maps to its partner's position."""
+        with open(landmarks) as f:
+            entries = json.load(f)["landmarks"]
+        images = forward.GetPointData().GetArray("TargetPoint")
+        worst = max(distance(images.GetTuple3(e["source"]["vertex"]),
+                             target_points[e["target"]["vertex"]]) for e in entries)
+        print("landmarks: worst distance to the partner %.2e" % worst)
+        self.assertLess(worst, tolerance)
+
+    def test_hand_against_refined_bent_copy(self):
+        hand = os.path.join(MESHES, "hand.off")
+        target = os.path.join(self.scratch, "hand_refined_bent.vtp")
+        target_count = resampled_hand(hand, target)
+        self.assertGreater(target_count, 70000)
+        landmarks = os.path.join(TESTING_DATA, "hand_resampled.landmarks.json")
+        forward, backward, report = self.map(hand, target, landmarks)
+        source_points, _ = read_off(hand)
+        target_mesh = read(target)
+        target_points = [target_mesh.GetPoint(i) for i in range(target_mesh.GetNumberOfPoints())]
+
+        self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        self.assertEqual(len(report["parts"]), 2)
+        interior = sorted(part["cage"]["interior_landmarks"] for part in report["parts"])
+        self.assertEqual(interior, [0, 80])
+        for part in report["parts"]:
+            self.assertEqual(part["boundary_transfer"]["flipped"], 0)
+            self.assertEqual(part["cage"]["flipped"], 0)
+            self.assertLess(part["cage"]["landmark_residual_after"], 1e-9)
+        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+
+        # Against the truth (source vertex i is target vertex i), in units of
+        # the hand's size (its long axis is 1).
+        images = forward.GetPointData().GetArray("TargetPoint")
+        errors = sorted(distance(images.GetTuple3(i), target_points[i]) for i in range(len(source_points)))
+        mean = sum(errors) / len(errors)
+        print("hand: distance to the true image: mean %.4f, p90 %.4f, max %.4f"
+              % (mean, errors[int(0.9 * len(errors))], errors[-1]))
+        self.assertLess(mean, 0.02)
+        self.assertLess(errors[int(0.9 * len(errors))], 0.04)
+
+        # Both directions agree: a source vertex carried to the target and
+        # back lands near itself (the backward map read at the forward image).
+        backward_images = backward.GetPointData().GetArray("SourcePoint")
+        cells = forward.GetPointData().GetArray("TargetCellId")
+        weights = forward.GetPointData().GetArray("TargetBarycentric")
+        round_trip = []
+        for i in range(len(source_points)):
+            cell = target_mesh.GetCell(int(cells.GetTuple1(i)))
+            w = weights.GetTuple3(i)
+            back = [sum(w[k] * backward_images.GetTuple3(cell.GetPointId(k))[j] for k in range(3))
+                    for j in range(3)]
+            round_trip.append(distance(back, source_points[i]))
+        round_trip.sort()
+        print("hand: round trip: mean %.2e, max %.2e"
+              % (sum(round_trip) / len(round_trip), round_trip[-1]))
+        self.assertLess(round_trip[int(0.99 * len(round_trip))], 0.01)
+
+    def test_bear_against_bear_in_another_pose(self):
+        # bear stands with its arms out; bear_bis walks, one paw forward and
+        # one foot raised. One path through the head's top, the paws and the
+        # feet; the nose is the only interior landmark, so the back has none.
+        source = os.path.join(MESHES, "bear.off")
+        target = os.path.join(MESHES, "bear_bis.off")
+        landmarks = os.path.join(TESTING_DATA, "bear_bear_bis.landmarks.json")
+        forward, backward, report = self.map(source, target, landmarks)
+        target_points, target_triangles = read_off(target)
+        source_points, _ = read_off(source)
+        self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        self.assertEqual(sorted(part["cage"]["interior_landmarks"] for part in report["parts"]), [0, 1])
+        for part in report["parts"]:
+            self.assertEqual(part["boundary_transfer"]["flipped"], 0)
+            self.assertEqual(part["cage"]["flipped"], 0)
+            self.assertLess(part["cage"]["landmark_residual_after"], 1e-9)
+        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+        # Round trip source -> target -> source, in units of the bear's size.
+        backward_images = backward.GetPointData().GetArray("SourcePoint")
+        cells = forward.GetPointData().GetArray("TargetCellId")
+        weights = forward.GetPointData().GetArray("TargetBarycentric")
+        round_trip = []
+        for i in range(len(source_points)):
+            corners = target_triangles[int(cells.GetTuple1(i))]
+            w = weights.GetTuple3(i)
+            back = [sum(w[k] * backward_images.GetTuple3(corners[k])[j] for k in range(3)) for j in range(3)]
+            round_trip.append(distance(back, source_points[i]))
+        round_trip.sort()
+        print("bear: round trip: mean %.2e, p99 %.2e, max %.2e" % (
+            sum(round_trip) / len(round_trip), round_trip[int(0.99 * len(round_trip))], round_trip[-1]))
+        # Not exact: the two maps are piecewise linear on different meshes, and
+        # where the back's flattening stretches (Linf about 12) one target
+        # triangle spans several source ones.
+        self.assertLess(sum(round_trip) / len(round_trip), 0.005)
+        self.assertLess(round_trip[int(0.99 * len(round_trip))], 0.05)
+
+
+if __name__ == "__main__":
+    unittest.main()

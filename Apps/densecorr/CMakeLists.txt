@@ -1,6 +1,7 @@
 # The command-line app: build/bin/densecorr.
 add_executable(densecorr
   main.cxx
+  BenchmarkCommand.cxx
   CommandLine.cxx
   CutCommand.cxx
   EvaluateCommand.cxx

@@ -29,6 +29,8 @@ int runEvaluate(const std::vector<std::string>& args);
 extern const char* const evaluateUsage;
 int runSuite(const std::vector<std::string>& args);
 extern const char* const suiteUsage;
+int runBenchmark(const std::vector<std::string>& args);
+extern const char* const benchmarkUsage;
 
 } // namespace densecorr::app
 

@@ -3,16 +3,15 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "Output.h"
+#include "Suite.h"
 
 #include "vtkDCMeshMap.h"
 #include "vtkDCPolyDataConversion.h"
 
-#include "densecorr/SuiteGenerator.h"
-
 #include <vtkPolyData.h>
 
 #include <filesystem>
-#include <fstream>
+#include <iomanip>
 #include <iostream>
 
 namespace densecorr::app
@@ -25,28 +24,37 @@ const char* const suiteUsage =
   "DIR/CASE/: source.vtp, target.vtp, landmarks.json (for 'densecorr map'),\n"
   "ground_truth.csv (docs/FORMATS.md) and exact/ (the exact mapping, in the\n"
   "format of 'densecorr map --output', for 'densecorr evaluate --mapping'). Cases:\n"
-  "torus (genus 1, non-isometric warp, 4 closed paths) and sheet_bend (a disk, bent\n"
-  "and stretched). small: a few thousand vertices per mesh; full: 16 times more.\n";
+  "torus (genus 1, non-isometric warp, 4 closed paths), sheet_bend (a disk, bent and\n"
+  "stretched), blobby (genus 0, CGAL's blobby remeshed twice and warped), eight (genus 2,\n"
+  "CGAL's eight remeshed twice and warped, 4 closed paths) and limb_bend (a capsule limb\n"
+  "bent at the elbow: a pose). small: a few thousand vertices per mesh; full: 4 to 16\n"
+  "times more. 'densecorr benchmark' maps and measures them. The listing's truth\n"
+  "deviation bounds how far the ground truth may be from the correspondence of the\n"
+  "shared surface (over sqrt(area); 0: exact).\n";
 
-namespace
+SuiteCaseFiles writeSuiteCase(const SuiteCase& c, const std::filesystem::path& directory)
 {
-void writeCase(const SuiteCase& c, const std::filesystem::path& directory)
-{
+  const SuiteCaseFiles files{directory / "source.vtp", directory / "target.vtp",
+    directory / "landmarks.json", directory / "ground_truth.csv"};
   std::filesystem::create_directories(directory / "exact");
-  densecorr::vtk::writePolyData(
-    densecorr::vtk::toPolyData(c.source), (directory / "source.vtp").string());
-  densecorr::vtk::writePolyData(
-    densecorr::vtk::toPolyData(c.target), (directory / "target.vtp").string());
-  writeLandmarks(c.landmarks, (directory / "landmarks.json").string());
-  writeGroundTruth(c.truth, c.target, (directory / "ground_truth.csv").string());
+  densecorr::vtk::writePolyData(densecorr::vtk::toPolyData(c.source), files.source.string());
+  densecorr::vtk::writePolyData(densecorr::vtk::toPolyData(c.target), files.target.string());
+  writeLandmarks(c.landmarks, files.landmarks.string());
+  writeGroundTruth(c.truth, c.target, files.groundTruth.string());
   densecorr::vtk::writePolyData(
     densecorr::vtk::mappingPolyData(c.source, c.sourceToTarget, "Target"),
     (directory / "exact" / "source_to_target.vtp").string());
   densecorr::vtk::writePolyData(
     densecorr::vtk::mappingPolyData(c.target, c.targetToSource, "Source"),
     (directory / "exact" / "target_to_source.vtp").string());
+  return files;
 }
-} // namespace
+
+SuiteSize suiteSize(const CommandLine& line)
+{
+  return line.choice("size", {"small", "full"}, "small") == "full" ? SuiteSize::Full
+                                                                   : SuiteSize::Small;
+}
 
 int runSuite(const std::vector<std::string>& args)
 {
@@ -55,21 +63,24 @@ int runSuite(const std::vector<std::string>& args)
   {
     throw UsageError{"unexpected argument '" + line.positional().front() + "'"};
   }
-  const bool full = line.choice("size", {"small", "full"}, "small") == "full";
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
-  const auto suite = generateSuite(full ? SuiteSize::Full : SuiteSize::Small);
+  const auto suite = generateSuite(suiteSize(line));
   for (const SuiteCase& c : suite)
   {
-    writeCase(c, output.staging() / c.name);
+    writeSuiteCase(c, output.staging() / c.name);
   }
   output.commit();
-  std::cout << "case        genus  source vertices  target vertices  landmarks  paths\n";
+  std::cout << std::left << std::setw(12) << "case" << std::right << std::setw(6) << "genus"
+            << std::setw(17) << "source vertices" << std::setw(17) << "target vertices"
+            << std::setw(11) << "landmarks" << std::setw(7) << "paths" << std::setw(17)
+            << "truth deviation\n";
   for (const SuiteCase& c : suite)
   {
-    std::cout << c.name << std::string(12 - std::min<std::size_t>(c.name.size(), 11), ' ')
-              << c.genus << "      " << c.source.vertexCount() << "             "
-              << c.target.vertexCount() << "             " << c.landmarks.landmarks.size()
-              << "         " << c.landmarks.closedPaths.size() << "\n  " << c.description << "\n";
+    std::cout << std::left << std::setw(12) << c.name << std::right << std::setw(6) << c.genus
+              << std::setw(17) << c.source.vertexCount() << std::setw(17) << c.target.vertexCount()
+              << std::setw(11) << c.landmarks.landmarks.size() << std::setw(7)
+              << c.landmarks.closedPaths.size() << std::setw(16) << std::setprecision(2)
+              << c.truthDeviation << "\n  " << c.description << "\n";
   }
   return 0;
 }

@@ -24,6 +24,8 @@ const Command commands[] = {
     densecorr::app::evaluateUsage, &densecorr::app::runEvaluate},
   {"suite", "write the benchmark pairs with exact ground truth", densecorr::app::suiteUsage,
     &densecorr::app::runSuite},
+  {"benchmark", "map and measure the suite's pairs, as a table", densecorr::app::benchmarkUsage,
+    &densecorr::app::runBenchmark},
 };
 
 void printHelp(std::ostream& out)

@@ -168,6 +168,22 @@ std::vector<SurfacePoint> carryIsopoints(
   return carried;
 }
 
+std::vector<SurfacePoint> projectOntoSurface(const TriangleMesh& mesh, const Points& queries)
+{
+  if (mesh.triangleCount() == 0)
+  {
+    throw Error("projectOntoSurface: the mesh has no triangles");
+  }
+  const SurfaceProjector projector(mesh);
+  std::vector<SurfacePoint> points;
+  points.reserve(static_cast<std::size_t>(queries.rows()));
+  for (Eigen::Index q = 0; q < queries.rows(); ++q)
+  {
+    points.push_back(projector.project(queries.row(q).transpose()));
+  }
+  return points;
+}
+
 TriangleMesh deformedTarget(const TriangleMesh& target, const MeshMap& targetToSource)
 {
   TriangleMesh deformed = target;

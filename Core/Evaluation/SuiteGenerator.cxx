@@ -1,8 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/SuiteGenerator.h"
 
+#include "SuiteMeshes.h"
+#include "densecorr/OFFReader.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Surface_mesh.h>
+
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace densecorr
@@ -83,6 +91,72 @@ MeshMap parameterMap(const ParameterGrid& from, const ParameterGrid& to, const T
 
 namespace
 {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+/// mesh as a Surface_mesh, vertices and faces in the same order.
+SurfaceMesh toSurfaceMesh(const TriangleMesh& mesh)
+{
+  SurfaceMesh out;
+  std::vector<SurfaceMesh::Vertex_index> vertices;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    vertices.push_back(out.add_vertex({mesh.points(v, 0), mesh.points(v, 1), mesh.points(v, 2)}));
+  }
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    if (out.add_face(vertices[mesh.triangles(f, 0)], vertices[mesh.triangles(f, 1)],
+          vertices[mesh.triangles(f, 2)]) == SurfaceMesh::null_face())
+    {
+      throw Error("remeshing: triangle " + std::to_string(f) + " makes the surface non-manifold");
+    }
+  }
+  return out;
+}
+
+/// The mesh with its vertices and faces in Surface_mesh order (no garbage).
+TriangleMesh toTriangleMesh(const SurfaceMesh& mesh)
+{
+  TriangleMesh out;
+  out.points.resize(static_cast<Eigen::Index>(mesh.number_of_vertices()), 3);
+  for (const auto v : mesh.vertices())
+  {
+    const auto& p = mesh.point(v);
+    out.points.row(static_cast<Eigen::Index>(v.idx())) << p.x(), p.y(), p.z();
+  }
+  out.triangles.resize(static_cast<Eigen::Index>(mesh.number_of_faces()), 3);
+  for (const auto f : mesh.faces())
+  {
+    int k = 0;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    {
+      out.triangles(static_cast<Eigen::Index>(f.idx()), k++) = static_cast<int>(v.idx());
+    }
+  }
+  return out;
+}
+
+/// An isotropic remeshing of surface aiming at `vertices` vertices: edges of
+/// the length whose equilateral triangles, 2 per vertex on a closed mesh,
+/// tile the surface's area.
+TriangleMesh remeshed(const TriangleMesh& surface, int vertices)
+{
+  const double edge = std::sqrt(surfaceArea(surface) / (std::sqrt(3.0) / 2.0 * vertices));
+  SurfaceMesh mesh = toSurfaceMesh(surface);
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(
+    faces(mesh), edge, mesh, CGAL::parameters::number_of_iterations(6));
+  mesh.collect_garbage();
+  return toTriangleMesh(mesh);
+}
+} // namespace
+
+Remeshing remeshTwice(const TriangleMesh& surface, int sourceVertices, int targetVertices)
+{
+  return {remeshed(surface, sourceVertices), remeshed(surface, targetVertices)};
+}
+
+namespace
+{
 constexpr double pi = 3.14159265358979323846;
 
 LandmarkLocation vertexLocation(int vertex)
@@ -140,13 +214,14 @@ SuiteCase torusCase(SuiteSize size)
     return Eigen::Vector3d((1.0 + 0.4 * std::cos(b)) * std::cos(a),
       (1.0 + 0.4 * std::cos(b)) * std::sin(a), 0.4 * std::sin(b));
   };
-  const auto warped = [torus](double u, double v)
+  const SpaceMap warp = [](const Eigen::Vector3d& p)
   {
-    const Eigen::Vector3d p = torus(u, v);
     return Eigen::Vector3d(
       1.25 * p.x() + 0.2 * p.z() * p.z(), 0.8 * p.y(), p.z() * (1.0 + 0.25 * p.x()));
   };
-  SuiteCase c = makeCase(source, target, torus, warped);
+  SuiteCase c =
+    makeCase(source, target, torus, [&](double u, double v) { return warp(torus(u, v)); });
+  c.deformation = warp;
   c.name = "torus";
   c.description = "torus (R 1, r 0.4) against a finer tessellation, stretched 1.25 x 0.8 and "
                   "sheared; cut graph of 4 patches along u = 0, 1/2 and both equators";
@@ -223,11 +298,271 @@ SuiteCase sheetCase(SuiteSize size)
   c.landmarks.landmarks.push_back(gridLandmark("centre", 2, 2, 4, source, target));
   return c;
 }
+/// A landmark's semantic place: the point of the shared surface closest to
+/// `probe`, a point just beyond the tip or inside the hole it names.
+struct Probe
+{
+  const char* name;
+  Eigen::Vector3d probe;
+};
+
+int nearestVertex(const TriangleMesh& mesh, const Eigen::Vector3d& p)
+{
+  Eigen::Index nearest = 0;
+  (mesh.points.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  return static_cast<int>(nearest);
+}
+
+MeshMap mapOf(const std::vector<SurfacePoint>& images, const TriangleMesh& other)
+{
+  MeshMap map;
+  const auto count = static_cast<Eigen::Index>(images.size());
+  map.triangle.resize(count);
+  map.barycentric.resize(count, 3);
+  map.point.resize(count, 3);
+  for (Eigen::Index v = 0; v < count; ++v)
+  {
+    map.triangle[v] = images[v].triangle;
+    map.barycentric.row(v) = images[v].barycentric.transpose();
+    map.point.row(v) = position(other, images[v]).transpose();
+  }
+  return map;
+}
+
+/// Source landmarks at the source vertices nearest the probes' places on
+/// `surface`, target ones at those vertices' true images (face locations,
+/// so that landmarks correspond exactly); paths by landmark names.
+LandmarkFile probedLandmarks(const SuiteCase& c, const TriangleMesh& surface,
+  const std::vector<Probe>& probes, const std::vector<std::vector<const char*>>& paths)
+{
+  std::vector<Eigen::Vector3d> queries;
+  for (const Probe& p : probes)
+  {
+    queries.push_back(p.probe);
+  }
+  const std::vector<SurfacePoint> places = closestSurfacePoints(surface, queries);
+  LandmarkFile file;
+  for (std::size_t k = 0; k < probes.size(); ++k)
+  {
+    Landmark landmark;
+    landmark.name = probes[k].name;
+    const int vertex = nearestVertex(c.source, position(surface, places[k]));
+    landmark.source = vertexLocation(vertex);
+    landmark.target.kind = LandmarkLocation::Kind::Face;
+    landmark.target.face = c.truth.truth[vertex].triangle;
+    landmark.target.barycentric = c.truth.truth[vertex].barycentric;
+    file.landmarks.push_back(landmark);
+  }
+  for (const auto& names : paths)
+  {
+    std::vector<int> path;
+    for (const char* name : names)
+    {
+      path.push_back(file.indexOf(name));
+    }
+    file.closedPaths.push_back(path);
+  }
+  return file;
+}
+
+/// `surface` remeshed twice, the target's vertices moved by `deformation`;
+/// the truth is each source vertex's closest point on the undeformed target.
+SuiteCase remeshedCase(
+  const TriangleMesh& surface, int sourceVertices, int targetVertices, const SpaceMap& deformation)
+{
+  const Remeshing meshes = remeshTwice(surface, sourceVertices, targetVertices);
+  SuiteCase c;
+  c.source = meshes.source;
+  c.target = meshes.target;
+  for (int v = 0; v < c.target.vertexCount(); ++v)
+  {
+    c.target.points.row(v) = deformation(meshes.target.points.row(v).transpose()).transpose();
+  }
+  c.deformation = deformation;
+  c.truth.truth = projectOntoSurface(meshes.target, c.source.points);
+  c.sourceToTarget = mapOf(c.truth.truth, c.target);
+  c.targetToSource = mapOf(projectOntoSurface(c.source, meshes.target.points), c.source);
+  double deviation = 0.0;
+  for (int v = 0; v < c.source.vertexCount(); ++v)
+  {
+    deviation = std::max(deviation,
+      (position(meshes.target, c.truth.truth[v]) - c.source.points.row(v).transpose()).norm());
+  }
+  c.truthDeviation = deviation / std::sqrt(surfaceArea(meshes.target));
+  return c;
+}
+
+TriangleMesh compiledMesh(const char* text, const std::string& name)
+{
+  std::istringstream in(text);
+  return readOFF(in, name);
+}
+
+/// CGAL's blobby (genus 0, about 0.8 x 0.46 x 0.4), stretched 1.3 x 0.8 and
+/// sheared, its thickness tapered along its length. One path round its
+/// middle through its four side tips; the top and bottom tips are interior
+/// landmarks, one in each half.
+SuiteCase blobbyCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  const SpaceMap stretch = [](const Eigen::Vector3d& p)
+  {
+    return Eigen::Vector3d(
+      1.3 * p.x() + 0.5 * p.y() * p.y(), 0.8 * p.y() + 0.2 * p.x(), (1.0 + 0.6 * p.x()) * p.z());
+  };
+  const TriangleMesh surface = compiledMesh(suitemeshes::blobby, "blobby.off");
+  SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, stretch);
+  c.landmarks = probedLandmarks(c, surface,
+    {{"front", {1.5, 0.0, 0.0}}, {"left", {-0.1, 1.5, 0.0}}, {"back", {-1.5, 0.0, 0.0}},
+      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}}},
+    {{"front", "left", "back", "right"}});
+  c.name = "blobby";
+  c.description = "CGAL's blobby.off remeshed twice, the target stretched 1.3 x 0.8, sheared "
+                  "and tapered; one path round the middle tips";
+  c.genus = 0;
+  return c;
+}
+
+/// CGAL's eight (genus 2, 0.49 x 0.21 x 1, holes round z = +-0.256),
+/// stretched, bent sideways and tapered. The paper's genus-two cut graph:
+/// 4 closed paths, the outer rim, the holes' rims and the front and back
+/// midlines bound 4 patches (front and back, left and right).
+SuiteCase eightCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  const SpaceMap taper = [](const Eigen::Vector3d& p)
+  {
+    return Eigen::Vector3d(
+      1.2 * p.x() + 0.3 * p.z() * p.z(), (1.0 + 0.5 * p.z()) * p.y(), 0.9 * p.z() + 0.15 * p.x());
+  };
+  const TriangleMesh surface = compiledMesh(suitemeshes::eight, "eight.off");
+  SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, taper);
+  const double hole = 0.256;
+  c.landmarks = probedLandmarks(c, surface,
+    {{"O_top", {0.0, 0.0, 0.7}}, {"O_bot", {0.0, 0.0, -0.7}}, {"O_ru", {0.45, 0.0, hole}},
+      {"O_rw", {0.4, 0.0, 0.0}}, {"O_rl", {0.45, 0.0, -hole}}, {"O_lu", {-0.45, 0.0, hole}},
+      {"O_lw", {-0.4, 0.0, 0.0}}, {"O_ll", {-0.45, 0.0, -hole}}, {"A_top", {0.0, 0.0, hole + 0.05}},
+      {"A_bot", {0.0, 0.0, hole - 0.05}}, {"A_left", {-0.05, 0.0, hole}},
+      {"A_right", {0.05, 0.0, hole}}, {"B_top", {0.0, 0.0, 0.05 - hole}},
+      {"B_bot", {0.0, 0.0, -0.05 - hole}}, {"B_left", {-0.05, 0.0, -hole}},
+      {"B_right", {0.05, 0.0, -hole}}, {"F_a", {0.0, 0.3, 0.44}}, {"F_m", {0.0, 0.3, 0.0}},
+      {"F_b", {0.0, 0.3, -0.44}}, {"K_a", {0.0, -0.3, 0.44}}, {"K_m", {0.0, -0.3, 0.0}},
+      {"K_b", {0.0, -0.3, -0.44}}},
+    {{"O_top", "O_ru", "O_rw", "O_rl", "O_bot", "F_b", "B_bot", "B_right", "B_top", "F_m", "A_bot",
+       "A_right", "A_top", "F_a"},
+      {"O_top", "F_a", "A_top", "A_left", "A_bot", "F_m", "B_top", "B_left", "B_bot", "F_b",
+        "O_bot", "O_ll", "O_lw", "O_lu"},
+      {"O_top", "O_ru", "O_rw", "O_rl", "O_bot", "K_b", "B_bot", "B_right", "B_top", "K_m", "A_bot",
+        "A_right", "A_top", "K_a"},
+      {"O_top", "K_a", "A_top", "A_left", "A_bot", "K_m", "B_top", "B_left", "B_bot", "K_b",
+        "O_bot", "O_ll", "O_lw", "O_lu"}});
+  c.name = "eight";
+  c.description = "CGAL's eight.off remeshed twice, the target stretched, bent sideways and "
+                  "tapered; the paper's cut graph of 4 paths round the holes";
+  c.genus = 2;
+  return c;
+}
+
+/// A limb: a capsule along x (tube radius 0.25 narrowed to 0.2 at the elbow
+/// x = 0, length 2.4 between the centres of its hemispherical ends), as a
+/// fine surface of revolution for remeshTwice() to resample.
+TriangleMesh limbSurface()
+{
+  const double halfLength = 1.2;
+  const double radius = 0.25;
+  // Finer than either remeshing (edges of 0.016), so that both resample it.
+  const int around = 96;
+  const int capRings = 24;
+  const int tubeRings = 160;
+  std::vector<Eigen::Vector2d> meridian; // (x, distance from the axis), pole to pole
+  for (int k = 1; k <= capRings; ++k)
+  {
+    const double a = pi - 0.5 * pi * k / capRings;
+    meridian.emplace_back(-halfLength + radius * std::cos(a), radius * std::sin(a));
+  }
+  for (int k = 1; k < tubeRings; ++k)
+  {
+    const double x = -halfLength + 2.0 * halfLength * k / tubeRings;
+    meridian.emplace_back(x, radius * (1.0 - 0.2 * std::exp(-(x * x) / (0.25 * 0.25))));
+  }
+  for (int k = 0; k < capRings; ++k)
+  {
+    const double a = 0.5 * pi - 0.5 * pi * k / capRings;
+    meridian.emplace_back(halfLength + radius * std::cos(a), radius * std::sin(a));
+  }
+  const int rings = static_cast<int>(meridian.size());
+  const int shoulder = rings * around;
+  const int hand = shoulder + 1;
+  TriangleMesh mesh;
+  mesh.points.resize(hand + 1, 3);
+  for (int k = 0; k < rings; ++k)
+  {
+    for (int j = 0; j < around; ++j)
+    {
+      const double phi = 2.0 * pi * j / around;
+      mesh.points.row(k * around + j) << meridian[k].x(), meridian[k].y() * std::cos(phi),
+        meridian[k].y() * std::sin(phi);
+    }
+  }
+  mesh.points.row(shoulder) << -halfLength - radius, 0.0, 0.0;
+  mesh.points.row(hand) << halfLength + radius, 0.0, 0.0;
+  std::vector<Eigen::Vector3i> triangles;
+  const auto ring = [around](int k, int j) { return k * around + j % around; };
+  for (int j = 0; j < around; ++j)
+  {
+    // Counter-clockwise seen from outside: x along the rings, phi round them.
+    triangles.emplace_back(shoulder, ring(0, j + 1), ring(0, j));
+    for (int k = 0; k + 1 < rings; ++k)
+    {
+      triangles.emplace_back(ring(k, j), ring(k, j + 1), ring(k + 1, j + 1));
+      triangles.emplace_back(ring(k, j), ring(k + 1, j + 1), ring(k + 1, j));
+    }
+    triangles.emplace_back(ring(rings - 1, j), ring(rings - 1, j + 1), hand);
+  }
+  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    mesh.triangles.row(static_cast<Eigen::Index>(f)) = triangles[f].transpose();
+  }
+  return mesh;
+}
+
+/// The limb's pose: the forearm (x > 0.6) turned through 90 degrees about
+/// the z axis through the elbow, the turn spread over x in [-0.6, 0.6] by a
+/// C2 ramp; the inside of the elbow is compressed to half its length, the
+/// outside stretched.
+Eigen::Vector3d bendElbow(const Eigen::Vector3d& p)
+{
+  const double halfWidth = 0.6;
+  const double s = std::clamp((p.x() + halfWidth) / (2.0 * halfWidth), 0.0, 1.0);
+  const double angle = 0.5 * pi * s * s * s * (10.0 + s * (6.0 * s - 15.0));
+  return {std::cos(angle) * p.x() - std::sin(angle) * p.y(),
+    std::sin(angle) * p.x() + std::cos(angle) * p.y(), p.z()};
+}
+
+/// A pose: the limb against itself bent at the elbow. One path along the
+/// limb's top and bottom through its two tips cuts it into an inner and an
+/// outer half; the inside and outside of the elbow are interior landmarks.
+SuiteCase limbCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  SuiteCase c = remeshedCase(limbSurface(), small ? 1500 : 8000, small ? 2200 : 12000, bendElbow);
+  c.landmarks = probedLandmarks(c, limbSurface(),
+    {{"shoulder", {-2.0, 0.0, 0.0}}, {"elbow_top", {0.0, 0.0, 1.0}}, {"hand", {2.0, 0.0, 0.0}},
+      {"elbow_bottom", {0.0, 0.0, -1.0}}, {"elbow_inside", {0.0, 1.0, 0.0}},
+      {"elbow_outside", {0.0, -1.0, 0.0}}},
+    {{"shoulder", "elbow_top", "hand", "elbow_bottom"}});
+  c.name = "limb_bend";
+  c.description = "a capsule limb remeshed twice, the target's forearm bent through 90 degrees "
+                  "at the elbow (a pose); one path along it through both tips";
+  c.genus = 0;
+  return c;
+}
 } // namespace
 
 std::vector<SuiteCase> generateSuite(SuiteSize size)
 {
-  return {torusCase(size), sheetCase(size)};
+  return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size)};
 }
 
 } // namespace densecorr

@@ -149,6 +149,32 @@ TEST(Isopoints, ParameterMapErrorIsWithinTheChordalBound)
   EXPECT_GT(result.errors.maxCoeff(), 0.0);
 }
 
+TEST(Isopoints, ProjectionFindsTheClosestPointLikeTheExhaustiveSearch)
+{
+  // Points scattered round CGAL's bull, projected by the tree and by
+  // Landmarks.h's exhaustive search: the same distances.
+  const TriangleMesh bull = densecorr::testing::cgalMesh("bull");
+  densecorr::Points queries(200, 3);
+  std::vector<Eigen::Vector3d> list;
+  for (int q = 0; q < queries.rows(); ++q)
+  {
+    const Eigen::Vector3d p = bull.points.row(31 * q % bull.vertexCount()).transpose() +
+      0.05 * Eigen::Vector3d(std::sin(q), std::cos(3.0 * q), std::sin(7.0 * q));
+    queries.row(q) = p.transpose();
+    list.push_back(p);
+  }
+  std::vector<double> exhaustive;
+  densecorr::closestSurfacePoints(bull, list, &exhaustive);
+  const auto projected = densecorr::projectOntoSurface(bull, queries);
+  ASSERT_EQ(projected.size(), list.size());
+  for (std::size_t q = 0; q < list.size(); ++q)
+  {
+    EXPECT_FALSE(projected[q].isVertex());
+    EXPECT_NEAR((densecorr::position(bull, projected[q]) - list[q]).norm(), exhaustive[q], 1e-12);
+  }
+  EXPECT_THROW(densecorr::projectOntoSurface(TriangleMesh(), queries), densecorr::Error);
+}
+
 TEST(Isopoints, MissingImageIsNamed)
 {
   const TriangleMesh mesh = densecorr::testing::grid(4, 4, 1.0);

@@ -1,55 +1,245 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "DenseCorrTestData.h"
+
 #include "densecorr/MeshValidation.h"
+#include "densecorr/PathCutter.h"
 #include "densecorr/SuiteGenerator.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <utility>
+
 namespace
 {
-TEST(SuiteGenerator, CasesAreValidWithExactGroundTruth)
+using densecorr::SuiteCase;
+
+const std::vector<SuiteCase>& smallSuite()
 {
-  for (const auto& c : densecorr::generateSuite(densecorr::SuiteSize::Small))
+  static const std::vector<SuiteCase> suite = densecorr::generateSuite(densecorr::SuiteSize::Small);
+  return suite;
+}
+
+const SuiteCase& suiteCase(const std::string& name)
+{
+  const auto& suite = smallSuite();
+  const auto found =
+    std::find_if(suite.begin(), suite.end(), [&](const SuiteCase& c) { return c.name == name; });
+  if (found == suite.end())
   {
+    throw std::runtime_error("no suite case " + name);
+  }
+  return *found;
+}
+
+/// V - E + F, counted here rather than taken from validateMesh().
+int eulerCharacteristic(const densecorr::TriangleMesh& mesh)
+{
+  std::set<std::pair<int, int>> edges;
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = mesh.triangles(f, k);
+      const int b = mesh.triangles(f, (k + 1) % 3);
+      edges.emplace(std::min(a, b), std::max(a, b));
+    }
+  }
+  return mesh.vertexCount() - static_cast<int>(edges.size()) + mesh.triangleCount();
+}
+
+double sqrtArea(const densecorr::TriangleMesh& mesh)
+{
+  return std::sqrt(densecorr::surfaceArea(mesh));
+}
+
+TEST(SuiteGenerator, CasesAreValidWithGroundTruth)
+{
+  const std::vector<std::string> names = {"torus", "sheet_bend", "blobby", "eight", "limb_bend"};
+  ASSERT_EQ(smallSuite().size(), names.size());
+  for (std::size_t k = 0; k < names.size(); ++k)
+  {
+    const SuiteCase& c = smallSuite()[k];
     SCOPED_TRACE(c.name);
+    EXPECT_EQ(c.name, names[k]);
     const auto source = densecorr::requireUsableMesh(c.source, c.name + " source");
     const auto target = densecorr::requireUsableMesh(c.target, c.name + " target");
     EXPECT_EQ(source.genus, c.genus);
     EXPECT_EQ(target.genus, c.genus);
+    // Genus from the Euler characteristic: 2 - 2g closed, 1 for the sheet.
+    const int expected = c.name == "sheet_bend" ? 1 : 2 - 2 * c.genus;
+    EXPECT_EQ(eulerCharacteristic(c.source), expected);
+    EXPECT_EQ(eulerCharacteristic(c.target), expected);
+    // Sizes the tests and the ctest benchmark can afford, both meshes alike.
+    EXPECT_GT(c.source.vertexCount(), 500);
+    EXPECT_LT(c.target.vertexCount(), 4000);
     ASSERT_EQ(static_cast<int>(c.truth.truth.size()), c.source.vertexCount());
-    // Landmarks resolve on both meshes (distinct vertices, in range) and
-    // correspond: the true image of each source landmark is its target one.
+    // The ground truth and the exact maps are points of the other surface.
+    for (int v = 0; v < c.source.vertexCount(); ++v)
+    {
+      const auto& truth = c.truth.truth[v];
+      ASSERT_GE(truth.triangle, 0);
+      ASSERT_LT(truth.triangle, c.target.triangleCount());
+      EXPECT_GE(truth.barycentric.minCoeff(), -1e-12);
+      EXPECT_NEAR(truth.barycentric.sum(), 1.0, 1e-12);
+      EXPECT_LT(
+        (densecorr::position(c.target, truth) - c.sourceToTarget.point.row(v).transpose()).norm(),
+        1e-12);
+    }
+    for (int v = 0; v < c.target.vertexCount(); ++v)
+    {
+      densecorr::SurfacePoint image;
+      image.triangle = c.targetToSource.triangle[v];
+      image.barycentric = c.targetToSource.barycentric.row(v).transpose();
+      ASSERT_GE(image.triangle, 0);
+      EXPECT_GE(image.barycentric.minCoeff(), -1e-12);
+      EXPECT_LT(
+        (densecorr::position(c.source, image) - c.targetToSource.point.row(v).transpose()).norm(),
+        1e-12);
+    }
+  }
+}
+
+TEST(SuiteGenerator, GroundTruthIsTheKnownDeformation)
+{
+  for (const SuiteCase& c : smallSuite())
+  {
+    SCOPED_TRACE(c.name);
+    if (!c.deformation)
+    {
+      EXPECT_EQ(c.name, "sheet_bend");
+      continue;
+    }
+    // The deviation of the truth from the shared surface is the remeshings'
+    // chord error: small against the size of the mesh (at most 0.0031 here).
+    EXPECT_LT(c.truthDeviation, 0.005);
+    // Each source vertex's true image is where the known map takes it, up
+    // to the target tessellation's distance from the smooth surface (the
+    // torus: 0.0024) or from the source's (the remeshed cases: about the
+    // deviation, times the maps' stretch of at most 1.3).
+    double worst = 0.0;
+    for (int v = 0; v < c.source.vertexCount(); ++v)
+    {
+      const Eigen::Vector3d mapped = c.deformation(c.source.points.row(v).transpose());
+      worst = std::max(worst, (densecorr::position(c.target, c.truth.truth[v]) - mapped).norm());
+    }
+    EXPECT_LT(worst / sqrtArea(c.target), 0.005);
+    EXPECT_LT(worst / sqrtArea(c.target), 1.5 * c.truthDeviation + 0.003);
+  }
+}
+
+TEST(SuiteGenerator, LandmarksCorrespondAndCutIntoPairedDisks)
+{
+  for (const SuiteCase& c : smallSuite())
+  {
+    SCOPED_TRACE(c.name);
+    // Landmarks resolve on both meshes (distinct, in range) and correspond:
+    // the true image of each source landmark is its target one.
     const auto onSource =
       densecorr::resolveLandmarks(c.landmarks, densecorr::Side::Source, c.source, "source");
     const auto onTarget =
       densecorr::resolveLandmarks(c.landmarks, densecorr::Side::Target, c.target, "target");
     for (std::size_t k = 0; k < onSource.size(); ++k)
     {
+      ASSERT_TRUE(onSource[k].isVertex()) << c.landmarks.landmarks[k].name;
       const auto& truth = c.truth.truth[onSource[k].vertex];
       EXPECT_LT(
-        (densecorr::position(c.target, truth) - c.target.points.row(onTarget[k].vertex).transpose())
-          .norm(),
+        (densecorr::position(c.target, truth) - densecorr::position(c.target, onTarget[k])).norm(),
         1e-12)
         << c.landmarks.landmarks[k].name;
     }
-    // The exact maps are inverse to each other at the vertices.
-    for (int v = 0; v < c.source.vertexCount(); ++v)
+    // The paths cut both meshes into the same number of disks.
+    const auto sourceCut = densecorr::cutAlongPaths(c.source,
+      densecorr::makeCutInput(c.landmarks, densecorr::Side::Source, c.source, "source"), {},
+      "source");
+    const auto targetCut = densecorr::cutAlongPaths(c.target,
+      densecorr::makeCutInput(c.landmarks, densecorr::Side::Target, c.target, "target"), {},
+      "target");
+    EXPECT_EQ(sourceCut.parts.size(), targetCut.parts.size());
+    for (const auto* cut : {&sourceCut, &targetCut})
     {
-      EXPECT_GE(c.sourceToTarget.triangle[v], 0);
-      EXPECT_GE(c.sourceToTarget.barycentric.row(v).minCoeff(), -1e-12);
+      for (const auto& part : cut->parts)
+      {
+        EXPECT_TRUE(part.isDisk());
+      }
     }
   }
 }
 
-TEST(SuiteGenerator, TorusPathsFormACutGraph)
+TEST(SuiteGenerator, CutGraphsOfTheHigherGenusCases)
 {
-  const auto suite = densecorr::generateSuite(densecorr::SuiteSize::Small);
-  const auto& torus = suite.front();
-  EXPECT_EQ(torus.name, "torus");
+  const SuiteCase& torus = suiteCase("torus");
   EXPECT_EQ(torus.landmarks.closedPaths.size(), 4u);
   EXPECT_EQ(torus.landmarks.landmarks.size(), 20u);
   for (const auto& path : torus.landmarks.closedPaths)
   {
     EXPECT_EQ(path.size(), 12u);
   }
+  // The paper's genus-two layout: 4 paths of 14 landmarks, each landmark on
+  // a path (no interior landmark), cutting 4 patches.
+  const SuiteCase& eight = suiteCase("eight");
+  EXPECT_EQ(eight.genus, 2);
+  EXPECT_EQ(eight.landmarks.closedPaths.size(), 4u);
+  EXPECT_EQ(eight.landmarks.landmarks.size(), 22u);
+  for (const auto& path : eight.landmarks.closedPaths)
+  {
+    EXPECT_EQ(path.size(), 14u);
+  }
+  const auto boundary = eight.landmarks.boundaryLandmarks();
+  EXPECT_TRUE(std::all_of(boundary.begin(), boundary.end(), [](bool b) { return b; }));
+}
+
+TEST(SuiteGenerator, SemanticLandmarksSitAtTheTips)
+{
+  // The limb's tips are its extremes along its axis, and its forearm turns
+  // through 90 degrees: the hand's tip goes from +x to +y.
+  const SuiteCase& limb = suiteCase("limb_bend");
+  const auto tip = [&](const char* name, const densecorr::TriangleMesh& mesh, densecorr::Side side)
+  {
+    const auto points = densecorr::resolveLandmarks(limb.landmarks, side, mesh, "limb");
+    return densecorr::position(mesh, points[limb.landmarks.indexOf(name)]);
+  };
+  const double step = 0.1; // about the small meshes' edge length
+  EXPECT_NEAR(tip("hand", limb.source, densecorr::Side::Source).x(),
+    limb.source.points.col(0).maxCoeff(), step);
+  EXPECT_NEAR(tip("shoulder", limb.source, densecorr::Side::Source).x(),
+    limb.source.points.col(0).minCoeff(), step);
+  EXPECT_NEAR(tip("hand", limb.target, densecorr::Side::Target).y(),
+    limb.target.points.col(1).maxCoeff(), step);
+  EXPECT_NEAR(tip("elbow_inside", limb.target, densecorr::Side::Target).norm(), 0.2, step);
+  // The blobby's front tip is its extreme along x.
+  const SuiteCase& blobby = suiteCase("blobby");
+  const auto front = densecorr::resolveLandmarks(
+    blobby.landmarks, densecorr::Side::Source, blobby.source, "blobby")[0];
+  EXPECT_EQ(blobby.landmarks.landmarks[0].name, "front");
+  EXPECT_NEAR(
+    densecorr::position(blobby.source, front).x(), blobby.source.points.col(0).maxCoeff(), 0.02);
+}
+
+TEST(SuiteGenerator, RemeshingKeepsTheSurface)
+{
+  const densecorr::TriangleMesh blobby = densecorr::testing::cgalMesh("blobby");
+  const auto meshes = densecorr::remeshTwice(blobby, 1000, 1600);
+  for (const auto& [mesh, wanted] :
+    {std::make_pair(&meshes.source, 1000), std::make_pair(&meshes.target, 1600)})
+  {
+    SCOPED_TRACE(wanted);
+    EXPECT_EQ(densecorr::requireUsableMesh(*mesh, "remeshed").genus, 0);
+    EXPECT_GT(mesh->vertexCount(), 0.75 * wanted);
+    EXPECT_LT(mesh->vertexCount(), 1.25 * wanted);
+    // Every vertex on the input surface: remeshing projects onto it.
+    std::vector<Eigen::Vector3d> points;
+    for (int v = 0; v < mesh->vertexCount(); ++v)
+    {
+      points.push_back(mesh->points.row(v).transpose());
+    }
+    std::vector<double> distances;
+    densecorr::closestSurfacePoints(blobby, points, &distances);
+    EXPECT_LT(*std::max_element(distances.begin(), distances.end()), 1e-9);
+  }
+  EXPECT_NEAR(densecorr::surfaceArea(meshes.source), densecorr::surfaceArea(blobby),
+    0.01 * densecorr::surfaceArea(blobby));
 }
 } // namespace

@@ -68,6 +68,15 @@ std::vector<Isopoint> extractIsopoints(
 std::vector<SurfacePoint> carryIsopoints(const std::vector<Isopoint>& isopoints,
   const MeshMap& sourceToTarget, const TriangleMesh& target);
 
+/// The closest point of mesh to each query point, through an AABB tree
+/// (for whole meshes; Landmarks.h's closestSurfacePoints() is for a few).
+///
+/// Inputs:
+///   mesh  the surface; densecorr::Error when it has no triangle
+///   queries  #Q by 3 points in space
+/// Returns #Q face SurfacePoints (vertex -1; a unit weight at a corner).
+std::vector<SurfacePoint> projectOntoSurface(const TriangleMesh& mesh, const Points& queries);
+
 /// The deformed target: target vertex j moved to its image on the source,
 /// targetToSource.point row j (rows without an image keep their position).
 TriangleMesh deformedTarget(const TriangleMesh& target, const MeshMap& targetToSource);

@@ -45,13 +45,34 @@ struct ParameterGrid
 MeshMap parameterMap(
   const ParameterGrid& from, const ParameterGrid& to, const TriangleMesh& target);
 
-/// One source/target pair with exact ground truth, for the benchmark suite.
+/// A map of space onto itself.
+using SpaceMap = std::function<Eigen::Vector3d(const Eigen::Vector3d& p)>;
+
+/// Two isotropic remeshings of one surface (CGAL's isotropic_remeshing, which
+/// keeps every vertex on the input surface), with edges of the length that
+/// tiles the surface with `sourceVertices` and `targetVertices` vertices in
+/// equilateral triangles; CGAL ends with 15-55% more vertices than that.
+struct Remeshing
+{
+  TriangleMesh source;
+  /// The target before any deformation.
+  TriangleMesh target;
+};
+Remeshing remeshTwice(const TriangleMesh& surface, int sourceVertices, int targetVertices);
+
+/// One source/target pair with ground truth, for the benchmark suite.
 ///
-/// Both meshes tessellate one parametric surface, (u, v) in [0, 1]^2, on
-/// different grids; the target is then moved by a known smooth map. The true
-/// image of a point is the target point with the same (u, v): on the
-/// target's piecewise-linear surface, the point of its grid triangle with the
-/// same parameter-space barycentric weights.
+/// Parametric cases tessellate one parametric surface, (u, v) in [0, 1]^2, on
+/// two grids, and move the target by a known smooth map; the true image of a
+/// point is the target point with the same (u, v): on the target's
+/// piecewise-linear surface, the point of its grid triangle with the same
+/// parameter-space weights. Exact by construction.
+///
+/// Remeshed cases remesh one surface twice (remeshTwice()) and move the
+/// target's vertices by `deformation`; the true image of a source vertex is
+/// its closest point on the undeformed target, carried by its triangle and
+/// weights. Exact up to the two tessellations' distance from each other
+/// (`truthDeviation`).
 struct SuiteCase
 {
   std::string name;
@@ -59,8 +80,9 @@ struct SuiteCase
   int genus = 0;
   TriangleMesh source;
   TriangleMesh target;
-  /// Landmarks at vertices of both grids, and closed paths along parameter
-  /// lines (a cut graph of 4 patches for the torus; none for a disk).
+  /// Landmarks at semantic places (extremities, tips, rims), at vertices of
+  /// the source and at their true images on the target; closed paths that cut
+  /// both meshes into disks (none for a disk).
   LandmarkFile landmarks;
   /// The true image of each source vertex on the target.
   GroundTruth truth;
@@ -68,6 +90,15 @@ struct SuiteCase
   /// other mesh), as `densecorr map` would write them if it were perfect.
   MeshMap sourceToTarget;
   MeshMap targetToSource;
+  /// The known map of space that made the target from the source's surface:
+  /// the true image of source vertex v is deformation(v), up to the
+  /// tessellations' chord error. Empty where the target is not the source's
+  /// surface moved (sheet_bend: a flat sheet against a rippled one).
+  SpaceMap deformation;
+  /// How far the ground truth may be from the correspondence of the shared
+  /// surface: the largest distance from a source vertex to its true point on
+  /// the undeformed target, over sqrt(target area). 0 where exact.
+  double truthDeviation = 0.0;
 };
 
 enum class SuiteSize
@@ -78,10 +109,18 @@ enum class SuiteSize
   Full
 };
 
-/// The cases: "torus" (genus 1: two tessellations of a torus, the target
-/// stretched and sheared non-isometrically) and "sheet_bend" (a disk: a
-/// rippled square sheet against a finer one rolled through 144 degrees and
-/// stretched along its length).
+/// The cases:
+/// - "torus" (genus 1: two tessellations of a torus, the target stretched and
+///   sheared non-isometrically; a cut graph of 4 closed paths);
+/// - "sheet_bend" (a disk: a rippled square sheet against a finer one rolled
+///   through 144 degrees and stretched along its length);
+/// - "blobby" (genus 0: CGAL's blobby.off remeshed twice, the target
+///   stretched and sheared; one path round its six tips' middle);
+/// - "eight" (genus 2: CGAL's eight.off remeshed twice, the target stretched
+///   and tapered; 4 closed paths round the holes, as in the paper);
+/// - "limb_bend" (genus 0: a capsule with an elbow, remeshed twice, the
+///   target's forearm bent through 90 degrees at the elbow: a pose).
+/// The meshes of CGAL are compiled in (Data/suite/): nothing is read.
 std::vector<SuiteCase> generateSuite(SuiteSize size);
 
 } // namespace densecorr

@@ -51,7 +51,7 @@ void printMetrics(vtkPolyData* flat)
               << std::setw(8) << value("PartAngleErrorMax", p) * 180.0 / M_PI << "        "
               << std::setw(7) << count("PartFlipped", p) << "  " << std::setw(8)
               << value("PartSeconds", p) << "\n";
-    if (method->GetValue(p) != "ABF++")
+    if (count("PartConverged", p) == 0)
     {
       std::cout << "      " << note->GetValue(p) << "\n";
     }

@@ -5,6 +5,7 @@
 #include "FreeBoundary.h"
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/DiskTopology.h"
+#include "densecorr/Distortion.h"
 
 #include <algorithm>
 #include <chrono>
@@ -456,19 +457,53 @@ Quality checkFlattening(const Points& V, const Triangles& F, const Points2& uv)
   return quality;
 }
 
-void fallBack(const Points& V, const Triangles& F, const Indices& boundary,
-  const Eigen::VectorXd& angles3d, const std::string& why, FlattenResult& result)
+/// A flattening reconstructed from some angles, and how good it is.
+struct Reconstruction
 {
-  result.method = FlattenMethod::LSCM;
-  result.angles = angles3d;
-  result.uv = detail::flattenFreeBoundary(V, F, angles3d, boundary);
-  const Quality quality = checkFlattening(V, F, result.uv);
-  result.note = why + "; fell back to LSCM, which has " + quality.describe();
+  Points2 uv;
+  Quality quality;
+  double stretchL2 = std::numeric_limits<double>::infinity();
+  std::string failure;
+
+  bool usable() const { return failure.empty() && quality.usable(); }
+  /// "has ..." or "failed: ...", to follow "its reconstruction".
+  std::string describe() const
+  {
+    return failure.empty() ? "has " + quality.describe() : "failed: " + failure;
+  }
+};
+
+Reconstruction reconstruct(
+  const Points& V, const Triangles& F, const Indices& boundary, const Eigen::VectorXd& angles)
+{
+  Reconstruction result;
+  try
+  {
+    result.uv = detail::flattenFreeBoundary(V, F, angles, boundary);
+  }
+  catch (const Error& error)
+  {
+    result.failure = error.what();
+    return result;
+  }
+  result.quality = checkFlattening(V, F, result.uv);
+  if (result.quality.usable())
+  {
+    result.stretchL2 = measureDistortion(V, F, result.uv).stretchL2;
+  }
+  return result;
 }
 
-/// Runs ABF++ and reconstructs its angles into result; returns why its
-/// flattening cannot be used, or nothing when it can.
-std::string flattenWithABF(const Points& V, const Triangles& F, const Indices& boundary,
+/// What Newton's method of ABF++ reached.
+struct NewtonOutcome
+{
+  Eigen::VectorXd angles;
+  /// False when the reduced system was not positive definite.
+  bool solved = true;
+  std::string state;
+};
+
+NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boundary,
   const Eigen::VectorXd& angles3d, const ABFOptions& options, FlattenResult& result)
 {
   std::vector<int> interiorOfVertex(V.rows(), 0);
@@ -494,27 +529,36 @@ std::string flattenWithABF(const Points& V, const Triangles& F, const Indices& b
     return residual.constraintError <= options.constraintTolerance &&
       residual.stationarity <= options.stationarityTolerance;
   };
-  bool solved = true;
-  while (solved && !converged() && result.iterations < options.maxIterations)
+  NewtonOutcome outcome;
+  while (outcome.solved && !converged() && result.iterations < options.maxIterations)
   {
     const std::optional<Residual> next = newton.step(residual);
     ++result.iterations;
-    solved = next.has_value();
-    if (solved)
+    outcome.solved = next.has_value();
+    if (outcome.solved)
     {
       residual = *next;
     }
   }
-  result.converged = solved && converged();
+  result.converged = outcome.solved && converged();
   result.gradientNorm = residual.gradientNorm;
   result.constraintError = residual.constraintError;
   result.secondsPerIteration =
     result.iterations > 0 ? secondsSince(start) / result.iterations : 0.0;
+  outcome.angles = newton.angles();
 
   std::ostringstream state;
   state << "largest constraint residual " << residual.constraintError << ", stationarity "
         << residual.stationarity << ", " << newton.factorizations() << " factorisations";
-  if (!solved)
+  outcome.state = state.str();
+  return outcome;
+}
+
+/// How Newton's method ended, in words.
+std::string newtonSummary(
+  const NewtonOutcome& newton, const FlattenResult& result, const ABFOptions& options)
+{
+  if (!newton.solved)
   {
     return "ABF++ stopped at iteration " + std::to_string(result.iterations) +
       ": its reduced system is not positive definite (or gave non-finite multipliers)";
@@ -522,26 +566,10 @@ std::string flattenWithABF(const Points& V, const Triangles& F, const Indices& b
   if (!result.converged)
   {
     return "ABF++ did not converge in " + std::to_string(options.maxIterations) + " iterations (" +
-      state.str() + ")";
+      newton.state + ")";
   }
-  const std::string summary =
-    "ABF++ converged in " + std::to_string(result.iterations) + " iterations (" + state.str() + ")";
-  try
-  {
-    result.uv = detail::flattenFreeBoundary(V, F, newton.angles(), boundary);
-  }
-  catch (const Error& error)
-  {
-    return summary + " but its reconstruction failed: " + error.what();
-  }
-  const Quality quality = checkFlattening(V, F, result.uv);
-  if (!quality.usable())
-  {
-    return summary + " but its reconstruction has " + quality.describe();
-  }
-  result.angles = newton.angles();
-  result.note = summary + "; its reconstruction has " + quality.describe();
-  return {};
+  return "ABF++ converged in " + std::to_string(result.iterations) + " iterations (" +
+    newton.state + ")";
 }
 } // namespace
 
@@ -555,13 +583,47 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
   }
   const Eigen::VectorXd angles3d = cornerAngles(V, F);
   FlattenResult result;
-  const std::string failure = flattenWithABF(V, F, boundary, angles3d, options, result);
-  if (!failure.empty())
+  const NewtonOutcome newton = runNewton(V, F, boundary, angles3d, options, result);
+  const std::string summary = newtonSummary(newton, result, options);
+  Reconstruction abf;
+  abf.failure = "ABF++ gave non-finite angles";
+  if (newton.angles.allFinite())
   {
-    fallBack(V, F, boundary, angles3d, failure, result);
+    abf = reconstruct(V, F, boundary, newton.angles);
   }
-  result.seconds = secondsSince(start);
-  return result;
+  const auto accept = [&](const Reconstruction& chosen, FlattenMethod method,
+                        const Eigen::VectorXd& angles, const std::string& note)
+  {
+    result.uv = chosen.uv;
+    result.method = method;
+    result.angles = angles;
+    result.note = note;
+    result.seconds = secondsSince(start);
+    return result;
+  };
+  if (result.converged && abf.usable())
+  {
+    return accept(
+      abf, FlattenMethod::ABF, newton.angles, summary + "; its reconstruction " + abf.describe());
+  }
+  // Short of convergence the angles can still be nearly consistent (ABF++
+  // meets the constraints long before stationarity on parts that hold whole
+  // tubes, such as limbs): their reconstruction is then usually far better
+  // than LSCM's, so the one of the two that stretches less without folding
+  // is kept.
+  const Reconstruction lscm = reconstruct(V, F, boundary, angles3d);
+  if (!lscm.failure.empty() && !abf.usable())
+  {
+    throw Error("flattenABF: " + summary + "; its reconstruction " + abf.describe() +
+      ", and LSCM's failed too: " + lscm.failure);
+  }
+  const std::string both = "; its reconstruction " + abf.describe() + ", LSCM's " + lscm.describe();
+  if (abf.usable() && !(lscm.usable() && lscm.stretchL2 < abf.stretchL2))
+  {
+    return accept(abf, FlattenMethod::ABF, newton.angles,
+      summary + both + "; kept ABF++'s, which stretches less");
+  }
+  return accept(lscm, FlattenMethod::LSCM, angles3d, summary + both + "; fell back to LSCM");
 }
 
 } // namespace densecorr

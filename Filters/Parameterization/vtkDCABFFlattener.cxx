@@ -136,7 +136,7 @@ void vtkDCABFFlattener::ExecuteData(
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
     const auto& [flat, distortion] = results[p];
-    if (flat.method != densecorr::FlattenMethod::ABF)
+    if (!flat.converged)
     {
       vtkWarningMacro(<< "part " << p << ": " << flat.note);
     }

@@ -312,24 +312,47 @@ TEST(ABF, ReportsConvergence)
   EXPECT_LT((again - result.uv).cwiseAbs().maxCoeff(), 1e-6 * result.uv.cwiseAbs().maxCoeff());
 }
 
-TEST(ABF, FallsBackToLSCMAndSaysSoWhenTheIterationCapIsReached)
+TEST(ABF, KeepsTheLessStretchedOfItsLastAnglesAndLSCMWhenTheIterationCapIsReached)
 {
   const auto part = geodesicDisk(densecorr::testing::cgalMesh("hand"), 500, 800);
+  const auto lscm = densecorr::measureDistortion(
+    part.points, part.triangles, densecorr::flattenLSCM(part.points, part.triangles));
   for (const int cap : {0, 2})
   {
     densecorr::ABFOptions options;
     options.maxIterations = cap;
     const auto result = densecorr::flattenABF(part.points, part.triangles, options);
-    EXPECT_EQ(result.method, densecorr::FlattenMethod::LSCM);
     EXPECT_FALSE(result.converged);
     EXPECT_EQ(result.iterations, cap);
     EXPECT_NE(result.note.find("did not converge in " + std::to_string(cap) + " iterations"),
       std::string::npos)
       << result.note;
-    EXPECT_NE(result.note.find("fell back to LSCM"), std::string::npos) << result.note;
-    EXPECT_EQ(result.uv, densecorr::flattenLSCM(part.points, part.triangles));
-    EXPECT_EQ(result.angles, densecorr::cornerAngles(part.points, part.triangles));
+    const auto distortion = densecorr::measureDistortion(part.points, part.triangles, result.uv);
+    EXPECT_LE(distortion.flippedCount, lscm.flippedCount) << result.note;
+    if (distortion.flippedCount == 0 && lscm.flippedCount == 0)
+    {
+      EXPECT_LE(distortion.stretchL2, lscm.stretchL2 * (1.0 + 1e-12)) << result.note;
+    }
+    if (result.method == densecorr::FlattenMethod::LSCM)
+    {
+      EXPECT_NE(result.note.find("fell back to LSCM"), std::string::npos) << result.note;
+      EXPECT_EQ(result.uv, densecorr::flattenLSCM(part.points, part.triangles));
+      EXPECT_EQ(result.angles, densecorr::cornerAngles(part.points, part.triangles));
+    }
+    else
+    {
+      EXPECT_NE(result.note.find("kept ABF++'s"), std::string::npos) << result.note;
+    }
   }
+  // Two Newton steps already meet the constraints closely enough for their
+  // angles to beat LSCM, which folds, on this curved part.
+  ASSERT_GT(lscm.flippedCount, 0);
+  densecorr::ABFOptions twoSteps;
+  twoSteps.maxIterations = 2;
+  const auto twoStepResult = densecorr::flattenABF(part.points, part.triangles, twoSteps);
+  EXPECT_EQ(twoStepResult.method, densecorr::FlattenMethod::ABF) << twoStepResult.note;
+  EXPECT_EQ(
+    densecorr::measureDistortion(part.points, part.triangles, twoStepResult.uv).flippedCount, 0);
 }
 
 TEST(ABF, NeedlesAndZeroAreaTrianglesDoNotStopIt)

@@ -13,8 +13,8 @@ namespace densecorr
 struct ABFOptions
 {
   /// Newton iterations at most. 0 skips the optimisation: unless the 3-D
-  /// angles already satisfy the constraints (a planar part), the result then
-  /// falls back to LSCM.
+  /// angles already satisfy the constraints (a planar part), the result is
+  /// then the better of the optimal angles' reconstruction and LSCM.
   int maxIterations = 20;
   /// Converged when every constraint residual is at most this: triangle and
   /// planarity sums in radians, wheel conditions as the log of the ratio of
@@ -92,10 +92,13 @@ struct FlattenResult
 /// positions by reconstructFromAngles pinning two far-apart boundary
 /// vertices, and scaled to the 3-D area.
 ///
-/// Falls back to flattenLSCM, saying why in `note`, when Newton does not
-/// converge within maxIterations, the reduced system is not positive
-/// definite, or the reconstruction fails or has a flipped triangle (signed
-/// area <= 0). Nearly degenerate triangles are only counted in the note.
+/// When Newton does not converge within maxIterations (or its reduced system
+/// is not positive definite), or the reconstruction of converged angles has
+/// a flipped triangle (signed area <= 0), the last angles' reconstruction
+/// and flattenLSCM are compared: the one without flips that stretches less
+/// (Sander's L2) is kept, LSCM when neither is free of flips. `converged`
+/// and `note` say which and why. Nearly degenerate triangles are only
+/// counted in the note.
 ///
 /// V: #V by 3; F: #F by 3 counter-clockwise triangles forming one disk.
 /// Throws densecorr::Error when the part is not a disk (see diskBoundaryLoop),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/CageDeformer.h"
 
+#include "CageSplit.h"
 #include "FoldRepair.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -9,6 +10,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <map>
 #include <sstream>
@@ -173,8 +175,13 @@ struct Path
   std::vector<Eigen::RowVector2d> points;
   std::vector<double> cumulative;
 
+  /// The point at `fraction` of the length; the end itself, bitwise, at 1.
   Eigen::RowVector2d at(double fraction) const
   {
+    if (fraction >= 1.0)
+    {
+      return points.back();
+    }
     const double wanted = std::clamp(fraction, 0.0, 1.0) * cumulative.back();
     for (std::size_t i = 1; i < points.size(); ++i)
     {
@@ -441,8 +448,8 @@ double largestResidual(const Points2& uv, const Indices& landmarks, const Points
   return residual;
 }
 
-/// The part's positions when the landmarks are at `moved` and the other
-/// vertices follow their cage coordinates.
+/// The part's positions when the cage vertices are at `cagePositions` and
+/// the other vertices follow their cage coordinates.
 Points2 follow(const Points2& uv, const std::vector<CageCoordinates>& coordinates,
   const Points2& cagePositions, const std::vector<int>& cageOf)
 {
@@ -475,14 +482,85 @@ void requireDistinctTargets(const Points2& targets)
     }
   }
 }
+
+/// The triangles that fold at `moved` and did not when the part came.
+std::vector<int> newFolds(const PartRefinement& part, const Points2& moved)
+{
+  std::vector<int> folding;
+  for (Eigen::Index f = 0; f < part.triangles.rows(); ++f)
+  {
+    if (!part.foldedBefore[f] &&
+      CGAL::orientation(toPoint(moved.row(part.triangles(f, 0))),
+        toPoint(moved.row(part.triangles(f, 1))),
+        toPoint(moved.row(part.triangles(f, 2)))) != CGAL::LEFT_TURN)
+    {
+      folding.push_back(static_cast<int>(f));
+    }
+  }
+  return folding;
+}
+
+/// The cage's edges inside the part, as pairs of cage vertices.
+std::vector<std::array<int, 2>> interiorEdges(const CDT& cdt)
+{
+  std::vector<std::array<int, 2>> edges;
+  for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e)
+  {
+    const auto [face, i] = *e;
+    if (!face->is_constrained(i) && !cdt.is_infinite(face) && face->info() == 1)
+    {
+      edges.push_back({face->vertex(CDT::cw(i))->info(), face->vertex(CDT::ccw(i))->info()});
+    }
+  }
+  return edges;
+}
+
+/// A step shortened below this, and still folding part triangles, splits
+/// them instead: shorter steps rarely help a triangle that straddles a cage
+/// edge, whose two sides turn apart.
+constexpr double splitBelow = 1.0 / 64.0;
+
+/// Splits the triangles that the step from `cagePositions` to `trial` would
+/// fold (see splitAlongCage); the new points join the part with their cage
+/// coordinates. Returns the part's positions after the step.
+Points2 splitWhatFolds(PartRefinement& part, const CDT& cage, const Points2& cagePositions,
+  const Points2& trial, std::vector<CageCoordinates>& coordinates, std::vector<int>& cageOf,
+  Points2 moved)
+{
+  const auto folding = newFolds(part, moved);
+  std::vector<EdgePoint> added;
+  if (folding.empty() ||
+    !splitAlongCage(part, {interiorEdges(cage), cagePositions, trial}, moved, folding, added))
+  {
+    return moved;
+  }
+  for (const EdgePoint& point : added)
+  {
+    coordinates.push_back(
+      {{point.from, point.to, point.from}, {1.0 - point.ratio, point.ratio, 0.0}});
+    cageOf.push_back(-1);
+  }
+  return follow(part.uv, coordinates, trial, cageOf);
+}
+
+/// How the part may give way to a blocked motion.
+enum class Blocked
+{
+  /// Split the part triangles that would fold (deformByCage).
+  Split,
+  /// Finish guarding the cage alone and leave the folds (moveBoundary,
+  /// whose callers need the part's own triangles).
+  Fold
+};
+
 /// Moves the cage vertices along their paths in steps that keep every cage
 /// triangle and (while `strict`) every part triangle positive, the other
 /// part vertices following their cage coordinates. Cage vertex c is the part
 /// vertex with cageOf == c; the first boundarySize of them bound the part.
 /// Returns the fraction of the motion done.
-double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundarySize,
+double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize,
   Points2 cagePositions, const std::vector<Path>& paths, const CageOptions& options,
-  CageResult& result)
+  Blocked blocked, CageResult& result)
 {
   const int moving = static_cast<int>(paths.size());
   const int firstMoving = static_cast<int>(cagePositions.rows()) - moving;
@@ -490,10 +568,11 @@ double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundar
   double step = 1.0;
   bool strict = true;
   CDT cage = triangulateCage(cagePositions, boundarySize);
-  auto coordinates = locate(cage, result.uv, cageOf);
-  // Triangles folded before the motion (by an earlier stage) may stay so;
-  // a step must not fold any other.
-  const int foldedBefore = flippedTriangles(F, result.uv);
+  auto coordinates = locate(cage, part.uv, cageOf);
+  // Whether the cage is the Delaunay one of the current positions. The cage
+  // keeps its connectivity while steps fit: each new cage edge cuts the part
+  // anew, and pieces split along the old ones stay affine.
+  bool fresh = true;
   while (done < 1.0 && result.steps < options.maxSteps)
   {
     const double next = std::min(1.0, done + step);
@@ -502,9 +581,21 @@ double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundar
     {
       trial.row(firstMoving + m) = paths[m].at(next);
     }
-    Points2 moved = follow(result.uv, coordinates, trial, cageOf);
-    if (!cagePositive(cage, trial) || (strict && flippedTriangles(F, moved) > foldedBefore))
+    const bool cageFits = cagePositive(cage, trial);
+    Points2 moved = follow(part.uv, coordinates, trial, cageOf);
+    if (cageFits && strict && fresh && blocked == Blocked::Split && step < splitBelow)
     {
+      moved = splitWhatFolds(part, cage, cagePositions, trial, coordinates, cageOf, moved);
+    }
+    if (!cageFits || (strict && !newFolds(part, moved).empty()))
+    {
+      if (!fresh)
+      {
+        cage = triangulateCage(cagePositions, boundarySize);
+        coordinates = locate(cage, part.uv, cageOf);
+        fresh = true;
+        continue;
+      }
       ++result.shortenedSteps;
       step *= 0.5;
       if (step < 1e-9)
@@ -520,22 +611,19 @@ double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundar
       }
       continue;
     }
-    result.uv = std::move(moved);
+    part.uv = std::move(moved);
     cagePositions = std::move(trial);
     done = next;
     step = std::min(2.0 * step, 1.0 - done);
+    fresh = false;
     ++result.steps;
     if (options.progress)
     {
       options.progress(done);
     }
-    if (done < 1.0)
-    {
-      cage = triangulateCage(cagePositions, boundarySize);
-      coordinates = locate(cage, result.uv, cageOf);
-    }
   }
   result.cageVertices = static_cast<int>(cage.number_of_vertices());
+  result.cageSteinerVertices = result.cageVertices - static_cast<int>(cagePositions.rows());
   result.cageTriangles = 0;
   for (auto f = cage.finite_faces_begin(); f != cage.finite_faces_end(); ++f)
   {
@@ -545,10 +633,9 @@ double runMotion(const Triangles& F, const std::vector<int>& cageOf, int boundar
 }
 /// Where a blocked motion had to fold triangles, relax them locally with the
 /// boundary and the landmarks held.
-void repairWhatFolded(
-  const Triangles& F, const Indices& boundary, const Indices& landmarks, CageResult& result)
+void repairWhatFolded(const Indices& boundary, const Indices& landmarks, CageResult& result)
 {
-  result.flipped = flippedTriangles(F, result.uv);
+  result.flipped = flippedTriangles(result.triangles, result.uv);
   if (result.flipped == 0)
   {
     return;
@@ -561,8 +648,25 @@ void repairWhatFolded(
       pinned[(*held)[i]] = true;
     }
   }
-  result.repairedVertices = repairFolds(F, result.uv, pinned);
-  result.flipped = flippedTriangles(F, result.uv);
+  result.repairedVertices = repairFolds(result.triangles, result.uv, pinned);
+  result.flipped = flippedTriangles(result.triangles, result.uv);
+}
+
+/// The result's part: the refined one, its pieces and new points with their origins.
+void storePart(const PartRefinement& part, CageResult& result)
+{
+  result.uv = part.uv;
+  result.triangles = part.triangles;
+  result.triangleOrigin =
+    Eigen::Map<const Indices>(part.origin.data(), static_cast<Eigen::Index>(part.origin.size()));
+  const auto added = static_cast<Eigen::Index>(part.pointOrigin.size());
+  result.pointOrigin = Eigen::Map<const Indices>(part.pointOrigin.data(), added);
+  result.pointWeights.resize(added, 3);
+  for (Eigen::Index p = 0; p < added; ++p)
+  {
+    result.pointWeights.row(p) = part.pointWeights[p].transpose();
+  }
+  result.splitTriangles = part.splitCount();
 }
 } // namespace
 
@@ -570,7 +674,8 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
   const Indices& landmarks, const Points2& targets, const CageOptions& options)
 {
   CageResult result;
-  result.uv = uv;
+  PartRefinement part(F, uv);
+  storePart(part, result);
   result.residualBefore = largestResidual(uv, landmarks, targets);
   const int boundarySize = static_cast<int>(boundary.size());
   const int landmarkCount = static_cast<int>(landmarks.size());
@@ -607,14 +712,11 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
     paths.push_back(landmarkPath(polygon, boundaryPositions, uv.row(landmarks[l]), targets.row(l)));
   }
 
-  const double done = runMotion(F, cageOf, boundarySize, cagePositions, paths, options, result);
-  for (int l = 0; l < landmarkCount && done >= 1.0; ++l)
-  {
-    // The paths end exactly at the targets; make it bitwise so.
-    result.uv.row(landmarks[l]) = targets.row(l);
-  }
+  const double done =
+    runMotion(part, cageOf, boundarySize, cagePositions, paths, options, Blocked::Split, result);
+  storePart(part, result);
   result.residualAfter = largestResidual(result.uv, landmarks, targets);
-  repairWhatFolded(F, boundary, landmarks, result);
+  repairWhatFolded(boundary, landmarks, result);
   result.converged = done >= 1.0 && result.flipped == 0;
   return result;
 }
@@ -623,7 +725,7 @@ CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& bo
   const Points2& boundaryTargets, const CageOptions& options)
 {
   CageResult result;
-  result.uv = uv;
+  PartRefinement part(F, uv);
   result.residualBefore = largestResidual(uv, boundary, boundaryTargets);
   const int boundarySize = static_cast<int>(boundary.size());
   std::vector<int> cageOf(uv.rows(), -1);
@@ -635,16 +737,11 @@ CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& bo
     cagePositions.row(b) = uv.row(boundary[b]);
     paths.push_back(polyline({uv.row(boundary[b]), boundaryTargets.row(b)}));
   }
-  const double done = runMotion(F, cageOf, boundarySize, cagePositions, paths, options, result);
-  if (done >= 1.0)
-  {
-    for (int b = 0; b < boundarySize; ++b)
-    {
-      result.uv.row(boundary[b]) = boundaryTargets.row(b);
-    }
-  }
+  const double done =
+    runMotion(part, cageOf, boundarySize, cagePositions, paths, options, Blocked::Fold, result);
+  storePart(part, result);
   result.residualAfter = largestResidual(result.uv, boundary, boundaryTargets);
-  repairWhatFolded(F, boundary, Indices(), result);
+  repairWhatFolded(boundary, Indices(), result);
   result.converged = done >= 1.0 && result.flipped == 0;
   return result;
 }

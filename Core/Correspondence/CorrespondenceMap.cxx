@@ -272,48 +272,20 @@ std::vector<Part> splitParts(const AlignedMesh& mesh, const Naming& naming)
   return parts;
 }
 
-/// The weights of an image in the input triangle holding its cut triangle:
-/// each corner's input weights, matched to that triangle's corners by point
-/// id; by projection when a corner lies in a triangle it does not share.
+/// The weights of an image in the input triangle holding its cut triangle.
 Eigen::Vector3d inputWeights(const AlignedMesh& mesh, int cutTriangle,
   const Eigen::Vector3d& weights, const Eigen::Vector3d& image)
 {
-  const int input = mesh.inputTriangleOfTriangle[cutTriangle];
-  Eigen::Vector3d result = Eigen::Vector3d::Zero();
-  bool shared = true;
-  for (int k = 0; k < 3 && shared; ++k)
+  Eigen::Vector3i cornerTriangles;
+  Eigen::Matrix3d cornerWeights;
+  for (int k = 0; k < 3; ++k)
   {
     const int corner = mesh.triangles(cutTriangle, k);
-    const int home = mesh.inputTriangleOfPoint[corner];
-    for (int j = 0; j < 3 && shared && weights[k] > 0.0; ++j)
-    {
-      const double weight = mesh.inputBarycentric(corner, j);
-      if (weight <= carryTolerance)
-      {
-        continue;
-      }
-      const int id = mesh.inputTriangles(home, j);
-      int slot = 0;
-      while (slot < 3 && mesh.inputTriangles(input, slot) != id)
-      {
-        ++slot;
-      }
-      shared = slot < 3;
-      if (shared)
-      {
-        result[slot] += weights[k] * weight;
-      }
-    }
+    cornerTriangles[k] = mesh.inputTriangleOfPoint[corner];
+    cornerWeights.row(k) = mesh.inputBarycentric.row(corner);
   }
-  if (shared && result.sum() > 0.0)
-  {
-    return result / result.sum();
-  }
-  const auto corner = [&](int k) -> Eigen::Vector3d
-  { return mesh.position.row(mesh.inputTriangles(input, k)).transpose(); };
-  Eigen::Vector3d projected;
-  closestPointOnTriangle(image, corner(0), corner(1), corner(2), &projected);
-  return projected;
+  return carryToInputTriangle(mesh.inputTriangles, mesh.position,
+    mesh.inputTriangleOfTriangle[cutTriangle], cornerTriangles, cornerWeights, weights, image);
 }
 
 /// Stores the image with weights `weights` in cut triangle `cutTriangle` of `to`.
@@ -502,6 +474,45 @@ void checkPairing(const PartPairing& pairing, std::size_t sourceParts, std::size
   }
 }
 } // namespace
+
+Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Points& positions,
+  int input, const Eigen::Vector3i& cornerTriangles, const Eigen::Matrix3d& cornerWeights,
+  const Eigen::Vector3d& weights, const Eigen::Vector3d& image)
+{
+  Eigen::Vector3d result = Eigen::Vector3d::Zero();
+  bool shared = true;
+  for (int k = 0; k < 3 && shared; ++k)
+  {
+    for (int j = 0; j < 3 && shared && weights[k] > 0.0; ++j)
+    {
+      const double weight = cornerWeights(k, j);
+      if (weight <= carryTolerance)
+      {
+        continue;
+      }
+      const int id = inputTriangles(cornerTriangles[k], j);
+      int slot = 0;
+      while (slot < 3 && inputTriangles(input, slot) != id)
+      {
+        ++slot;
+      }
+      shared = slot < 3;
+      if (shared)
+      {
+        result[slot] += weights[k] * weight;
+      }
+    }
+  }
+  if (shared && result.sum() > 0.0)
+  {
+    return result / result.sum();
+  }
+  const auto corner = [&](int k) -> Eigen::Vector3d
+  { return positions.row(inputTriangles(input, k)).transpose(); };
+  Eigen::Vector3d projected;
+  closestPointOnTriangle(image, corner(0), corner(1), corner(2), &projected);
+  return projected;
+}
 
 Correspondence extractCorrespondence(const AlignedMesh& source, const AlignedMesh& target,
   const PartPairing& pairing, const CorrespondenceOptions& options)

@@ -11,6 +11,7 @@
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <gtest/gtest.h>
@@ -53,6 +54,40 @@ Pair sphereAndEllipsoid()
     densecorr::testing::testingDataPath("sphere_ellipsoid.landmarks.json");
   return {flattened(densecorr::testing::cgalMeshPath("sphere"), landmarks, vtkDCPathCutter::SOURCE),
     flattened(densecorr::testing::cgalMeshPath("ellipsoid"), landmarks, vtkDCPathCutter::TARGET)};
+}
+/// The points a split added (after the input's) are new points as the cutter
+/// makes them, and their input location is their 3-D position.
+void expectSplitPointsOnTheInput(vtkPolyData* input, vtkPolyData* output)
+{
+  vtkPointData* points = output->GetPointData();
+  vtkDataArray* original = points->GetArray("OriginalPointId");
+  vtkDataArray* landmark = points->GetArray("LandmarkId");
+  vtkDataArray* cell = points->GetArray("InputCellId");
+  vtkDataArray* barycentric = points->GetArray("InputBarycentric");
+  vtkDataArray* position = points->GetArray("Position3D");
+  vtkDataArray* triangles = output->GetFieldData()->GetArray("InputTriangles");
+  ASSERT_TRUE(original && landmark && cell && barycentric && position && triangles);
+  const double size = input->GetLength();
+  for (vtkIdType v = input->GetNumberOfPoints(); v < output->GetNumberOfPoints(); ++v)
+  {
+    EXPECT_EQ(original->GetComponent(v, 0), -1.0);
+    EXPECT_EQ(landmark->GetComponent(v, 0), -1.0);
+    const auto t = static_cast<vtkIdType>(cell->GetComponent(v, 0));
+    double carried[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto corner = static_cast<vtkIdType>(triangles->GetComponent(t, k));
+      EXPECT_GE(barycentric->GetComponent(v, k), -1e-12);
+      for (int i = 0; i < 3; ++i)
+      {
+        carried[i] += barycentric->GetComponent(v, k) * position->GetComponent(corner, i);
+      }
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      EXPECT_NEAR(carried[i], position->GetComponent(v, i), 1e-9 * size);
+    }
+  }
 }
 } // namespace
 
@@ -100,6 +135,7 @@ TEST(vtkDCCageDeformer, SphereAndEllipsoidInteriorLandmarksMeetWithoutFolds)
   ASSERT_STREQ(cage->GetLastError(), "");
   vtkPolyData* source = cage->GetSourceOutput();
   const double size = source->GetLength();
+  vtkIdType added = 0;
   for (vtkIdType p = 0; p < 2; ++p)
   {
     // Each half holds one interior landmark: a pole.
@@ -107,6 +143,24 @@ TEST(vtkDCCageDeformer, SphereAndEllipsoidInteriorLandmarksMeetWithoutFolds)
     EXPECT_LT(fieldValue(source, "PartLandmarkResidualAfter", p), 1e-9 * size);
     EXPECT_EQ(fieldValue(source, "PartCageFlipped", p), 0.0);
     EXPECT_EQ(fieldValue(source, "PartCageConverged", p), 1.0);
+    EXPECT_GT(fieldValue(source, "PartCageTriangles", p), 0.0);
+    EXPECT_EQ(fieldValue(source, "PartCageSteinerVertices", p), 0.0);
+    added += static_cast<vtkIdType>(fieldValue(source, "PartCageSplitPoints", p));
+  }
+  // The points the splits added come after the source's own.
+  ASSERT_EQ(source->GetNumberOfPoints(), pair.source->GetNumberOfPoints() + added);
+  expectSplitPointsOnTheInput(pair.source, source);
+  // No triangle folds in the plane.
+  for (vtkIdType c = 0; c < source->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids;
+    vtkIdType count;
+    source->GetCellPoints(c, count, ids);
+    double a[3], b[3], d[3];
+    source->GetPoint(ids[0], a);
+    source->GetPoint(ids[1], b);
+    source->GetPoint(ids[2], d);
+    EXPECT_GT((b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]), 0.0) << "cell " << c;
   }
 }
 

@@ -7,9 +7,12 @@
         Boundary Transfer). In each pair of parts, the landmarks inside both parts are moved from
         their source to their target positions by a cage: a constrained Delaunay triangulation of
         the source part's boundary polygon and its interior landmarks, moved in steps that never
-        fold a cage or part triangle, with the boundary fixed. Parts without interior landmarks
-        pass through. Field arrays report the cage size, steps, landmark residuals before and after
-        and folded triangles per source part.
+        fold a cage or part triangle, with the boundary fixed. A part triangle that lies across
+        cage edges and would fold is split along them (the pieces replace it, the points added
+        are appended with their location on the input mesh), so that each piece moves affinely.
+        Parts without interior landmarks pass through. Field arrays report per source part the
+        cage size (vertices, triangles, Steiner vertices), the triangles split and points added,
+        the steps, landmark residuals before and after, and folded triangles.
       </Documentation>
       <InputProperty name="Source" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -20,10 +20,26 @@ struct CageOptions
 
 struct CageResult
 {
-  /// #V by 2: the part's new planar positions.
+  /// #V' by 2: the part's new planar positions: its own #V points, then the
+  /// #V' - #V points that splitting added.
   Points2 uv;
-  /// Cage of the final step: its vertices (boundary and landmarks) and triangles.
+  /// #F' by 3 counter-clockwise triangles: the part's own, except that each
+  /// split triangle is replaced by its pieces (the first in its row, the
+  /// others appended).
+  Triangles triangles;
+  /// #F' the part triangle that holds each triangle.
+  Indices triangleOrigin;
+  /// #V' - #V: the part triangle holding each added point, and (#V' - #V by
+  /// 3) its weights on that triangle's corners: the same before and after
+  /// the deformation and on the part's 3-D surface.
+  Indices pointOrigin;
+  Points pointWeights;
+  /// Part triangles split along cage edges.
+  int splitTriangles = 0;
+  /// Cage of the final step: its vertices (boundary and landmarks, plus any
+  /// Steiner vertices) and triangles.
   int cageVertices = 0;
+  int cageSteinerVertices = 0;
   int cageTriangles = 0;
   /// Steps taken, and how many times a step had to be shortened.
   int steps = 0;
@@ -50,14 +66,17 @@ struct CageResult
 /// moves with the barycentric coordinates of its cage triangle, and a step is
 /// taken only when no cage triangle and no part triangle folds, otherwise it
 /// is halved. Between steps the cage is triangulated anew at the new
-/// positions. The result is a composition of orientation-preserving
-/// piecewise-affine maps: the common refinement of the cages is a compatible
-/// triangulation of the source and target landmark configurations, built
-/// without fixing its Steiner points in advance, and no part triangle folds.
-/// Only when the part is too coarse for the motion (a triangle straddling cage
-/// edges would have to fold, the paper's section 5.2) is the motion finished
-/// guarding the cage alone, and the folds relaxed away locally with the
-/// boundary and landmarks held; `flipped` counts what is left.
+/// positions, so it needs no Steiner vertices. A part triangle whose corners
+/// lie in different cage triangles does not move affinely and can fold (the
+/// paper's section 5.2); where a shortened step still folds one, it is split
+/// along the cage edges that cross it (the overlay of part and cage), so
+/// that each piece lies in one cage triangle, moves affinely and keeps its
+/// orientation, and the step goes on. The result is a composition of
+/// orientation-preserving piecewise-affine maps, and no part triangle folds;
+/// the split triangles come back as pieces with new points (see CageResult).
+/// Only if round-off defeats a split is the motion finished guarding the
+/// cage alone and the folds relaxed away locally with the boundary and
+/// landmarks held; `flipped` counts what is left.
 ///
 /// F: #F by 3 counter-clockwise triangles; uv: #V by 2, unfolded;
 /// boundary: the part's boundary loop, counter-clockwise; landmarks: #L
@@ -70,8 +89,11 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
 /// Moves the boundary of a flattened part onto new positions in the same
 /// stepped, fold-guarded way: the cage is the constrained triangulation of
 /// the boundary polygon alone, every boundary vertex travels straight to its
-/// target, and the interior follows. The motion stops (converged false) when
-/// the straight motion would make the polygon fold on itself.
+/// target, and the interior follows. Nothing is split: the result keeps the
+/// part's triangles and points, and where they would fold the motion is
+/// finished guarding the cage alone and the folds relaxed locally. The
+/// motion stops (converged false) when the straight motion would make the
+/// polygon fold on itself.
 ///
 /// F, uv, boundary as for deformByCage; boundaryTargets: #B by 2.
 CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& boundary,

@@ -80,6 +80,17 @@ struct PointMap
   double maxOutsideDistance = 0.0;
 };
 
+/// The weights, in input triangle `input`, of a point with weights `weights`
+/// on three cut-mesh points that lie in input triangles `cornerTriangles`
+/// with weights `cornerWeights` (row k: point k): each point's weights
+/// matched to the corners of `input` by point id. Where a point has weight
+/// on a point that `input` lacks, `image` (the 3-D point) is projected onto
+/// `input` instead, its corners taken from `positions` (rows indexed by
+/// input point id).
+Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Points& positions,
+  int input, const Eigen::Vector3i& cornerTriangles, const Eigen::Matrix3d& cornerWeights,
+  const Eigen::Vector3d& weights, const Eigen::Vector3d& image);
+
 /// Both directions of the dense correspondence.
 struct Correspondence
 {

@@ -114,7 +114,9 @@ json partsReport(vtkDCDenseCorrespondence* job)
       partFigures(sourceGave ? alignedTarget : aligned, sourceGave ? q : static_cast<int>(p),
         {{"PartTransferFlipped", "flipped"}, {"PartTransferRepaired", "repaired_vertices"}});
     part["cage"] = partFigures(aligned, static_cast<int>(p),
-      {{"PartInteriorLandmarks", "interior_landmarks"}, {"PartCageTriangles", "cage_triangles"},
+      {{"PartInteriorLandmarks", "interior_landmarks"}, {"PartCageVertices", "cage_vertices"},
+        {"PartCageTriangles", "cage_triangles"}, {"PartCageSteinerVertices", "steiner_vertices"},
+        {"PartCageSplitTriangles", "split_triangles"}, {"PartCageSplitPoints", "split_points"},
         {"PartCageSteps", "steps"}, {"PartCageFlipped", "flipped"},
         {"PartCageConverged", "converged"},
         {"PartLandmarkResidualBefore", "landmark_residual_before"},

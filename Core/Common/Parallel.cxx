@@ -16,6 +16,30 @@ namespace densecorr
 
 namespace
 {
+/// A function of a library loaded by now. OpenBLAS and OpenMP may have been
+/// loaded privately (a Python module opens its libraries locally), where
+/// only a handle to the library itself finds them.
+void* findSymbol(const char* symbol)
+{
+  if (void* address = dlsym(RTLD_DEFAULT, symbol))
+  {
+    return address;
+  }
+  for (const char* library : {"libblas.so.3", "libopenblas.so.0", "libgomp.so.1"})
+  {
+    if (void* handle = dlopen(library, RTLD_NOW | RTLD_NOLOAD))
+    {
+      void* address = dlsym(handle, symbol);
+      dlclose(handle);
+      if (address)
+      {
+        return address;
+      }
+    }
+  }
+  return nullptr;
+}
+
 /// OpenBLAS's thread count, found at run time so that any BLAS may be
 /// installed: with another one (or none loaded yet) this does nothing.
 class SingleThreadedBLAS
@@ -23,8 +47,8 @@ class SingleThreadedBLAS
 public:
   SingleThreadedBLAS()
   {
-    const auto get = reinterpret_cast<int (*)()>(find("openblas_get_num_threads"));
-    set_ = reinterpret_cast<void (*)(int)>(find("openblas_set_num_threads"));
+    const auto get = reinterpret_cast<int (*)()>(findSymbol("openblas_get_num_threads"));
+    set_ = reinterpret_cast<void (*)(int)>(findSymbol("openblas_set_num_threads"));
     if (get && set_)
     {
       saved_ = get();
@@ -42,32 +66,20 @@ public:
   SingleThreadedBLAS& operator=(const SingleThreadedBLAS&) = delete;
 
 private:
-  /// OpenBLAS may have been loaded privately (a Python module opens its
-  /// libraries locally), where only a handle to the library itself finds it.
-  static void* find(const char* symbol)
-  {
-    if (void* address = dlsym(RTLD_DEFAULT, symbol))
-    {
-      return address;
-    }
-    for (const char* library : {"libblas.so.3", "libopenblas.so.0"})
-    {
-      if (void* handle = dlopen(library, RTLD_NOW | RTLD_NOLOAD))
-      {
-        void* address = dlsym(handle, symbol);
-        dlclose(handle);
-        if (address)
-        {
-          return address;
-        }
-      }
-    }
-    return nullptr;
-  }
-
   void (*set_)(int) = nullptr;
   int saved_ = 0;
 };
+
+/// CHOLMOD's OpenMP loops would likewise start teams of their own inside
+/// each of our threads; OpenMP's thread count is per thread, so each worker
+/// sets its own.
+void singleThreadedOpenMP()
+{
+  if (const auto set = reinterpret_cast<void (*)(int)>(findSymbol("omp_set_num_threads")))
+  {
+    set(1);
+  }
+}
 
 int threadCount(int requested, int count)
 {
@@ -101,6 +113,7 @@ void parallelFor(int count, const std::function<void(int)>& task,
   int done = 0;
   auto work = [&]
   {
+    singleThreadedOpenMP();
     for (int i = next++; i < count; i = next++)
     {
       try

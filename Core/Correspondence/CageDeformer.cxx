@@ -3,6 +3,7 @@
 
 #include "CageSplit.h"
 #include "FoldRepair.h"
+#include "densecorr/Landmarks.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -122,6 +124,34 @@ bool barycentric(const Point& p, CDT::Face_handle face, CageCoordinates& at)
   return true;
 }
 
+/// The inside cage triangle nearest to p, for a part vertex that a fold left
+/// by the boundary transfer put outside the boundary polygon (the transfer
+/// has reported the fold): it then moves with the nearest triangle's affine
+/// map, extrapolated, instead of failing the whole map.
+CDT::Face_handle nearestInsideFace(const CDT& cdt, const Point& p)
+{
+  CDT::Face_handle nearest;
+  double nearestDistance = std::numeric_limits<double>::infinity();
+  const Eigen::Vector3d q(p.x(), p.y(), 0.0);
+  for (auto face = cdt.finite_faces_begin(); face != cdt.finite_faces_end(); ++face)
+  {
+    if (face->info() != 1)
+    {
+      continue;
+    }
+    const auto corner = [&](int k)
+    { return Eigen::Vector3d(face->vertex(k)->point().x(), face->vertex(k)->point().y(), 0.0); };
+    const double distance =
+      (closestPointOnTriangle(q, corner(0), corner(1), corner(2)) - q).squaredNorm();
+    if (distance < nearestDistance)
+    {
+      nearestDistance = distance;
+      nearest = face;
+    }
+  }
+  return nearest;
+}
+
 /// Cage coordinates of every free part vertex (-1 corners for cage vertices).
 std::vector<CageCoordinates> locate(
   const CDT& cdt, const Points2& uv, const std::vector<int>& cageOf)
@@ -161,8 +191,12 @@ std::vector<CageCoordinates> locate(
     }
     if (cdt.is_infinite(face) || face->info() != 1 || !barycentric(p, face, at))
     {
-      throw Error(
-        "part vertex " + std::to_string(v) + " lies outside the part's own boundary polygon");
+      face = nearestInsideFace(cdt, p);
+      if (face == CDT::Face_handle() || !barycentric(p, face, at))
+      {
+        throw Error("part vertex " + std::to_string(v) +
+          " lies outside the part's own boundary polygon, which has no unfolded cage triangle");
+      }
     }
     hint = face;
   }

@@ -240,7 +240,10 @@ vtkSmartPointer<vtkPolyData> withSplits(
   }
   vtkPointData* pointsIn = side.mesh->GetPointData();
   const vtkIdType own = side.mesh->GetNumberOfPoints();
-  output->GetPointData()->InterpolateAllocate(pointsIn, uv.rows());
+  // CopyAllocate, not InterpolateAllocate, which leaves out the integer id
+  // arrays (OriginalPointId, InputCellId, UncutPointId) that later stages
+  // need; setCutterArrays sets those of the added points.
+  output->GetPointData()->CopyAllocate(pointsIn, uv.rows());
   for (vtkIdType v = 0; v < own; ++v)
   {
     output->GetPointData()->CopyData(pointsIn, v, v);

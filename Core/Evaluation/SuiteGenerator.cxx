@@ -399,9 +399,15 @@ TriangleMesh compiledMesh(const char* text, const std::string& name)
 }
 
 /// CGAL's blobby (genus 0, about 0.8 x 0.46 x 0.4), stretched 1.3 x 0.8 and
-/// sheared, its thickness tapered along its length. One path round its
-/// middle through its four side tips; the top and bottom tips are interior
-/// landmarks, one in each half.
+/// sheared, its thickness tapered along its length. Seen from above it is a
+/// rounded rhombus with four side tips (front +x, left +y, back -x, right
+/// -y); from the side, a hump in the middle between a blunt front end (the
+/// snout) and a long thin back end (the tail). One path round its rim
+/// through the four tips and the rim's middle between each two of them
+/// (probes 0.3 outside the middle of the chord between the two tips); the
+/// hump's top and bottom and the upper and lower sides of the snout and of
+/// the tail are interior landmarks, three in each half. The taper thins the
+/// tail and thickens the snout, which the hump's landmarks alone cannot pin.
 SuiteCase blobbyCase(SuiteSize size)
 {
   const bool small = size == SuiteSize::Small;
@@ -414,11 +420,15 @@ SuiteCase blobbyCase(SuiteSize size)
   SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, stretch);
   c.landmarks = probedLandmarks(c, surface,
     {{"front", {1.5, 0.0, 0.0}}, {"left", {-0.1, 1.5, 0.0}}, {"back", {-1.5, 0.0, 0.0}},
-      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}}},
-    {{"front", "left", "back", "right"}});
+      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}},
+      {"front_left", {0.25, 0.45, 0.0}}, {"back_left", {-0.4, 0.4, 0.0}},
+      {"back_right", {-0.45, -0.4, 0.0}}, {"front_right", {0.3, -0.3, 0.0}},
+      {"snout_top", {0.25, 0.09, 0.2}}, {"snout_bottom", {0.25, 0.09, -0.2}},
+      {"tail_top", {-0.38, 0.0, 0.2}}, {"tail_bottom", {-0.38, 0.0, -0.2}}},
+    {{"front", "front_left", "left", "back_left", "back", "back_right", "right", "front_right"}});
   c.name = "blobby";
   c.description = "CGAL's blobby.off remeshed twice, the target stretched 1.3 x 0.8, sheared "
-                  "and tapered; one path round the middle tips";
+                  "and tapered; one path round the rim through its tips and their middles";
   c.genus = 0;
   return c;
 }
@@ -541,17 +551,26 @@ Eigen::Vector3d bendElbow(const Eigen::Vector3d& p)
 }
 
 /// A pose: the limb against itself bent at the elbow. One path along the
-/// limb's top and bottom through its two tips cuts it into an inner and an
-/// outer half; the inside and outside of the elbow are interior landmarks.
+/// limb's top and bottom through its two tips, the top and bottom of the
+/// elbow and of the wrist (where the hand's round end meets the forearm),
+/// cuts it into an inner and an outer half; the inside and outside of the
+/// elbow are interior landmarks. The elbow is the limb's narrowest ring:
+/// its probes sit just outside the waist, since from afar the closest
+/// points of a concave waist are off it, on either side. On the bent
+/// target the path's top and bottom are no geodesics (unlike the inner and
+/// outer sides, no symmetry holds them), so the geodesic from the elbow to
+/// the hand would cut across the inside of the bend: the wrist's landmarks
+/// keep it on the forearm.
 SuiteCase limbCase(SuiteSize size)
 {
   const bool small = size == SuiteSize::Small;
   SuiteCase c = remeshedCase(limbSurface(), small ? 1500 : 8000, small ? 2200 : 12000, bendElbow);
   c.landmarks = probedLandmarks(c, limbSurface(),
-    {{"shoulder", {-2.0, 0.0, 0.0}}, {"elbow_top", {0.0, 0.0, 1.0}}, {"hand", {2.0, 0.0, 0.0}},
-      {"elbow_bottom", {0.0, 0.0, -1.0}}, {"elbow_inside", {0.0, 1.0, 0.0}},
-      {"elbow_outside", {0.0, -1.0, 0.0}}},
-    {{"shoulder", "elbow_top", "hand", "elbow_bottom"}});
+    {{"shoulder", {-2.0, 0.0, 0.0}}, {"elbow_top", {0.0, 0.0, 0.3}}, {"hand", {2.0, 0.0, 0.0}},
+      {"elbow_bottom", {0.0, 0.0, -0.3}}, {"elbow_inside", {0.0, 0.3, 0.0}},
+      {"elbow_outside", {0.0, -0.3, 0.0}}, {"wrist_top", {1.2, 0.0, 0.4}},
+      {"wrist_bottom", {1.2, 0.0, -0.4}}},
+    {{"shoulder", "elbow_top", "wrist_top", "hand", "wrist_bottom", "elbow_bottom"}});
   c.name = "limb_bend";
   c.description = "a capsule limb remeshed twice, the target's forearm bent through 90 degrees "
                   "at the elbow (a pose); one path along it through both tips";

@@ -49,10 +49,12 @@ class BenchmarkTest(unittest.TestCase):
             self.assertLessEqual(float(row["ground_truth_error_mean"]),
                                  float(row["ground_truth_error_p90"]), name)
         # The cases that meet the target (mean under 0.02, no fold) at this
-        # size; blobby and limb_bend do not (README, the suite).
-        for name in ["torus", "sheet_bend", "eight"]:
+        # size; limb_bend's mean is under 0.02 too, but at this size its
+        # boundary transfer leaves 2 triangles folded (README, the suite).
+        for name in ["torus", "sheet_bend", "blobby", "eight"]:
             self.assertEqual(self.rows[name]["target_met"], "1", name)
             self.assertEqual(self.rows[name]["flipped"], "0", name)
+        self.assertLess(float(self.rows["limb_bend"]["ground_truth_error_mean"]), 0.02)
 
     def test_bad_table_name_is_a_usage_error(self):
         run = subprocess.run([APP, "benchmark", "--table", "table.txt"],

@@ -209,6 +209,27 @@ TEST(SuiteGenerator, SemanticLandmarksSitAtTheTips)
   EXPECT_NEAR(tip("hand", limb.target, densecorr::Side::Target).y(),
     limb.target.points.col(1).maxCoeff(), step);
   EXPECT_NEAR(tip("elbow_inside", limb.target, densecorr::Side::Target).norm(), 0.2, step);
+  // The elbow's landmarks sit on its narrowest ring (x = 0, radius 0.2), the
+  // wrist's where the hand's round end meets the forearm (x = 1.2), and all
+  // four of the path's on the limb's top and bottom (y = 0).
+  for (const char* name : {"elbow_top", "elbow_bottom", "elbow_inside", "elbow_outside"})
+  {
+    const Eigen::Vector3d p = tip(name, limb.source, densecorr::Side::Source);
+    EXPECT_NEAR(p.x(), 0.0, step) << name;
+    EXPECT_NEAR(std::hypot(p.y(), p.z()), 0.2, 0.01) << name;
+  }
+  for (const char* name : {"wrist_top", "wrist_bottom"})
+  {
+    EXPECT_NEAR(tip(name, limb.source, densecorr::Side::Source).x(), 1.2, step) << name;
+  }
+  ASSERT_EQ(limb.landmarks.closedPaths.size(), 1u);
+  EXPECT_EQ(limb.landmarks.closedPaths[0].size(), 6u);
+  EXPECT_EQ(limb.landmarks.landmarks.size(), 8u);
+  for (const int k : limb.landmarks.closedPaths[0])
+  {
+    const auto& name = limb.landmarks.landmarks[k].name;
+    EXPECT_NEAR(tip(name.c_str(), limb.source, densecorr::Side::Source).y(), 0.0, step) << name;
+  }
   // The blobby's front tip is its extreme along x.
   const SuiteCase& blobby = suiteCase("blobby");
   const auto front = densecorr::resolveLandmarks(
@@ -216,6 +237,25 @@ TEST(SuiteGenerator, SemanticLandmarksSitAtTheTips)
   EXPECT_EQ(blobby.landmarks.landmarks[0].name, "front");
   EXPECT_NEAR(
     densecorr::position(blobby.source, front).x(), blobby.source.points.col(0).maxCoeff(), 0.02);
+  // One path round the rim through the four tips and the four rim points
+  // between them; six interior landmarks, three on each side of the rim.
+  ASSERT_EQ(blobby.landmarks.closedPaths.size(), 1u);
+  EXPECT_EQ(blobby.landmarks.closedPaths[0].size(), 8u);
+  EXPECT_EQ(blobby.landmarks.landmarks.size(), 14u);
+  const auto onBlobby =
+    densecorr::resolveLandmarks(blobby.landmarks, densecorr::Side::Source, blobby.source, "blobby");
+  const auto boundary = blobby.landmarks.boundaryLandmarks();
+  int above = 0;
+  int below = 0;
+  for (std::size_t k = 0; k < onBlobby.size(); ++k)
+  {
+    if (!boundary[k])
+    {
+      (densecorr::position(blobby.source, onBlobby[k]).z() > 0.0 ? above : below) += 1;
+    }
+  }
+  EXPECT_EQ(above, 3);
+  EXPECT_EQ(below, 3);
 }
 
 TEST(SuiteGenerator, RemeshingKeepsTheSurface)

@@ -87,21 +87,27 @@ PartBoundary partBoundary(const Points& V, const Triangles& F, const Indices& la
 BoundaryPoint pointAtRatio(const PartBoundary& boundary, int arcStart, double ratio)
 {
   const int end = boundary.arcEnd(arcStart);
+  // Do-while: an arc may run all the way round, from a single landmark back
+  // to it, where end == arcStart.
   double length = 0.0;
-  for (int i = arcStart; i != end; i = boundary.next(i))
+  int i = arcStart;
+  do
   {
     length += boundary.edgeLength[i];
-  }
+    i = boundary.next(i);
+  } while (i != end);
   const double wanted = std::clamp(ratio, 0.0, 1.0) * length;
   double along = 0.0;
-  for (int i = arcStart; i != end; i = boundary.next(i))
+  i = arcStart;
+  do
   {
     if (along + boundary.edgeLength[i] > wanted && boundary.edgeLength[i] > 0.0)
     {
       return {i, (wanted - along) / boundary.edgeLength[i]};
     }
     along += boundary.edgeLength[i];
-  }
+    i = boundary.next(i);
+  } while (i != end);
   // The very end of the arc: its final landmark.
   return {end, 0.0};
 }

@@ -56,6 +56,22 @@ TEST(BoundaryTransfer, APartFlattenedTwiceUnderASimilarityComesBackExactly)
   EXPECT_LT((result.uv - reference).cwiseAbs().maxCoeff(), 1e-9);
 }
 
+TEST(BoundaryTransfer, ABoundaryWithOneLandmarkIsOneArcAllTheWayRound)
+{
+  Part part = bumpySquare(10);
+  part.landmark.setConstant(-1);
+  part.landmark[0] = 0;
+  const Points2 reference = part.positions.leftCols<2>();
+  Points2 moved = 0.5 * reference;
+  moved.col(0).array() += 2.0;
+  const FlatPart ref{part.positions, reference, part.triangles, part.landmark};
+  const FlatPart mov{part.positions, moved, part.triangles, part.landmark};
+  const auto result = transferBoundary(ref, mov);
+  EXPECT_EQ(result.flipped, 0);
+  EXPECT_EQ(result.boundaryVertices, 40);
+  EXPECT_LT((result.uv - reference).cwiseAbs().maxCoeff(), 1e-9);
+}
+
 TEST(BoundaryTransfer, BoundaryLandsOnTheReferenceBoundaryAtTheSameArcLengthRatio)
 {
   // Two different tessellations of one bumpy square: 12 and 17 segments a side.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Stages 3 and 4 on CGAL's sphere and ellipsoid (the sphere scaled by 0.4,
 // 0.6, 1: a non-isometric pair), and the sphere mapped to itself.
+#include "CageSplitPair.h"
 #include "DenseCorrTestData.h"
 #include "vtkDCABFFlattener.h"
 #include "vtkDCBoundaryTransfer.h"
@@ -16,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <sstream>
 
 namespace
@@ -190,4 +192,56 @@ TEST(vtkDCCageDeformer, PartsWithoutInteriorLandmarksPassThrough)
   }
   EXPECT_LT(largest, 1e-9);
   EXPECT_LT(fieldValue(source, "PartLandmarkResidualBefore", 0), 1e-12);
+}
+
+TEST(vtkDCCageDeformer, QuarterTurnedLandmarksSplitTrianglesIntoSoundNewPoints)
+{
+  // A coarse dome, one disk part on each side, whose four interior landmarks
+  // the target has turned a quarter round: the cage must split triangles.
+  densecorr::testing::CageSplitPair pair;
+  pair.cage->Update();
+  ASSERT_STREQ(pair.transfer->GetLastError(), "");
+  ASSERT_STREQ(pair.cage->GetLastError(), "");
+  vtkPolyData* input = pair.transfer->GetSourceOutput();
+  vtkPolyData* source = pair.cage->GetSourceOutput();
+  vtkDataArray* interior = source->GetFieldData()->GetArray("PartInteriorLandmarks");
+  ASSERT_NE(interior, nullptr);
+  ASSERT_EQ(interior->GetNumberOfTuples(), 1); // one disk part
+  EXPECT_EQ(fieldValue(source, "PartInteriorLandmarks", 0), 4.0);
+  EXPECT_GT(fieldValue(source, "PartCageSplitTriangles", 0), 0.0);
+  const double added = fieldValue(source, "PartCageSplitPoints", 0);
+  EXPECT_GT(added, 0.0);
+  EXPECT_EQ(fieldValue(source, "PartCageFlipped", 0), 0.0);
+  EXPECT_EQ(fieldValue(source, "PartCageConverged", 0), 1.0);
+  EXPECT_LT(fieldValue(source, "PartLandmarkResidualAfter", 0), 1e-9 * source->GetLength());
+  ASSERT_EQ(
+    source->GetNumberOfPoints(), input->GetNumberOfPoints() + static_cast<vtkIdType>(added));
+  EXPECT_GT(source->GetNumberOfCells(), input->GetNumberOfCells());
+  densecorr::testing::expectSplitPointsOnTheInputMesh(pair.sourceMesh, input, source);
+  // No triangle folds in the plane, the pieces included.
+  for (vtkIdType c = 0; c < source->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids;
+    vtkIdType count;
+    source->GetCellPoints(c, count, ids);
+    ASSERT_EQ(count, 3);
+    double a[3], b[3], d[3];
+    source->GetPoint(ids[0], a);
+    source->GetPoint(ids[1], b);
+    source->GetPoint(ids[2], d);
+    EXPECT_GT((b[0] - a[0]) * (d[1] - a[1]) - (b[1] - a[1]) * (d[0] - a[0]), 0.0) << "cell " << c;
+  }
+  // The interior landmarks sit on their partners in the plane.
+  vtkPolyData* target = pair.cage->GetTargetOutput();
+  for (std::size_t l = 0; l < 4; ++l)
+  {
+    double a[3], b[3];
+    source->GetPoint(pair.sourceVertex[l], a);
+    target->GetPoint(pair.targetVertex[l], b);
+    EXPECT_NEAR(a[0], b[0], 1e-9 * source->GetLength()) << "l" << l;
+    EXPECT_NEAR(a[1], b[1], 1e-9 * source->GetLength()) << "l" << l;
+  }
+  std::cout << "cage split " << fieldValue(source, "PartCageSplitTriangles", 0)
+            << " triangles, adding " << added << " points to " << input->GetNumberOfPoints()
+            << "\n";
 }

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "CageSplitPair.h"
 #include "DenseCorrTestData.h"
 #include "SyntheticMeshes.h"
 #include "densecorr/DiskTopology.h"
@@ -538,4 +539,25 @@ TEST(vtkDCCorrespondenceExtractor, MissingArraysAndUnpairedPartsFailNamingTheCau
     extract(run, flat, noTriangles);
     expectError(run.error, "target mesh: has no field array 'InputTriangles'");
   }
+}
+
+TEST(vtkDCCorrespondenceExtractor, CageSplitSourceMapsLandmarksOntoTheirPartners)
+{
+  namespace dt = densecorr::testing;
+  dt::CageSplitPair pair;
+  vtkNew<vtkDCCorrespondenceExtractor> extractor;
+  extractor->SetSourceConnection(pair.cage->GetOutputPort(0));
+  extractor->SetTargetConnection(pair.cage->GetOutputPort(1));
+  extractor->Update();
+  ASSERT_STREQ(pair.cage->GetLastError(), "");
+  ASSERT_STREQ(extractor->GetLastError(), "");
+  ASSERT_GT(pair.cage->GetSourceOutput()
+              ->GetFieldData()
+              ->GetArray("PartCageSplitTriangles")
+              ->GetComponent(0, 0),
+    0.0);
+  dt::expectCorrespondenceOutput(extractor->GetSourceOutput(), "Target", pair.sourceMesh,
+    pair.targetMesh, pair.sourceVertex, pair.targetVertex);
+  dt::expectCorrespondenceOutput(extractor->GetTargetOutput(), "Source", pair.targetMesh,
+    pair.sourceMesh, pair.targetVertex, pair.sourceVertex);
 }

@@ -26,8 +26,10 @@ constexpr double stepToBoundary = 0.9;
 constexpr int maxHalvings = 12;
 /// Conjugate gradients preconditioned by an earlier factorisation must reach
 /// this relative residual within this many iterations, else the reduced
-/// system is factorised anew.
-constexpr double reuseTolerance = 1e-12;
+/// system is factorised anew. Newton's outer iteration corrects an inexact
+/// step, so 1e-8 suffices: on the 100k-vertex map benchmark it needs one
+/// factorisation per part instead of two, and the same 4 iterations.
+constexpr double reuseTolerance = 1e-8;
 constexpr int reuseIterations = 10;
 
 using Clock = std::chrono::steady_clock;

@@ -4,6 +4,7 @@
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
+#include <boost/graph/filtered_graph.hpp>
 
 #include <Eigen/Geometry>
 
@@ -43,7 +44,8 @@ public:
     : goal_(goal)
   {
   }
-  void examine_vertex(GraphVertex u, const Graph&) const
+  template <typename SearchGraph>
+  void examine_vertex(GraphVertex u, const SearchGraph&) const
   {
     if (u == goal_)
     {
@@ -77,11 +79,25 @@ private:
   Eigen::Vector3d goal_;
 };
 
-Error disconnected(int from, int to)
+/// Per-triangle flags of GeodesicPathFinder::findAvoiding; empty blocks none.
+using Blocked = std::vector<bool>;
+
+bool isOpen(const Blocked& blocked, int face)
+{
+  return blocked.empty() || !blocked[face];
+}
+
+bool allOpen(const std::vector<int>& faces, const Blocked& blocked)
+{
+  return std::all_of(faces.begin(), faces.end(), [&](int f) { return isOpen(blocked, f); });
+}
+
+Error disconnected(int from, int to, const Blocked& blocked)
 {
   std::ostringstream message;
   message << "no path on the mesh from vertex " << from << " to vertex " << to
-          << ": they lie in different connected components";
+          << (blocked.empty() ? ": they lie in different connected components"
+                              : " that avoids the blocked triangles");
   return Error(message.str());
 }
 
@@ -194,7 +210,10 @@ struct GeodesicPathFinder::Impl
   Eigen::Vector3d point(int v) const { return mesh.points.row(v).transpose(); }
 
   // The edge graph (EdgeDijkstra).
-  std::vector<int> vertexPath(int from, int to) const;
+  bool joinedByOpenFace(int a, int b, const Blocked& blocked) const;
+  template <typename SearchGraph>
+  std::vector<int> vertexPath(const SearchGraph& g, int from, int to, const Blocked& blocked) const;
+  std::vector<int> vertexPath(int from, int to, const Blocked& blocked) const;
   GeodesicPath edgePath(const std::vector<int>& vertices) const;
 
   // The Steiner graph that starts Smooth: node v < #V is vertex v, node
@@ -209,30 +228,33 @@ struct GeodesicPathFinder::Impl
   PathPoint nodePoint(int n) const;
   Eigen::Vector3d nodePosition(int n) const { return position(mesh, nodePoint(n)); }
   bool onFace(int n, int f) const;
-  int commonFace(int a, int b) const;
+  int commonFace(int a, int b, const Blocked& blocked) const;
   template <typename Visit>
-  void forEachNeighbour(int n, Visit&& visit) const;
-  std::vector<int> steinerPath(int from, int to) const;
+  void forEachNeighbour(int n, const Blocked& blocked, Visit&& visit) const;
+  std::vector<int> steinerPath(int from, int to, const Blocked& blocked) const;
 
   // Strips.
   int otherEdgeAt(int h, int w) const;
   double cornerAt(int face, int w) const;
   std::optional<Walk> walkAround(int w, int leave, int target) const;
-  std::optional<std::vector<int>> narrowerFan(int w, int from, int to) const;
-  std::vector<Strip> strips(const std::vector<int>& nodes) const;
+  std::optional<std::vector<int>> narrowerFan(
+    int w, int from, int to, const Blocked& blocked) const;
+  std::vector<Strip> strips(const std::vector<int>& nodes, const Blocked& blocked) const;
   int sharedHalfedge(int f, int g) const;
 
   // One straightening pass.
   Development develop(const Strip& strip) const;
   std::vector<int> funnel(const Development& d) const;
   std::vector<Flip> flips(const Development& d, const std::vector<int>& bends) const;
-  std::optional<std::vector<int>> otherSide(const Strip& strip, const Flip& flip) const;
-  bool applyFlips(Strip& strip, const std::vector<Flip>& flips) const;
+  std::optional<std::vector<int>> otherSide(
+    const Strip& strip, const Flip& flip, const Blocked& blocked) const;
+  bool applyFlips(Strip& strip, const std::vector<Flip>& flips, const Blocked& blocked) const;
   std::vector<PathPoint> trace(const Development& d, const std::vector<int>& bends) const;
   PathPoint crossing(
     const Development& d, int portal, const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
-  GeodesicPath straighten(Strip strip) const;
-  GeodesicPath smoothPath(int from, int to) const;
+  GeodesicPath straighten(Strip strip, const Blocked& blocked) const;
+  GeodesicPath smoothPath(int from, int to, const Blocked& blocked) const;
+  GeodesicPath find(int from, int to, GeodesicMethod method, const Blocked& blocked) const;
   GeodesicPath finish(const std::vector<PathPoint>& points) const;
 };
 
@@ -317,7 +339,40 @@ void GeodesicPathFinder::Impl::buildIncidence()
 
 // --- The edge graph ----------------------------------------------------------
 
-std::vector<int> GeodesicPathFinder::Impl::vertexPath(int from, int to) const
+/// Whether edge (a, b) borders an unblocked triangle.
+bool GeodesicPathFinder::Impl::joinedByOpenFace(int a, int b, const Blocked& blocked) const
+{
+  for (int i = vertexFaceBegin[a]; i < vertexFaceBegin[a + 1]; ++i)
+  {
+    const int f = vertexFaces[i];
+    if (isOpen(blocked, f) && onFace(b, f))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+std::vector<int> GeodesicPathFinder::Impl::vertexPath(
+  int from, int to, const Blocked& blocked) const
+{
+  if (blocked.empty())
+  {
+    return vertexPath(graph, from, to, blocked);
+  }
+  // filtered_graph needs a default-constructible predicate: a std::function.
+  const std::function<bool(boost::graph_traits<Graph>::edge_descriptor)> open =
+    [this, &blocked](boost::graph_traits<Graph>::edge_descriptor e)
+  {
+    return joinedByOpenFace(static_cast<int>(boost::source(e, graph)),
+      static_cast<int>(boost::target(e, graph)), blocked);
+  };
+  return vertexPath(boost::make_filtered_graph(graph, open), from, to, blocked);
+}
+
+template <typename SearchGraph>
+std::vector<int> GeodesicPathFinder::Impl::vertexPath(
+  const SearchGraph& g, int from, int to, const Blocked& blocked) const
 {
   const auto n = static_cast<std::size_t>(vertexCount());
   std::vector<GraphVertex> predecessor(n);
@@ -334,7 +389,7 @@ std::vector<int> GeodesicPathFinder::Impl::vertexPath(int from, int to) const
     {
       std::vector<double> rank(n);
       std::vector<boost::default_color_type> colour(n);
-      boost::astar_search(graph, source, DistanceToGoal(mesh.points, to),
+      boost::astar_search(g, source, DistanceToGoal(mesh.points, to),
         boost::predecessor_map(predecessors)
           .distance_map(distances)
           .weight_map(weights)
@@ -344,7 +399,7 @@ std::vector<int> GeodesicPathFinder::Impl::vertexPath(int from, int to) const
     }
     else
     {
-      boost::dijkstra_shortest_paths(graph, source,
+      boost::dijkstra_shortest_paths(g, source,
         boost::predecessor_map(predecessors)
           .distance_map(distances)
           .weight_map(weights)
@@ -361,7 +416,7 @@ std::vector<int> GeodesicPathFinder::Impl::vertexPath(int from, int to) const
     std::reverse(path.begin(), path.end());
     return path;
   }
-  throw disconnected(from, to);
+  throw disconnected(from, to, blocked);
 }
 
 GeodesicPath GeodesicPathFinder::Impl::edgePath(const std::vector<int>& vertices) const
@@ -412,31 +467,28 @@ bool GeodesicPathFinder::Impl::onFace(int n, int f) const
   return false;
 }
 
-/// A triangle with both nodes on its boundary (consecutive nodes of a
-/// Steiner path always have one).
-int GeodesicPathFinder::Impl::commonFace(int a, int b) const
+/// An unblocked triangle with both nodes on its boundary (consecutive nodes
+/// of a Steiner path always have one).
+int GeodesicPathFinder::Impl::commonFace(int a, int b, const Blocked& blocked) const
 {
+  const auto common = [&](int f) { return isOpen(blocked, f) && onFace(b, f); };
   if (isVertexNode(a))
   {
-    for (int i = vertexFaceBegin[a]; i < vertexFaceBegin[a + 1]; ++i)
-    {
-      if (onFace(b, vertexFaces[i]))
-      {
-        return vertexFaces[i];
-      }
-    }
-    return -1;
+    const auto begin = vertexFaces.begin() + vertexFaceBegin[a];
+    const auto end = vertexFaces.begin() + vertexFaceBegin[a + 1];
+    const auto found = std::find_if(begin, end, common);
+    return found == end ? -1 : *found;
   }
   const int h = edgeHalfedge[(a - vertexCount()) / options.steinerPoints];
   const int twin = topology.opposite(h);
-  return onFace(b, HalfedgeTopology::face(h)) || twin < 0 ? HalfedgeTopology::face(h)
-                                                          : HalfedgeTopology::face(twin);
+  return common(HalfedgeTopology::face(h)) || twin < 0 ? HalfedgeTopology::face(h)
+                                                       : HalfedgeTopology::face(twin);
 }
 
-/// Nodes joined to n by a segment inside one triangle: the neighbours along
-/// its edges and every node on another side of its triangles.
+/// Nodes joined to n by a segment inside one unblocked triangle: the
+/// neighbours along its edges and every node on another side of its triangles.
 template <typename Visit>
-void GeodesicPathFinder::Impl::forEachNeighbour(int n, Visit&& visit) const
+void GeodesicPathFinder::Impl::forEachNeighbour(int n, const Blocked& blocked, Visit&& visit) const
 {
   const int k = options.steinerPoints;
   const auto visitInside = [&](int h)
@@ -450,6 +502,10 @@ void GeodesicPathFinder::Impl::forEachNeighbour(int n, Visit&& visit) const
   {
     for (int i = vertexFaceBegin[n]; i < vertexFaceBegin[n + 1]; ++i)
     {
+      if (!isOpen(blocked, vertexFaces[i]))
+      {
+        continue;
+      }
       int h = HalfedgeTopology::halfedge(vertexFaces[i], 0);
       while (topology.tail(h) != n)
       {
@@ -465,11 +521,16 @@ void GeodesicPathFinder::Impl::forEachNeighbour(int n, Visit&& visit) const
   const int e = (n - vertexCount()) / k;
   const int j = (n - vertexCount()) % k;
   const int h = edgeHalfedge[e];
-  visit(j == 0 ? topology.tail(h) : n - 1);
-  visit(j == k - 1 ? topology.head(h) : n + 1);
-  for (const int g : {h, topology.opposite(h)})
+  const int twin = topology.opposite(h);
+  if (isOpen(blocked, HalfedgeTopology::face(h)) ||
+    (twin >= 0 && isOpen(blocked, HalfedgeTopology::face(twin))))
   {
-    if (g >= 0)
+    visit(j == 0 ? topology.tail(h) : n - 1);
+    visit(j == k - 1 ? topology.head(h) : n + 1);
+  }
+  for (const int g : {h, twin})
+  {
+    if (g >= 0 && isOpen(blocked, HalfedgeTopology::face(g)))
     {
       visit(topology.oppositeVertex(g));
       visitInside(HalfedgeTopology::next(g));
@@ -482,7 +543,8 @@ void GeodesicPathFinder::Impl::forEachNeighbour(int n, Visit&& visit) const
 /// segments cross triangles: its path is within a few percent of the exact
 /// geodesic and, unlike an edge path, on the right side of nearly every
 /// vertex, so that straightening ends in the right local minimum.
-std::vector<int> GeodesicPathFinder::Impl::steinerPath(int from, int to) const
+std::vector<int> GeodesicPathFinder::Impl::steinerPath(
+  int from, int to, const Blocked& blocked) const
 {
   const auto n = static_cast<std::size_t>(nodeCount());
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
@@ -503,7 +565,7 @@ std::vector<int> GeodesicPathFinder::Impl::steinerPath(int from, int to) const
     }
     settled[u] = 1;
     const Eigen::Vector3d at = nodePosition(u);
-    forEachNeighbour(u,
+    forEachNeighbour(u, blocked,
       [&](int v)
       {
         if (settled[v])
@@ -522,7 +584,7 @@ std::vector<int> GeodesicPathFinder::Impl::steinerPath(int from, int to) const
   }
   if (!settled[to])
   {
-    throw disconnected(from, to);
+    throw disconnected(from, to, blocked);
   }
   std::vector<int> path{to};
   while (path.back() != from)
@@ -581,7 +643,8 @@ std::optional<Walk> GeodesicPathFinder::Impl::walkAround(int w, int leave, int t
 /// The faces between faces `from` and `to` round their common vertex w, on
 /// the side of smaller angle (Xin & Wang's initial strip); none when no walk
 /// joins them (w is non-manifold).
-std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(int w, int from, int to) const
+std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(
+  int w, int from, int to, const Blocked& blocked) const
 {
   int h = HalfedgeTopology::halfedge(from, 0);
   while (topology.tail(h) != w)
@@ -593,7 +656,7 @@ std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(int w, int
   for (const int leave : {h, HalfedgeTopology::prev(h)})
   {
     auto walk = walkAround(w, leave, to);
-    if (!walk)
+    if (!walk || !allOpen(walk->faces, blocked))
     {
       continue;
     }
@@ -612,10 +675,12 @@ std::optional<std::vector<int>> GeodesicPathFinder::Impl::narrowerFan(int w, int
 }
 
 /// Strips along a Steiner path: the triangles its segments cross, joined
-/// round the vertices it passes by their narrower fans. Where no fan joins two
-/// triangles (a non-manifold vertex) the path must pass that vertex: the
-/// strip ends there and the next one starts.
-std::vector<Strip> GeodesicPathFinder::Impl::strips(const std::vector<int>& nodes) const
+/// round the vertices it passes by their narrower unblocked fans. Where no
+/// fan joins two triangles (a non-manifold vertex, or blocked triangles on
+/// both sides) the path must pass that vertex: the strip ends there and the
+/// next one starts.
+std::vector<Strip> GeodesicPathFinder::Impl::strips(
+  const std::vector<int>& nodes, const Blocked& blocked) const
 {
   std::vector<Strip> result;
   Strip strip{nodes.front(), -1, {}};
@@ -634,13 +699,13 @@ std::vector<Strip> GeodesicPathFinder::Impl::strips(const std::vector<int>& node
     }
     faces.push_back(f);
   };
-  append(commonFace(nodes[0], nodes[1]));
+  append(commonFace(nodes[0], nodes[1], blocked));
   for (std::size_t i = 1; i + 1 < nodes.size(); ++i)
   {
-    const int next = commonFace(nodes[i], nodes[i + 1]);
+    const int next = commonFace(nodes[i], nodes[i + 1], blocked);
     if (isVertexNode(nodes[i]) && next != strip.faces.back())
     {
-      const auto fan = narrowerFan(nodes[i], strip.faces.back(), next);
+      const auto fan = narrowerFan(nodes[i], strip.faces.back(), next, blocked);
       if (fan)
       {
         std::for_each(fan->begin(), fan->end(), append);
@@ -863,11 +928,12 @@ std::vector<Flip> GeodesicPathFinder::Impl::flips(
 /// faces[first] to faces[last] (both excluded); none when the walk cannot
 /// join them.
 std::optional<std::vector<int>> GeodesicPathFinder::Impl::otherSide(
-  const Strip& strip, const Flip& flip) const
+  const Strip& strip, const Flip& flip, const Blocked& blocked) const
 {
   auto walk =
     walkAround(flip.vertex, otherEdgeAt(flip.firstPortal, flip.vertex), strip.faces[flip.last]);
-  if (!walk || walk->arrival == topology.opposite(flip.lastPortal))
+  if (!walk || walk->arrival == topology.opposite(flip.lastPortal) ||
+    !allOpen(walk->faces, blocked))
   {
     return std::nullopt;
   }
@@ -875,7 +941,8 @@ std::optional<std::vector<int>> GeodesicPathFinder::Impl::otherSide(
 }
 
 /// Replaces each flip's run of faces by the other side; false when none could.
-bool GeodesicPathFinder::Impl::applyFlips(Strip& strip, const std::vector<Flip>& flips) const
+bool GeodesicPathFinder::Impl::applyFlips(
+  Strip& strip, const std::vector<Flip>& flips, const Blocked& blocked) const
 {
   std::vector<int> faces;
   faces.reserve(strip.faces.size());
@@ -883,7 +950,7 @@ bool GeodesicPathFinder::Impl::applyFlips(Strip& strip, const std::vector<Flip>&
   bool changed = false;
   for (const Flip& flip : flips)
   {
-    const auto around = otherSide(strip, flip);
+    const auto around = otherSide(strip, flip, blocked);
     if (!around)
     {
       continue;
@@ -928,7 +995,7 @@ std::vector<PathPoint> GeodesicPathFinder::Impl::trace(
   return points;
 }
 
-GeodesicPath GeodesicPathFinder::Impl::straighten(Strip strip) const
+GeodesicPath GeodesicPathFinder::Impl::straighten(Strip strip, const Blocked& blocked) const
 {
   Development d = develop(strip);
   std::vector<int> bends = funnel(d);
@@ -936,7 +1003,7 @@ GeodesicPath GeodesicPathFinder::Impl::straighten(Strip strip) const
   while (iterations < options.maxIterations)
   {
     const std::vector<Flip> candidates = flips(d, bends);
-    if (candidates.empty() || !applyFlips(strip, candidates))
+    if (candidates.empty() || !applyFlips(strip, candidates, blocked))
     {
       break;
     }
@@ -988,17 +1055,17 @@ GeodesicPath GeodesicPathFinder::Impl::finish(const std::vector<PathPoint>& poin
   return path;
 }
 
-GeodesicPath GeodesicPathFinder::Impl::smoothPath(int from, int to) const
+GeodesicPath GeodesicPathFinder::Impl::smoothPath(int from, int to, const Blocked& blocked) const
 {
   std::vector<PathPoint> start;
-  const std::vector<int> nodes = steinerPath(from, to);
+  const std::vector<int> nodes = steinerPath(from, to, blocked);
   std::transform(
     nodes.begin(), nodes.end(), std::back_inserter(start), [&](int n) { return nodePoint(n); });
   std::vector<PathPoint> points{PathPoint{from}};
   int iterations = 0;
-  for (Strip& strip : strips(nodes))
+  for (Strip& strip : strips(nodes, blocked))
   {
-    const GeodesicPath piece = straighten(std::move(strip));
+    const GeodesicPath piece = straighten(std::move(strip), blocked);
     points.insert(points.end(), piece.points.begin() + 1, piece.points.end());
     iterations += piece.iterations;
   }
@@ -1032,7 +1099,27 @@ const GeodesicPathOptions& GeodesicPathFinder::options() const
 
 GeodesicPath GeodesicPathFinder::find(int from, int to, GeodesicMethod method) const
 {
-  const int n = impl_->mesh.vertexCount();
+  return impl_->find(from, to, method, {});
+}
+
+GeodesicPath GeodesicPathFinder::findAvoiding(
+  int from, int to, const std::vector<bool>& blockedTriangles, GeodesicMethod method) const
+{
+  if (static_cast<int>(blockedTriangles.size()) != impl_->mesh.triangleCount())
+  {
+    std::ostringstream message;
+    message << "geodesic path from vertex " << from << " to vertex " << to << ": "
+            << blockedTriangles.size() << " blocked-triangle flags for "
+            << impl_->mesh.triangleCount() << " triangles";
+    throw Error(message.str());
+  }
+  return impl_->find(from, to, method, blockedTriangles);
+}
+
+GeodesicPath GeodesicPathFinder::Impl::find(
+  int from, int to, GeodesicMethod method, const Blocked& blocked) const
+{
+  const int n = mesh.vertexCount();
   if (from < 0 || from >= n || to < 0 || to >= n)
   {
     std::ostringstream message;
@@ -1046,8 +1133,8 @@ GeodesicPath GeodesicPathFinder::find(int from, int to, GeodesicMethod method) c
     path.points.push_back(PathPoint{from});
     return path;
   }
-  return method == GeodesicMethod::Smooth ? impl_->smoothPath(from, to)
-                                          : impl_->edgePath(impl_->vertexPath(from, to));
+  return method == GeodesicMethod::Smooth ? smoothPath(from, to, blocked)
+                                          : edgePath(vertexPath(from, to, blocked));
 }
 
 } // namespace densecorr

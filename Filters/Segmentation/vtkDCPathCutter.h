@@ -6,7 +6,10 @@
  * Stage 1 of densecorr. Reads the landmarks and closed paths of a
  * `*.landmarks.json` file (FORMATS.md) for one side of the pair, makes every
  * landmark a vertex, joins consecutive landmarks of each path by a geodesic,
- * splits the triangles the geodesics cross and cuts the mesh along them.
+ * splits the triangles the geodesics cross and cuts the mesh along them. A
+ * geodesic that would touch another (the two out to a fingertip or hoof and
+ * back, up the same side of the limb) is routed round it, and a warning says
+ * so; paths that cross away from landmarks fail the update.
  *
  * Output 0, the segmented mesh:
  * - cell data `PartId` (the part of each triangle) and `InputCellId` (the

@@ -531,3 +531,71 @@ TEST(GeodesicPath, ReportsDisconnectedAndInvalidVertices)
   const GeodesicPath across = finder.find(1, 3);
   EXPECT_NEAR(across.length, std::sqrt(2.0), 1e-15);
 }
+
+TEST(GeodesicPath, AvoidingBlockedTrianglesGoesRoundThemAndNeverThrough)
+{
+  // A wall of blocked triangles, x in [10, 11] and y below `height`: the
+  // path from (5, 5) to (15, 5) may run along its edges, so the shortest way
+  // round is over its top edge, bending at both of its corners.
+  const TriangleMesh mesh = grid(20, 20, 0.0);
+  const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  const GeodesicPathFinder finder(mesh, topology);
+  const auto wall = [&](double height)
+  {
+    std::vector<bool> blocked(mesh.triangleCount(), false);
+    for (int f = 0; f < mesh.triangleCount(); ++f)
+    {
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k)
+      {
+        centroid += mesh.points.row(mesh.triangles(f, k)).transpose() / 3.0;
+      }
+      blocked[f] = centroid.x() > 10.0 && centroid.x() < 11.0 && centroid.y() < height;
+    }
+    return blocked;
+  };
+  const int from = vertexAt(mesh, {5.0, 5.0, 0.0});
+  const int to = vertexAt(mesh, {15.0, 5.0, 0.0});
+  const int left = vertexAt(mesh, {10.0, 15.0, 0.0});
+  const int right = vertexAt(mesh, {11.0, 15.0, 0.0});
+  const std::vector<bool> blocked = wall(15.0);
+  const double over = distance(mesh, from, left) + 1.0 + distance(mesh, right, to);
+  for (const auto method : {GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra})
+  {
+    const GeodesicPath path = finder.findAvoiding(from, to, blocked, method);
+    expectValidPath(mesh, topology, path, from, to, finder.options().snapTolerance);
+    for (std::size_t i = 1; i < path.points.size(); ++i)
+    {
+      const std::set<int> a = trianglesAt(mesh, path.points[i - 1]);
+      const std::set<int> b = trianglesAt(mesh, path.points[i]);
+      EXPECT_TRUE(std::any_of(a.begin(), a.end(), [&](int f) { return b.count(f) && !blocked[f]; }))
+        << "segment " << i << " lies in no unblocked triangle";
+    }
+    if (method == GeodesicMethod::Smooth)
+    {
+      EXPECT_NEAR(path.length, over, 1e-9 * over);
+    }
+    else
+    {
+      EXPECT_GE(path.length, over * (1.0 - 1e-12));
+    }
+  }
+  // Nothing blocked: the geodesic itself.
+  EXPECT_EQ(finder.findAvoiding(from, to, std::vector<bool>(mesh.triangleCount(), false)).length,
+    finder.find(from, to).length);
+  // A wall across the whole grid leaves no way.
+  for (const auto method : {GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra})
+  {
+    try
+    {
+      finder.findAvoiding(from, to, wall(21.0), method);
+      ADD_FAILURE() << "a path through a wall of blocked triangles";
+    }
+    catch (const densecorr::Error& error)
+    {
+      EXPECT_NE(std::string(error.what()).find("avoids the blocked triangles"), std::string::npos)
+        << error.what();
+    }
+  }
+  EXPECT_THROW(finder.findAvoiding(from, to, std::vector<bool>(3, false)), densecorr::Error);
+}

@@ -113,6 +113,143 @@ std::multiset<std::vector<int>> partLandmarks(const CutResult& cut)
   }
   return sets;
 }
+
+/// A unit sphere with a thin finger (radius 0.12) growing from its north pole
+/// and bent through 150 degrees towards +x; the fingertip is vertex 0. A
+/// geodesic up the finger hugs the inside of the bend (longitude 0).
+TriangleMesh bentFinger(int around, int rings)
+{
+  constexpr double radius = 0.12;
+  constexpr double bendRadius = 0.6;
+  constexpr double bend = 150.0 * M_PI / 180.0;
+  // Fractions of the latitude range taken by the tip cap and by the shaft.
+  constexpr double capEnd = 0.06;
+  constexpr double shaftEnd = 0.5;
+  auto place = [&](double theta, double phi)
+  {
+    const double u = theta / M_PI;
+    if (u >= shaftEnd)
+    {
+      const double start = std::asin(radius);
+      const double alpha = start + (u - shaftEnd) / (1.0 - shaftEnd) * (M_PI - start);
+      return Eigen::RowVector3d(
+        std::sin(alpha) * std::cos(phi), std::sin(alpha) * std::sin(phi), std::cos(alpha));
+    }
+    const double s = u >= capEnd ? (shaftEnd - u) / (shaftEnd - capEnd) : 1.0;
+    const double a = bend * s;
+    const Eigen::RowVector3d centre(
+      bendRadius * (1.0 - std::cos(a)), 0.0, 1.0 + bendRadius * std::sin(a));
+    const Eigen::RowVector3d inward(std::cos(a), 0.0, -std::sin(a));
+    const Eigen::RowVector3d side(0.0, 1.0, 0.0);
+    const Eigen::RowVector3d ahead(std::sin(a), 0.0, std::cos(a));
+    const double beta = u >= capEnd ? M_PI / 2 : u / capEnd * M_PI / 2;
+    return Eigen::RowVector3d(centre +
+      radius *
+        (std::sin(beta) * (std::cos(phi) * inward + std::sin(phi) * side) +
+          std::cos(beta) * ahead));
+  };
+  return dt::latitudeLongitudeSphere(around, rings, place);
+}
+
+/// The vertex nearest x.
+int nearestVertex(const TriangleMesh& mesh, const Eigen::Vector3d& x)
+{
+  Eigen::Index nearest = 0;
+  (mesh.points.rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  return static_cast<int>(nearest);
+}
+
+/// Triangles of the cut mesh with corners on both segments a and b, other
+/// than at their shared landmarks: zero when a triangle's gap parts them.
+int trianglesJoining(const CutResult& cut, const CutSegment& a, const CutSegment& b)
+{
+  const auto interior = [](const CutSegment& segment)
+  { return std::set<int>(segment.uncutPoints.begin() + 1, segment.uncutPoints.end() - 1); };
+  const std::set<int> onA = interior(a);
+  const std::set<int> onB = interior(b);
+  std::set<int> shared;
+  for (const int p : {a.uncutPoints.front(), a.uncutPoints.back()})
+  {
+    if (p == b.uncutPoints.front() || p == b.uncutPoints.back())
+    {
+      shared.insert(p);
+    }
+  }
+  int joining = 0;
+  for (int f = 0; f < cut.mesh.triangleCount(); ++f)
+  {
+    bool touchesA = false;
+    bool touchesB = false;
+    bool touchesShared = false;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int p = cut.uncutPoint[cut.mesh.triangles(f, k)];
+      touchesA = touchesA || onA.count(p) > 0;
+      touchesB = touchesB || onB.count(p) > 0;
+      touchesShared = touchesShared || shared.count(p) > 0;
+    }
+    joining += touchesA && touchesB && !touchesShared ? 1 : 0;
+  }
+  return joining;
+}
+
+/// The segments of a cut along one closed path that its warnings say were
+/// rerouted.
+std::vector<std::size_t> reroutedSegments(const CutResult& cut, const LandmarkFile& file)
+{
+  std::vector<std::size_t> rerouted;
+  for (std::size_t s = 0; s < cut.segments.size(); ++s)
+  {
+    const auto& segment = cut.segments[s];
+    const std::string described =
+      "'" + file.landmarks[segment.from].name + "'-'" + file.landmarks[segment.to].name + "'";
+    if (std::any_of(cut.warnings.begin(), cut.warnings.end(),
+          [&](const std::string& warning) { return warning.find(described) != std::string::npos; }))
+    {
+      rerouted.push_back(s);
+    }
+  }
+  return rerouted;
+}
+
+/// Each rerouted segment of a cut along one closed path through vertex
+/// landmarks is no longer than
+/// `slack` times its geodesic and keeps a triangle's gap from the segments
+/// before and after it; at least one was rerouted.
+void expectReroutedApart(
+  const TriangleMesh& mesh, const CutResult& cut, const LandmarkFile& file, double slack)
+{
+  const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  const GeodesicPathFinder finder(mesh, topology);
+  const auto rerouted = reroutedSegments(cut, file);
+  EXPECT_FALSE(rerouted.empty()) << "the geodesics should have met";
+  const std::size_t n = cut.segments.size();
+  for (const std::size_t s : rerouted)
+  {
+    const auto& segment = cut.segments[s];
+    const double geodesic =
+      finder.find(segment.uncutPoints.front(), segment.uncutPoints.back()).length;
+    EXPECT_LE(segment.length, slack * geodesic) << "segment " << s;
+    for (const std::size_t t : {(s + 1) % n, (s + n - 1) % n})
+    {
+      EXPECT_EQ(trianglesJoining(cut, segment, cut.segments[t]), 0)
+        << "rerouted segment " << s << " and segment " << t;
+    }
+  }
+}
+
+/// The segment from landmark `from` to `to` (either direction).
+const CutSegment& segmentBetween(const CutResult& cut, int from, int to)
+{
+  for (const auto& segment : cut.segments)
+  {
+    if (std::minmax(segment.from, segment.to) == std::minmax(from, to))
+    {
+      return segment;
+    }
+  }
+  throw Error("no segment between the landmarks");
+}
 } // namespace
 
 TEST(PathCutter, SphereCutByOnePathGivesTwoDisks)
@@ -411,4 +548,109 @@ TEST(PathCutter, GenusTwoEightCutByFourPatchBoundariesGivesFourDisks)
     EXPECT_TRUE(part.isDisk()) << part.eulerCharacteristic << " " << part.boundaryLoops;
     EXPECT_EQ(part.landmarks.size(), 14u);
   }
+}
+
+TEST(PathCutter, PathOutToAFingertipAndBackKeepsItsSidesApart)
+{
+  // From two points at the base of a bent finger out to a landmark on the
+  // outside of its tip and back: both geodesics hug the inside of the bend
+  // and wrap over the end of the finger together, so that they touch. The
+  // cut routes one of them round the other, a triangle apart.
+  const auto mesh = bentFinger(24, 60);
+  const std::vector<int> vertices{nearestVertex(mesh, {1.232, 0.0, 1.259}),
+    nearestVertex(mesh, {0.75, -0.15, 0.62}), nearestVertex(mesh, {0.75, 0.15, 0.62})};
+  const auto input = vertexLandmarks(mesh, vertices, {{1, 0, 2}});
+  const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  const GeodesicPathFinder finder(mesh, topology);
+  for (const auto method : {GeodesicMethod::Smooth, GeodesicMethod::EdgeDijkstra})
+  {
+    CutOptions options;
+    options.method = method;
+    const auto cut = cutAlongPaths(mesh, input, options, "finger");
+    expectConsistentCut(mesh, cut);
+    ASSERT_EQ(cut.parts.size(), 2u);
+    for (const auto& part : cut.parts)
+    {
+      EXPECT_TRUE(part.isDisk()) << part.eulerCharacteristic << " " << part.boundaryLoops;
+    }
+    // The geodesics met: one segment was rerouted, and the cut says so.
+    ASSERT_EQ(cut.warnings.size(), 1u);
+    EXPECT_NE(cut.warnings.front().find("was routed round"), std::string::npos)
+      << cut.warnings.front();
+    const auto& out = segmentBetween(cut, 1, 0);
+    const auto& back = segmentBetween(cut, 0, 2);
+    EXPECT_EQ(trianglesJoining(cut, out, back), 0);
+    // Neither is absurd: each within 5% of its own geodesic.
+    for (const auto* segment : {&out, &back})
+    {
+      const double geodesic =
+        finder.find(vertices[segment->from], vertices[segment->to], method).length;
+      EXPECT_LE(segment->length, 1.05 * geodesic);
+      EXPECT_GE(segment->length, geodesic * (1.0 - 1e-9));
+    }
+  }
+}
+
+TEST(PathCutter, LoopThroughTheFourHoovesCutsCowAndBullAlike)
+{
+  // A loop through the hooves goes down and up each leg; on both meshes
+  // some of the geodesics down a leg and up it again touch. Rerouted, they
+  // keep apart, and the parts pair up.
+  const auto file = readLandmarks(dt::testingDataPath("cow_bull_hooves.landmarks.json"));
+  const std::multiset<std::vector<int>> expected{{0, 1, 2, 3}, {0, 1, 2, 3, 4, 5}};
+  for (const auto side : {Side::Source, Side::Target})
+  {
+    const std::string name = side == Side::Source ? "cow" : "bull";
+    SCOPED_TRACE(name);
+    const auto mesh = dt::cgalMesh(name);
+    const auto cut = cutAlongPaths(mesh, makeCutInput(file, side, mesh, name), {}, name);
+    expectConsistentCut(mesh, cut);
+    EXPECT_EQ(partLandmarks(cut), expected);
+    for (const auto& part : cut.parts)
+    {
+      EXPECT_TRUE(part.isDisk());
+    }
+    expectReroutedApart(mesh, cut, file, 1.2);
+  }
+}
+
+TEST(PathCutter, PathThroughAFingertipOfCGALManIsRoutedApart)
+{
+  // Head, back of the right wrist, a fingertip, the thumb side of the wrist:
+  // the geodesics out to the fingertip and back touch on the finger, and
+  // those from the wrist up the arm to the head touch on the arm.
+  const auto mesh = dt::cgalMesh("man");
+  const auto file = readLandmarks(dt::testingDataPath("man_fingertip.landmarks.json"));
+  const auto cut = cutAlongPaths(mesh, makeCutInput(file, Side::Source, mesh, "man"), {}, "man");
+  expectConsistentCut(mesh, cut);
+  ASSERT_EQ(cut.parts.size(), 2u);
+  for (const auto& part : cut.parts)
+  {
+    EXPECT_TRUE(part.isDisk());
+  }
+  EXPECT_EQ(reroutedSegments(cut, file).size(), 2u);
+  expectReroutedApart(mesh, cut, file, 1.1);
+}
+
+TEST(PathCutter, ThreePathsOutToOneFingertipKeepTheirOrderThere)
+{
+  // Two loops out to the fingertip from the base, sharing the segment from
+  // L1: the three segments at the tip run up the finger together, and the
+  // rerouted ones must leave the tip in the order of their ends at the base
+  // (L1, L2, L3 round the finger), so that the loop through L2 (nearer the
+  // finger) lies inside the loop through L3.
+  const auto mesh = bentFinger(24, 60);
+  const std::vector<int> vertices{nearestVertex(mesh, {1.232, 0.0, 1.259}),
+    nearestVertex(mesh, {0.75, -0.15, 0.62}), nearestVertex(mesh, {0.45, 0.05, 0.88}),
+    nearestVertex(mesh, {0.75, 0.3, 0.62})};
+  const auto input = vertexLandmarks(mesh, vertices, {{1, 0, 2}, {1, 0, 3}});
+  const auto cut = cutAlongPaths(mesh, input, {}, "finger");
+  expectConsistentCut(mesh, cut);
+  for (const auto& part : cut.parts)
+  {
+    EXPECT_TRUE(part.isDisk()) << part.eulerCharacteristic << " " << part.boundaryLoops;
+  }
+  const std::multiset<std::vector<int>> expected{{0, 1, 2}, {0, 1, 2, 3}, {0, 1, 3}};
+  EXPECT_EQ(partLandmarks(cut), expected);
+  EXPECT_FALSE(cut.warnings.empty());
 }

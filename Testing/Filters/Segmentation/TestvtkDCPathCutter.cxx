@@ -5,7 +5,9 @@
 #include "vtkDCPolyDataConversion.h"
 #include "vtkDCSegmentedMesh.h"
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -81,4 +83,26 @@ TEST(vtkDCPathCutter, BadLandmarkFileFailsTheUpdateWithItsName)
     << cutter->GetLastError();
   EXPECT_EQ(cutter->GetOutput(0)->GetNumberOfCells(), 0);
   cutter->GlobalWarningDisplayOn();
+}
+
+TEST(vtkDCPathCutter, RoutesTouchingGeodesicsApartAndWarns)
+{
+  // The loop through the bull's hooves: two geodesics at a hoof run up the
+  // same side of its leg; the filter routes one round the other and warns.
+  vtkNew<vtkDCPathCutter> cutter;
+  cutter->SetInputData(densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath("bull")));
+  cutter->SetLandmarkFileName(
+    densecorr::testing::testingDataPath("cow_bull_hooves.landmarks.json").c_str());
+  cutter->SetSideToTarget();
+  int warnings = 0;
+  vtkNew<vtkCallbackCommand> countWarnings;
+  countWarnings->SetClientData(&warnings);
+  countWarnings->SetCallback(
+    [](vtkObject*, unsigned long, void* count, void*) { ++*static_cast<int*>(count); });
+  cutter->AddObserver(vtkCommand::WarningEvent, countWarnings);
+  cutter->Update();
+  ASSERT_STREQ(cutter->GetLastError(), "");
+  EXPECT_GE(warnings, 1);
+  EXPECT_EQ(densecorr::vtk::partLandmarkSets(cutter->GetOutput(0), "bull").size(), 2u);
+  EXPECT_EQ(cutter->GetPaths()->GetNumberOfCells(), 4);
 }

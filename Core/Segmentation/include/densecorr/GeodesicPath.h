@@ -114,6 +114,15 @@ public:
   /// out of range or they are not connected.
   GeodesicPath find(int from, int to, GeodesicMethod method = GeodesicMethod::Smooth) const;
 
+  /// The shortest path from `from` to `to` that enters no triangle t with
+  /// blockedTriangles[t] (#F flags): each of its segments lies in an
+  /// unblocked triangle, so it meets blocked triangles at most on edges and
+  /// corners they share with unblocked ones. Lets a later path keep clear of
+  /// earlier ones. Throws densecorr::Error as find() does, also when the
+  /// blocked triangles separate the two vertices or the flags are not #F.
+  GeodesicPath findAvoiding(int from, int to, const std::vector<bool>& blockedTriangles,
+    GeodesicMethod method = GeodesicMethod::Smooth) const;
+
   const GeodesicPathOptions& options() const;
 
 private:

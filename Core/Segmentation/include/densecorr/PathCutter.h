@@ -102,9 +102,18 @@ struct CutResult
 
 /// Cuts `mesh` along geodesics joining consecutive landmarks of each closed
 /// path into parts that are topological disks (FORMATS.md, METHOD.md step 1).
-/// `meshName` is used in messages. Throws densecorr::Error when paths cross
-/// or touch away from landmarks, when a segment cannot be found, or when a
-/// part is not a disk (unless options.allowNonDiskParts).
+/// Segments whose geodesics meet no other are kept. Those that touch others
+/// (the two out to a fingertip and back, running up the same side of the
+/// finger) or pass through a landmark are routed round the segments placed
+/// before them, a triangle apart where there is room; the pairs of a small
+/// group are tried in every order and the shortest total kept. A detour
+/// leaves each of its landmarks between the same neighbouring segments as
+/// its geodesic, and is listed in CutResult::warnings. `meshName` is used in
+/// messages. Throws densecorr::Error when segments with no common landmark
+/// cross (a detour round one's end would make another cut than the one
+/// asked for), when segments still meet because no route keeps them apart,
+/// when a segment cannot be found, or when a part is not a disk (unless
+/// options.allowNonDiskParts).
 CutResult cutAlongPaths(const TriangleMesh& mesh, const CutInput& input,
   const CutOptions& options = {}, const std::string& meshName = "mesh");
 

@@ -11,6 +11,7 @@
 #include "vtkDCPolyDataConversion.h"
 
 #include "densecorr/BoundaryTransfer.h"
+#include "densecorr/Parallel.h"
 
 #include <nlohmann/json.hpp>
 
@@ -18,12 +19,15 @@
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 
+#include <array>
 #include <chrono>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <utility>
 
 namespace densecorr::app
 {
@@ -200,11 +204,14 @@ int runMap(const std::vector<std::string>& args)
   const std::string landmarks = line.required("landmarks");
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
   const auto start = std::chrono::steady_clock::now();
-  auto source = densecorr::vtk::readMesh(line.positional()[0]);
-  auto target = densecorr::vtk::readMesh(line.positional()[1]);
+  // The two meshes are read, and the two maps written, side by side: each
+  // takes a quarter of a second at 100k vertices.
+  std::array<vtkSmartPointer<vtkPolyData>, 2> meshes;
+  densecorr::parallelFor(
+    2, [&](int side) { meshes[side] = densecorr::vtk::readMesh(line.positional()[side]); });
   vtkNew<vtkDCDenseCorrespondence> job;
-  job->SetSourceData(source);
-  job->SetTargetData(target);
+  job->SetSourceData(meshes[0]);
+  job->SetTargetData(meshes[1]);
   job->SetLandmarkFileName(landmarks.c_str());
   job->SetGeodesicMethod(
     line.choice("geodesic", {"smooth", "dijkstra"}, "smooth") == "smooth" ? 1 : 0);
@@ -217,10 +224,11 @@ int runMap(const std::vector<std::string>& args)
   {
     throw Error(job->GetLastError());
   }
-  densecorr::vtk::writePolyData(
-    job->GetSourceOutput(), output.file("source_to_target.vtp").string());
-  densecorr::vtk::writePolyData(
-    job->GetTargetOutput(), output.file("target_to_source.vtp").string());
+  const std::array<std::pair<vtkPolyData*, std::string>, 2> maps{
+    {{job->GetSourceOutput(), output.file("source_to_target.vtp").string()},
+      {job->GetTargetOutput(), output.file("target_to_source.vtp").string()}}};
+  densecorr::parallelFor(
+    2, [&](int side) { densecorr::vtk::writePolyData(maps[side].first, maps[side].second); });
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json summary = report(job, line, seconds);

@@ -40,45 +40,55 @@ void* findSymbol(const char* symbol)
   return nullptr;
 }
 
-/// OpenBLAS's thread count, found at run time so that any BLAS may be
-/// installed: with another one (or none loaded yet) this does nothing.
-class SingleThreadedBLAS
+/// One library setting, found at run time so that any BLAS or OpenMP may be
+/// installed: where the library (or the function) is missing this does
+/// nothing. Set to `value` while this lives, then restored.
+class ScopedSetting
 {
 public:
-  SingleThreadedBLAS()
+  ScopedSetting(const char* getter, const char* setter, int value)
+    : set_(reinterpret_cast<void (*)(int)>(findSymbol(setter)))
   {
-    const auto get = reinterpret_cast<int (*)()>(findSymbol("openblas_get_num_threads"));
-    set_ = reinterpret_cast<void (*)(int)>(findSymbol("openblas_set_num_threads"));
+    const auto get = reinterpret_cast<int (*)()>(findSymbol(getter));
     if (get && set_)
     {
       saved_ = get();
-      set_(1);
+      set_(value);
+    }
+    else
+    {
+      set_ = nullptr;
     }
   }
-  ~SingleThreadedBLAS()
+  ~ScopedSetting()
   {
-    if (set_ && saved_ > 0)
+    if (set_)
     {
       set_(saved_);
     }
   }
-  SingleThreadedBLAS(const SingleThreadedBLAS&) = delete;
-  SingleThreadedBLAS& operator=(const SingleThreadedBLAS&) = delete;
+  ScopedSetting(const ScopedSetting&) = delete;
+  ScopedSetting& operator=(const ScopedSetting&) = delete;
 
 private:
-  void (*set_)(int) = nullptr;
+  void (*set_)(int);
   int saved_ = 0;
 };
 
-/// CHOLMOD's OpenMP loops would likewise start teams of their own inside
-/// each of our threads; OpenMP's thread count is per thread, so each worker
-/// sets its own.
-void singleThreadedOpenMP()
+/// OpenBLAS's thread count is global; this runs it single-threaded.
+ScopedSetting singleThreadedBLAS()
 {
-  if (const auto set = reinterpret_cast<void (*)(int)>(findSymbol("omp_set_num_threads")))
-  {
-    set(1);
-  }
+  return {"openblas_get_num_threads", "openblas_set_num_threads", 1};
+}
+
+/// Makes every OpenMP region of the calling thread inactive (one thread).
+/// CHOLMOD asks its OpenMP loops for a fixed team of threads, which only a
+/// zero limit on active levels overrides; that limit is an ICV of each
+/// thread. Those teams, started in each of our threads, made a million
+/// futex calls on the 100k-vertex map.
+ScopedSetting singleThreadedOpenMP()
+{
+  return {"omp_get_max_active_levels", "omp_set_max_active_levels", 0};
 }
 
 int threadCount(int requested, int count)
@@ -106,14 +116,14 @@ void parallelFor(int count, const std::function<void(int)>& task,
     return;
   }
 
-  const SingleThreadedBLAS singleThreadedBLAS;
+  const ScopedSetting blas = singleThreadedBLAS();
   std::atomic<int> next{0};
   std::mutex mutex;
   std::condition_variable ended;
   int done = 0;
   auto work = [&]
   {
-    singleThreadedOpenMP();
+    const ScopedSetting openMP = singleThreadedOpenMP();
     for (int i = next++; i < count; i = next++)
     {
       try

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef DENSECORR_TEST_OPENMP
+#include <omp.h>
+#endif
+
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -95,6 +99,30 @@ TEST(Parallel, RethrowsTheLowestFailingTaskAfterAllHaveRun)
   }
   EXPECT_EQ(runs, 10);
 }
+
+#ifdef DENSECORR_TEST_OPENMP
+TEST(Parallel, TasksOpenSingleThreadedOpenMPRegions)
+{
+  // CHOLMOD asks for fixed teams (a num_threads clause); inside tasks that
+  // run side by side they must still get one thread, and the caller keeps
+  // its own teams.
+  const auto teamSize = []
+  {
+    int size = 0;
+#pragma omp parallel num_threads(4)
+    {
+#pragma omp atomic
+      ++size;
+    }
+    return size;
+  };
+  std::vector<int> sizes(4, 0);
+  densecorr::parallelFor(
+    4, [&](int i) { sizes[i] = teamSize(); }, {}, 2);
+  EXPECT_EQ(sizes, (std::vector<int>{1, 1, 1, 1}));
+  EXPECT_EQ(teamSize(), 4);
+}
+#endif
 
 TEST(Parallel, OneThreadRunsInOrderOnTheCaller)
 {

@@ -14,9 +14,9 @@ namespace densecorr
 /// progress where only the calling thread may.
 ///
 /// While more than one task runs at once, OpenBLAS (which CHOLMOD's
-/// supernodal factorisations call) and OpenMP (which CHOLMOD's loops use)
-/// run single-threaded: their own threads would compete with ours for the
-/// same cores and make both slower.
+/// supernodal factorisations call) and OpenMP regions (which CHOLMOD's loops
+/// open) run single-threaded: their own threads would compete with ours for
+/// the same cores and make both slower.
 ///
 /// Once every task has ended, rethrows the exception of the lowest index
 /// that threw, if any.

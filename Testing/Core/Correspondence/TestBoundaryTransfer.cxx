@@ -33,6 +33,18 @@ Part bumpySquare(int n)
   }
   return part;
 }
+/// The part flattened as `moved` (a similarity of `reference`) transfers onto
+/// `reference` exactly, unfolded, with all its boundary vertices.
+void expectComesBackExactly(
+  const Part& part, const Points2& reference, const Points2& moved, int boundaryVertices)
+{
+  const FlatPart ref{part.positions, reference, part.triangles, part.landmark};
+  const FlatPart mov{part.positions, moved, part.triangles, part.landmark};
+  const auto result = transferBoundary(ref, mov);
+  EXPECT_EQ(result.flipped, 0);
+  EXPECT_EQ(result.boundaryVertices, boundaryVertices);
+  EXPECT_LT((result.uv - reference).cwiseAbs().maxCoeff(), 1e-9);
+}
 } // namespace
 
 TEST(BoundaryTransfer, APartFlattenedTwiceUnderASimilarityComesBackExactly)
@@ -48,12 +60,7 @@ TEST(BoundaryTransfer, APartFlattenedTwiceUnderASimilarityComesBackExactly)
     moved.row(v) << c * reference(v, 0) - s * reference(v, 1) + 3.0,
       s * reference(v, 0) + c * reference(v, 1) - 1.0;
   }
-  const FlatPart ref{part.positions, reference, part.triangles, part.landmark};
-  const FlatPart mov{part.positions, moved, part.triangles, part.landmark};
-  const auto result = transferBoundary(ref, mov);
-  EXPECT_EQ(result.flipped, 0);
-  EXPECT_EQ(result.boundaryVertices, 48);
-  EXPECT_LT((result.uv - reference).cwiseAbs().maxCoeff(), 1e-9);
+  expectComesBackExactly(part, reference, moved, 48);
 }
 
 TEST(BoundaryTransfer, ABoundaryWithOneLandmarkIsOneArcAllTheWayRound)
@@ -64,12 +71,7 @@ TEST(BoundaryTransfer, ABoundaryWithOneLandmarkIsOneArcAllTheWayRound)
   const Points2 reference = part.positions.leftCols<2>();
   Points2 moved = 0.5 * reference;
   moved.col(0).array() += 2.0;
-  const FlatPart ref{part.positions, reference, part.triangles, part.landmark};
-  const FlatPart mov{part.positions, moved, part.triangles, part.landmark};
-  const auto result = transferBoundary(ref, mov);
-  EXPECT_EQ(result.flipped, 0);
-  EXPECT_EQ(result.boundaryVertices, 40);
-  EXPECT_LT((result.uv - reference).cwiseAbs().maxCoeff(), 1e-9);
+  expectComesBackExactly(part, reference, moved, 40);
 }
 
 TEST(BoundaryTransfer, BoundaryLandsOnTheReferenceBoundaryAtTheSameArcLengthRatio)

@@ -134,6 +134,17 @@ PlanarDisk notchedSquare(int n)
   disk.boundary = diskBoundaryLoop(disk.triangles, used);
   return disk;
 }
+/// The landmarks reach their targets through split, never folded, triangles.
+void expectSplitNotFolded(const PlanarDisk& disk, const Indices& landmarks, const Points2& targets)
+{
+  const auto result = deformByCage(disk.triangles, disk.uv, disk.boundary, landmarks, targets);
+  EXPECT_TRUE(result.converged);
+  EXPECT_EQ(result.flipped, 0);
+  EXPECT_EQ(result.repairedVertices, 0);
+  EXPECT_GT(result.splitTriangles, 0);
+  EXPECT_LT(result.residualAfter, 1e-9 * std::sqrt(2.0));
+  expectValidPart(disk, result);
+}
 } // namespace
 
 TEST(CageDeformer, LandmarkCrossingACageEdgeArrivesWithoutFolds)
@@ -201,13 +212,7 @@ TEST(CageDeformer, DetourAroundANotchArrivesWithoutFolds)
   landmarks << nearestVertex(disk.uv, 0.25, 0.55);
   Points2 targets(1, 2);
   targets << 0.75, 0.55;
-  const auto result = deformByCage(disk.triangles, disk.uv, disk.boundary, landmarks, targets);
-  EXPECT_TRUE(result.converged);
-  EXPECT_EQ(result.flipped, 0);
-  EXPECT_EQ(result.repairedVertices, 0);
-  EXPECT_GT(result.splitTriangles, 0);
-  EXPECT_LT(result.residualAfter, 1e-9 * std::sqrt(2.0));
-  expectValidPart(disk, result);
+  expectSplitNotFolded(disk, landmarks, targets);
 }
 
 TEST(CageDeformer, CoarseTrianglesAcrossCageEdgesAreSplitNotFolded)
@@ -227,12 +232,7 @@ TEST(CageDeformer, CoarseTrianglesAcrossCageEdgesAreSplitNotFolded)
       nearestVertex(disk.uv, 0.5 + 0.25 * std::cos(start), 0.5 + 0.25 * std::sin(start));
     targets.row(l) << 0.5 + 0.25 * std::cos(end), 0.5 + 0.25 * std::sin(end);
   }
-  const auto result = deformByCage(disk.triangles, disk.uv, disk.boundary, landmarks, targets);
-  EXPECT_TRUE(result.converged);
-  EXPECT_EQ(result.flipped, 0);
-  EXPECT_GT(result.splitTriangles, 0);
-  EXPECT_LT(result.residualAfter, 1e-9 * std::sqrt(2.0));
-  expectValidPart(disk, result);
+  expectSplitNotFolded(disk, landmarks, targets);
 }
 
 TEST(CageDeformer, TargetsOutsideThePartAreRefused)

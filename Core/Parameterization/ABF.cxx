@@ -7,6 +7,8 @@
 #include "densecorr/DiskTopology.h"
 #include "densecorr/Distortion.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -424,6 +426,9 @@ struct Quality
   int flipped = 0;
   int nearlyDegenerate = 0;
   bool finite = true;
+  /// The smallest ratio of planar to 3-D triangle area, and where it is.
+  double smallestScale = 1.0;
+  Eigen::Vector3d smallestScaleAt = Eigen::Vector3d::Zero();
 
   bool usable() const { return finite && flipped == 0; }
   std::string describe() const
@@ -432,11 +437,27 @@ struct Quality
     if (!finite)
     {
       text << "non-finite positions";
+      return text.str();
     }
-    else
+    text << flipped << " flipped and " << nearlyDegenerate << " nearly degenerate triangles";
+    return text.str();
+  }
+
+  /// Where the flattening shrinks a part beyond use, which a long tube does:
+  /// any angle-preserving flattening shrinks it exponentially along its
+  /// length, and what folds such flattenings is nearly always one. Empty
+  /// otherwise.
+  std::string protrusionHint() const
+  {
+    if (!finite || smallestScale >= protrusionAreaScale)
     {
-      text << flipped << " flipped and " << nearlyDegenerate << " nearly degenerate triangles";
+      return {};
     }
+    std::ostringstream text;
+    text << "; its area scale falls to " << smallestScale << " near ("
+         << smallestScaleAt.transpose()
+         << "): the part holds a long closed-ended protrusion there, such as a tail, a horn or "
+            "a finger, which no flattening keeps in double precision; put its tip on a cut";
     return text.str();
   }
 };
@@ -455,6 +476,15 @@ Quality checkFlattening(const Points& V, const Triangles& F, const Points2& uv)
     const double area = detail::signedArea(uv, F, f);
     quality.flipped += area <= 0.0;
     quality.nearlyDegenerate += area > 0.0 && area <= tiny;
+    const Eigen::Vector3d a = V.row(F(f, 0));
+    const Eigen::Vector3d b = V.row(F(f, 1));
+    const Eigen::Vector3d c = V.row(F(f, 2));
+    const double area3d = 0.5 * (b - a).cross(c - a).norm();
+    if (area3d > tiny && std::abs(area) / area3d < quality.smallestScale)
+    {
+      quality.smallestScale = std::abs(area) / area3d;
+      quality.smallestScaleAt = (a + b + c) / 3.0;
+    }
   }
   return quality;
 }
@@ -599,7 +629,8 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
     result.uv = chosen.uv;
     result.method = method;
     result.angles = angles;
-    result.note = note;
+    result.note = note + chosen.quality.protrusionHint();
+    result.smallestAreaScale = chosen.quality.smallestScale;
     result.seconds = secondsSince(start);
     return result;
   };

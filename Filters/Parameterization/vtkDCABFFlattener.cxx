@@ -136,7 +136,7 @@ void vtkDCABFFlattener::ExecuteData(
   for (std::size_t p = 0; p < parts.size(); ++p)
   {
     const auto& [flat, distortion] = results[p];
-    if (!flat.converged)
+    if (!flat.converged || flat.smallestAreaScale < densecorr::protrusionAreaScale)
     {
       vtkWarningMacro(<< "part " << p << ": " << flat.note);
     }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <sstream>
 
 namespace
 {
@@ -253,6 +254,38 @@ void expectBetterAnglesThanLSCM(const densecorr::TriangleMesh& part, const std::
             << " (max " << c.lscmDistortion.angleErrorMax << "); stretch L2 ABF++ "
             << c.abfDistortion.stretchL2 << ", LSCM " << c.lscmDistortion.stretchL2 << "\n";
 }
+/// A finger: the closed upper half of a long thin spheroid (semi-axes
+/// radius, radius, length), open at its equator, `around` points a ring and
+/// `rings` rings below the tip. A disk whose free boundary is the equator.
+densecorr::TriangleMesh finger(double radius, double length, int around, int rings)
+{
+  densecorr::TriangleMesh mesh;
+  mesh.points.resize(1 + around * rings, 3);
+  mesh.points.row(0) << 0.0, 0.0, length;
+  const auto vertex = [&](int ring, int i) { return 1 + (ring - 1) * around + i % around; };
+  for (int ring = 1; ring <= rings; ++ring)
+  {
+    const double theta = 0.5 * pi * ring / rings;
+    for (int i = 0; i < around; ++i)
+    {
+      const double phi = 2.0 * pi * i / around;
+      mesh.points.row(vertex(ring, i)) << radius * std::sin(theta) * std::cos(phi),
+        radius * std::sin(theta) * std::sin(phi), length * std::cos(theta);
+    }
+  }
+  mesh.triangles.resize(around * (2 * rings - 1), 3);
+  int f = 0;
+  for (int i = 0; i < around; ++i)
+  {
+    mesh.triangles.row(f++) << 0, vertex(1, i), vertex(1, i + 1);
+    for (int ring = 1; ring < rings; ++ring)
+    {
+      mesh.triangles.row(f++) << vertex(ring, i), vertex(ring + 1, i), vertex(ring + 1, i + 1);
+      mesh.triangles.row(f++) << vertex(ring, i), vertex(ring + 1, i + 1), vertex(ring, i + 1);
+    }
+  }
+  return mesh;
+}
 } // namespace
 
 TEST(ABF, CylinderPatchFlattensIsometrically)
@@ -375,6 +408,28 @@ TEST(ABF, NeedlesAndZeroAreaTrianglesDoNotStopIt)
   EXPECT_EQ(c.abfDistortion.degenerateCount, 0);
   EXPECT_LT(c.abfDistortion.angleErrorMean, c.lscmDistortion.angleErrorMean);
   EXPECT_LT(c.abfDistortion.stretchL2, c.lscmDistortion.stretchL2);
+}
+
+TEST(ABF, SaysWhereALongProtrusionShrinksBeyondDoublePrecision)
+{
+  // Any angle-preserving free-boundary flattening shrinks a tube
+  // exponentially along its length: here by far more than 1e-16.
+  const auto part = finger(0.05, 2.0, 12, 160);
+  const auto result = densecorr::flattenABF(part.points, part.triangles);
+  EXPECT_LT(result.smallestAreaScale, densecorr::protrusionAreaScale);
+  EXPECT_NE(result.note.find("long closed-ended protrusion"), std::string::npos) << result.note;
+  // The place named is near the tip, not near the open end.
+  const auto at = result.note.find("near (");
+  ASSERT_NE(at, std::string::npos) << result.note;
+  std::istringstream place(result.note.substr(at + 6));
+  double x = 0.0, y = 0.0, z = 0.0;
+  place >> x >> y >> z;
+  EXPECT_GT(z, 1.0) << result.note;
+
+  const auto stub = finger(0.05, 0.1, 12, 20);
+  const auto stubResult = densecorr::flattenABF(stub.points, stub.triangles);
+  EXPECT_GT(stubResult.smallestAreaScale, densecorr::protrusionAreaScale);
+  EXPECT_EQ(stubResult.note.find("protrusion"), std::string::npos) << stubResult.note;
 }
 
 TEST(ABF, TubeLikePartStaysUnfolded)

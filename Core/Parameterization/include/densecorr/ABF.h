@@ -42,6 +42,9 @@ enum class FlattenMethod
   LSCM ///< The fallback: least-squares conformal map of the 3-D angles.
 };
 
+/// See FlattenResult::smallestAreaScale.
+constexpr double protrusionAreaScale = 1e-8;
+
 /// The result of flattenABF.
 struct FlattenResult
 {
@@ -65,6 +68,10 @@ struct FlattenResult
   /// Mean wall time of one Newton iteration, and of the whole call.
   double secondsPerIteration = 0.0;
   double seconds = 0.0;
+  /// The smallest ratio of planar to 3-D triangle area. Below
+  /// protrusionAreaScale the part holds a long closed-ended protrusion that
+  /// no flattening keeps in double precision, and `note` says where.
+  double smallestAreaScale = 1.0;
   /// What happened, in words: the convergence, or why it fell back to LSCM.
   std::string note;
 };

@@ -6,6 +6,8 @@
 
 #include "densecorr/Mesh.h"
 
+#include <malloc.h>
+
 #include <cstring>
 #include <iostream>
 
@@ -49,10 +51,21 @@ const Command* findCommand(const std::string& name)
   }
   return nullptr;
 }
+
+/// The sparse factorisations allocate and free blocks of up to tens of
+/// megabytes again and again; by default glibc maps each afresh, and the
+/// page faults on the new pages took 15% of the 100k-vertex map's CPU time
+/// (perf). Kept in the heap instead, they are reused.
+void keepLargeBlocksInTheHeap()
+{
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
+  keepLargeBlocksInTheHeap();
   if (argc < 2 || !std::strcmp(argv[1], "help") || !std::strcmp(argv[1], "--help") ||
     !std::strcmp(argv[1], "-h"))
   {

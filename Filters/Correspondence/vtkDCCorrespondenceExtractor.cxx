@@ -18,6 +18,7 @@
 #include <vtkPolyData.h>
 
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkDCCorrespondenceExtractor);
 
@@ -167,6 +168,18 @@ void vtkDCCorrespondenceExtractor::ExecuteData(
   const auto map = densecorr::extractCorrespondence(source.mesh, target.mesh, pairing, options);
   fillOutput(source, map.sourceToTarget, "Target", vtkPolyData::GetData(outputVector, 0));
   fillOutput(target, map.targetToSource, "Source", vtkPolyData::GetData(outputVector, 1));
+  for (const auto& [side, points] :
+    {std::pair{"source", &map.sourceToTarget}, std::pair{"target", &map.targetToSource}})
+  {
+    // Farther out than round-off: a fold that the alignment left (and reported).
+    if (points->maxOutsideDistance > 1e-6)
+    {
+      vtkWarningMacro(<< points->closestCount << " " << side
+                      << " points fell outside their partner parts, up to "
+                      << points->maxOutsideDistance
+                      << " of a part's size, and map to the closest triangle");
+    }
+  }
 }
 
 void vtkDCCorrespondenceExtractor::PrintSelf(ostream& os, vtkIndent indent)

@@ -49,6 +49,10 @@ struct vtkDCDenseCorrespondence::Internals
     this->Cage->SetTargetConnection(this->Transfer->GetOutputPort(1));
     this->Extractor->SetInputConnection(0, this->Cage->GetOutputPort(0));
     this->Extractor->SetInputConnection(1, this->Cage->GetOutputPort(1));
+    // The stages before it align every part, so a point outside its partner
+    // can only come from a fold they reported: its closest triangle is then
+    // the best image there is, not a reason to lose the whole map.
+    this->Extractor->SetOutsideTolerance(VTK_DOUBLE_MAX);
   }
 
   /// Updates stage s and times it.

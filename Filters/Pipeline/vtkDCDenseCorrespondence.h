@@ -10,7 +10,10 @@
  * mapped to the target and output 1 the target mapped to the source, exactly
  * as FORMATS.md describes `source_to_target.vtp` and `target_to_source.vtp`.
  * Progress runs across the stages; GetStageSeconds() tells where the time
- * went, and the intermediate results stay available for inspection.
+ * went, and the intermediate results stay available for inspection. Folds
+ * that the alignment cannot avoid are reported as warnings and in the
+ * stages' field data, and do not stop the job: a point that one leaves
+ * outside its partner part maps to the closest triangle.
  */
 #ifndef vtkDCDenseCorrespondence_h
 #define vtkDCDenseCorrespondence_h

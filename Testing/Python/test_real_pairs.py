@@ -208,6 +208,28 @@ class RealPairTest(unittest.TestCase):
         self.assertLess(sum(round_trip) / len(round_trip), 0.005)
         self.assertLess(round_trip[int(0.99 * len(round_trip))], 0.05)
 
+    def test_cow_against_bull_maps_past_the_folds_it_reports(self):
+        # A loop through the four hooves and the tail's tip. The horns stay
+        # inside the bull's parts, where no flattening keeps them (their area
+        # scale falls below 1e-20), so the alignment folds there; the map must
+        # still be written, every point on a triangle, the folds reported.
+        data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "cow_bull")
+        source = os.path.join(data, "cow.off")
+        target = os.path.join(data, "bull.off")
+        landmarks = os.path.join(TESTING_DATA, "cow_bull_tail.landmarks.json")
+        forward, backward, report = self.map(source, target, landmarks)
+        source_points, source_triangles = read_off(source)
+        target_points, target_triangles = read_off(target)
+        self.assertEqual(forward.GetNumberOfPoints(), len(source_points))
+        self.assertEqual(backward.GetNumberOfPoints(), len(target_points))
+        for mapped, prefix, triangles in ((forward, "Target", target_triangles),
+                                          (backward, "Source", source_triangles)):
+            cells = mapped.GetPointData().GetArray(prefix + "CellId")
+            self.assertTrue(all(0 <= cells.GetTuple1(i) < len(triangles)
+                                for i in range(mapped.GetNumberOfPoints())))
+        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+        print("cow/bull: flipped %s" % report["flipped_triangles"])
+
 
 if __name__ == "__main__":
     unittest.main()

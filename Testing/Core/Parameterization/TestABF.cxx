@@ -426,10 +426,10 @@ TEST(ABF, SaysWhereALongProtrusionShrinksBeyondDoublePrecision)
   place >> x >> y >> z;
   EXPECT_GT(z, 1.0) << result.note;
 
-  const auto stub = finger(0.05, 0.1, 12, 20);
-  const auto stubResult = densecorr::flattenABF(stub.points, stub.triangles);
-  EXPECT_GT(stubResult.smallestAreaScale, densecorr::protrusionAreaScale);
-  EXPECT_EQ(stubResult.note.find("protrusion"), std::string::npos) << stubResult.note;
+  const auto shortFinger = finger(0.05, 0.1, 12, 20);
+  const auto shortResult = densecorr::flattenABF(shortFinger.points, shortFinger.triangles);
+  EXPECT_GT(shortResult.smallestAreaScale, densecorr::protrusionAreaScale);
+  EXPECT_EQ(shortResult.note.find("protrusion"), std::string::npos) << shortResult.note;
 }
 
 TEST(ABF, TubeLikePartStaysUnfolded)

@@ -116,7 +116,8 @@ json partsReport(vtkDCDenseCorrespondence* job)
     part["boundary_from"] = sourceGave ? "source" : "target";
     part["boundary_transfer"] =
       partFigures(sourceGave ? alignedTarget : aligned, sourceGave ? q : static_cast<int>(p),
-        {{"PartTransferFlipped", "flipped"}, {"PartTransferRepaired", "repaired_vertices"}});
+        {{"PartTransferFlipped", "flipped"}, {"PartTransferRepaired", "repaired_vertices"},
+          {"PartTransferLiftedEars", "lifted_ears"}});
     part["cage"] = partFigures(aligned, static_cast<int>(p),
       {{"PartInteriorLandmarks", "interior_landmarks"}, {"PartCageVertices", "cage_vertices"},
         {"PartCageTriangles", "cage_triangles"}, {"PartCageSteinerVertices", "steiner_vertices"},

@@ -249,7 +249,7 @@ BoundaryTransferResult transferBoundary(
     pinnedUV.row(i) = (1.0 - at.t) * from + at.t * to;
   }
   result.boundaryVertices = boundarySize;
-  liftFoldedEars(moving, movingBoundary, pinnedUV);
+  result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
 
   // The interior solved anew from the part's own angles keeps its shape best;
   // where that folds beyond local repair, carry the part's own (unfolded)

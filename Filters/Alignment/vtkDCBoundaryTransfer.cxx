@@ -65,16 +65,18 @@ struct SideTable
     : gaveBoundary(Indices::Zero(static_cast<Eigen::Index>(parts)))
     , flipped(Indices::Zero(static_cast<Eigen::Index>(parts)))
     , repaired(Indices::Zero(static_cast<Eigen::Index>(parts)))
+    , liftedEars(Indices::Zero(static_cast<Eigen::Index>(parts)))
     , partner(Indices::Zero(static_cast<Eigen::Index>(parts)))
   {
   }
-  Indices gaveBoundary, flipped, repaired, partner;
+  Indices gaveBoundary, flipped, repaired, liftedEars, partner;
 
   void store(vtkFieldData* field) const
   {
     field->AddArray(densecorr::vtk::intArray("PartGaveBoundary", gaveBoundary));
     field->AddArray(densecorr::vtk::intArray("PartTransferFlipped", flipped));
     field->AddArray(densecorr::vtk::intArray("PartTransferRepaired", repaired));
+    field->AddArray(densecorr::vtk::intArray("PartTransferLiftedEars", liftedEars));
     field->AddArray(densecorr::vtk::intArray("PartPartner", partner));
   }
 };
@@ -127,6 +129,7 @@ void vtkDCBoundaryTransfer::ExecuteData(
     (fromTarget[p] ? targetTable : sourceTable).gaveBoundary[fromTarget[p] ? q : p] = 1;
     movingTable.flipped[movingIndex] = result.flipped;
     movingTable.repaired[movingIndex] = result.repairedVertices;
+    movingTable.liftedEars[movingIndex] = result.liftedEars;
     sourceTable.partner[p] = q;
     targetTable.partner[q] = p;
     if (result.flipped > 0)

@@ -15,8 +15,9 @@
  * Outputs: the source (0) and the target (1), points moved, with field data
  * per part: `PartGaveBoundary` (1 for the reference side of its pair),
  * `PartTransferFlipped` (folded triangles left after the repair),
- * `PartTransferRepaired` (vertices the repair moved) and `PartPartner` (the
- * paired part on the other side).
+ * `PartTransferRepaired` (vertices the repair moved), `PartTransferLiftedEars`
+ * (boundary ear tips that the pinned boundary flattened, lifted to their own
+ * height) and `PartPartner` (the paired part on the other side).
  */
 #ifndef vtkDCBoundaryTransfer_h
 #define vtkDCBoundaryTransfer_h

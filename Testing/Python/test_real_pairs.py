@@ -208,6 +208,23 @@ class RealPairTest(unittest.TestCase):
         self.assertLess(sum(round_trip) / len(round_trip), 0.005)
         self.assertLess(round_trip[int(0.99 * len(round_trip))], 0.05)
 
+    def test_heads_of_the_readme_example(self):
+        # A lion's head onto a human head, both disks, 5 landmarks. The
+        # mannequin's boundary has a sliver ear that the pinned boundary
+        # flattens: the transfer lifts it instead of leaving it folded.
+        data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "heads")
+        source = os.path.join(data, "lion-head.off")
+        target = os.path.join(data, "mannequin-devil.off")
+        landmarks = os.path.join(data, "heads.landmarks.json")
+        forward, backward, report = self.map(source, target, landmarks)
+        target_points, _ = read_off(target)
+        self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        for part in report["parts"]:
+            self.assertEqual(part["boundary_transfer"]["flipped"], 0)
+            self.assertGreaterEqual(part["boundary_transfer"]["lifted_ears"], 1)
+            self.assertEqual(part["cage"]["flipped"], 0)
+        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+
     def test_cow_against_bull_maps_past_the_folds_it_reports(self):
         # A loop through the four hooves and the tail's tip. The horns stay
         # inside the bull's parts, where no flattening keeps them (their area

@@ -32,6 +32,10 @@ struct BoundaryTransferResult
   int flipped = 0;
   /// Vertices the repair moved.
   int repairedVertices = 0;
+  /// Tips of boundary ears (triangles with three consecutive boundary
+  /// corners) that the pinned boundary flattened or folded, lifted off the
+  /// reference boundary to their own height.
+  int liftedEars = 0;
   /// Whether the part's own flattening was carried onto the new boundary by
   /// the fold-guarded cage (the fallback) rather than solved anew.
   bool carriedByCage = false;

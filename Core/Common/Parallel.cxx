@@ -84,8 +84,8 @@ ScopedSetting singleThreadedBLAS()
 /// Makes every OpenMP region of the calling thread inactive (one thread).
 /// CHOLMOD asks its OpenMP loops for a fixed team of threads, which only a
 /// zero limit on active levels overrides; that limit is an ICV of each
-/// thread. Those teams, started in each of our threads, made a million
-/// futex calls on the 100k-vertex map.
+/// thread. Those teams, started in each of our threads, oversubscribed the
+/// cores (a third fewer futex calls on the 100k-vertex map without them).
 ScopedSetting singleThreadedOpenMP()
 {
   return {"omp_get_max_active_levels", "omp_set_max_active_levels", 0};

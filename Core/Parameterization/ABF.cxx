@@ -494,7 +494,6 @@ struct Reconstruction
 {
   Points2 uv;
   Quality quality;
-  double stretchL2 = std::numeric_limits<double>::infinity();
   std::string failure;
 
   bool usable() const { return failure.empty() && quality.usable(); }
@@ -519,10 +518,6 @@ Reconstruction reconstruct(
     return result;
   }
   result.quality = checkFlattening(V, F, result.uv);
-  if (result.quality.usable())
-  {
-    result.stretchL2 = measureDistortion(V, F, result.uv).stretchL2;
-  }
   return result;
 }
 
@@ -651,7 +646,11 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
       ", and LSCM's failed too: " + lscm.failure);
   }
   const std::string both = "; its reconstruction " + abf.describe() + ", LSCM's " + lscm.describe();
-  if (abf.usable() && !(lscm.usable() && lscm.stretchL2 < abf.stretchL2))
+  // Stretch is measured only here, where the two compete: the filters
+  // measure the chosen one anyway.
+  const auto stretch = [&](const Reconstruction& r)
+  { return measureDistortion(V, F, r.uv).stretchL2; };
+  if (abf.usable() && !(lscm.usable() && stretch(lscm) < stretch(abf)))
   {
     return accept(abf, FlattenMethod::ABF, newton.angles,
       summary + both + "; kept ABF++'s, which stretches less");

@@ -23,6 +23,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 APP = os.environ["DENSECORR_APP"]
 MESHES = os.environ["DENSECORR_CGAL_MESHES"]
 TESTING_DATA = os.environ["DENSECORR_TESTING_DATA"]
+BUNDLED_DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data")
 
 
 def read_off(path):
@@ -212,7 +213,7 @@ class RealPairTest(unittest.TestCase):
         # A lion's head onto a human head, both disks, 5 landmarks. The
         # mannequin's boundary has a sliver ear that the pinned boundary
         # flattens: the transfer lifts it instead of leaving it folded.
-        data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "heads")
+        data = os.path.join(BUNDLED_DATA, "heads")
         source = os.path.join(data, "lion-head.off")
         target = os.path.join(data, "mannequin-devil.off")
         landmarks = os.path.join(data, "heads.landmarks.json")
@@ -230,7 +231,7 @@ class RealPairTest(unittest.TestCase):
         # inside the bull's parts, where no flattening keeps them (their area
         # scale falls below 1e-20), so the alignment folds there; the map must
         # still be written, every point on a triangle, the folds reported.
-        data = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Data", "cow_bull")
+        data = os.path.join(BUNDLED_DATA, "cow_bull")
         source = os.path.join(data, "cow.off")
         target = os.path.join(data, "bull.off")
         landmarks = os.path.join(TESTING_DATA, "cow_bull_tail.landmarks.json")

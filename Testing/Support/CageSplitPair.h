@@ -175,56 +175,6 @@ inline void expectSplitPointsOnTheInputMesh(
   }
 }
 
-/// One direction of vtkDCCorrespondenceExtractor's output (`prefix` "Target"
-/// or "Source"): the input mesh `from`, point for point, with the FORMATS.md
-/// arrays, and every landmark's vertex of `fromVertex` mapped onto its
-/// partner `toVertex` of `to`, within 1e-6 of the size.
-inline void expectCorrespondenceOutput(vtkPolyData* output, const std::string& prefix,
-  vtkPolyData* from, vtkPolyData* to, const std::vector<vtkIdType>& fromVertex,
-  const std::vector<vtkIdType>& toVertex)
-{
-  ASSERT_EQ(output->GetNumberOfPoints(), from->GetNumberOfPoints());
-  ASSERT_EQ(output->GetNumberOfCells(), from->GetNumberOfCells());
-  const vtkIdType n = from->GetNumberOfPoints();
-  auto* cell =
-    vtkIdTypeArray::SafeDownCast(output->GetPointData()->GetArray((prefix + "CellId").c_str()));
-  auto* barycentric = vtkDoubleArray::SafeDownCast(
-    output->GetPointData()->GetArray((prefix + "Barycentric").c_str()));
-  auto* point =
-    vtkDoubleArray::SafeDownCast(output->GetPointData()->GetArray((prefix + "Point").c_str()));
-  ASSERT_NE(cell, nullptr) << prefix << "CellId (vtkIdTypeArray)";
-  ASSERT_NE(barycentric, nullptr) << prefix << "Barycentric (vtkDoubleArray)";
-  ASSERT_NE(point, nullptr) << prefix << "Point (vtkDoubleArray)";
-  EXPECT_EQ(cell->GetNumberOfComponents(), 1);
-  EXPECT_EQ(barycentric->GetNumberOfComponents(), 3);
-  EXPECT_EQ(point->GetNumberOfComponents(), 3);
-  EXPECT_EQ(cell->GetNumberOfTuples(), n);
-  EXPECT_EQ(barycentric->GetNumberOfTuples(), n);
-  EXPECT_EQ(point->GetNumberOfTuples(), n);
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-    double a[3], b[3];
-    output->GetPoint(v, a);
-    from->GetPoint(v, b);
-    ASSERT_EQ(Eigen::RowVector3d(a[0], a[1], a[2]), Eigen::RowVector3d(b[0], b[1], b[2]))
-      << "point " << v;
-    const vtkIdType t = cell->GetValue(v);
-    ASSERT_GE(t, 0) << "point " << v;
-    ASSERT_LT(t, to->GetNumberOfCells()) << "point " << v;
-  }
-  const double size = to->GetLength();
-  for (std::size_t l = 0; l < fromVertex.size(); ++l)
-  {
-    double image[3], partner[3];
-    point->GetTuple(fromVertex[l], image);
-    to->GetPoint(toVertex[l], partner);
-    EXPECT_LT(std::sqrt(std::pow(image[0] - partner[0], 2) + std::pow(image[1] - partner[1], 2) +
-                std::pow(image[2] - partner[2], 2)),
-      1e-6 * size)
-      << prefix << ": landmark " << l << " at vertex " << fromVertex[l];
-  }
-}
-
 } // namespace densecorr::testing
 
 #endif

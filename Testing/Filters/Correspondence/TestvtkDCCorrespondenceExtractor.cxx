@@ -556,8 +556,21 @@ TEST(vtkDCCorrespondenceExtractor, CageSplitSourceMapsLandmarksOntoTheirPartners
               ->GetArray("PartCageSplitTriangles")
               ->GetComponent(0, 0),
     0.0);
-  dt::expectCorrespondenceOutput(extractor->GetSourceOutput(), "Target", pair.sourceMesh,
+  const auto expectLandmarksOnPartners =
+    [](vtkPolyData* output, const std::string& prefix, vtkPolyData* from, vtkPolyData* to,
+      const std::vector<vtkIdType>& fromVertex, const std::vector<vtkIdType>& toVertex)
+  {
+    expectInputMesh(output, from);
+    const densecorr::Points images = expectImagesOnTheOtherMesh(output, prefix, to);
+    for (std::size_t l = 0; l < fromVertex.size(); ++l)
+    {
+      EXPECT_LT((images.row(fromVertex[l]) - Eigen::RowVector3d(to->GetPoint(toVertex[l]))).norm(),
+        1e-6 * to->GetLength())
+        << prefix << ": landmark " << l << " at vertex " << fromVertex[l];
+    }
+  };
+  expectLandmarksOnPartners(extractor->GetSourceOutput(), "Target", pair.sourceMesh,
     pair.targetMesh, pair.sourceVertex, pair.targetVertex);
-  dt::expectCorrespondenceOutput(extractor->GetTargetOutput(), "Source", pair.targetMesh,
+  expectLandmarksOnPartners(extractor->GetTargetOutput(), "Source", pair.targetMesh,
     pair.sourceMesh, pair.targetVertex, pair.sourceVertex);
 }

@@ -117,7 +117,7 @@ json partsReport(vtkDCDenseCorrespondence* job)
     part["boundary_transfer"] =
       partFigures(sourceGave ? alignedTarget : aligned, sourceGave ? q : static_cast<int>(p),
         {{"PartTransferFlipped", "flipped"}, {"PartTransferRepaired", "repaired_vertices"},
-          {"PartTransferLiftedEars", "lifted_ears"}});
+          {"PartTransferLiftedEars", "lifted_ears"}, {"PartTransferCommonDisk", "common_disk"}});
     part["cage"] = partFigures(aligned, static_cast<int>(p),
       {{"PartInteriorLandmarks", "interior_landmarks"}, {"PartCageVertices", "cage_vertices"},
         {"PartCageTriangles", "cage_triangles"}, {"PartCageSteinerVertices", "steiner_vertices"},

@@ -2,13 +2,13 @@
 #include "densecorr/BoundaryTransfer.h"
 
 #include "densecorr/AngleReconstruction.h"
-#include "densecorr/CageDeformer.h"
+#include "densecorr/ConvexCombination.h"
 #include "densecorr/PartBoundary.h"
 
 #include "FoldRepair.h"
 
 #include <algorithm>
-#include <complex>
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -18,6 +18,10 @@ namespace densecorr
 
 namespace
 {
+constexpr double pi = 3.14159265358979323846;
+/// How far round its folds the pinned solve is relaxed before the common
+/// disk takes over: folds that need more are not local.
+constexpr int localRepairRings = 8;
 
 std::string landmarkName(int landmark, const std::vector<std::string>& names)
 {
@@ -68,38 +72,6 @@ void requireSameCycle(
             << landmarkCycle(reference, names) << ")";
     throw Error(message.str());
   }
-}
-
-/// The moving part's flattening under the rotation, scale and translation
-/// that best carries its boundary onto the targets (least squares): folds
-/// cannot appear, and the motion left to the cage is as small as it gets.
-Points2 alignedToTargets(const Points2& uv, const Indices& pinned, const Points2& targets)
-{
-  using Complex = std::complex<double>;
-  const auto count = static_cast<double>(pinned.size());
-  Complex from(0.0, 0.0), to(0.0, 0.0);
-  for (Eigen::Index i = 0; i < pinned.size(); ++i)
-  {
-    from += Complex(uv(pinned[i], 0), uv(pinned[i], 1)) / count;
-    to += Complex(targets(i, 0), targets(i, 1)) / count;
-  }
-  Complex numerator(0.0, 0.0);
-  double denominator = 0.0;
-  for (Eigen::Index i = 0; i < pinned.size(); ++i)
-  {
-    const Complex x = Complex(uv(pinned[i], 0), uv(pinned[i], 1)) - from;
-    const Complex y = Complex(targets(i, 0), targets(i, 1)) - to;
-    numerator += y * std::conj(x);
-    denominator += std::norm(x);
-  }
-  const Complex scale = denominator > 0.0 ? numerator / denominator : Complex(1.0, 0.0);
-  Points2 aligned(uv.rows(), 2);
-  for (Eigen::Index v = 0; v < uv.rows(); ++v)
-  {
-    const Complex z = scale * (Complex(uv(v, 0), uv(v, 1)) - from) + to;
-    aligned.row(v) << z.real(), z.imag();
-  }
-  return aligned;
 }
 
 /// Lifts the ears that the pinned boundary flattens or folds. An ear is a
@@ -190,6 +162,69 @@ int liftFoldedEars(const FlatPart& moving, const PartBoundary& boundary, Points2
   return lifted;
 }
 
+/// Whether each vertex of the part is pinned.
+std::vector<bool> pinnedMask(const FlatPart& part, const Indices& pinned)
+{
+  std::vector<bool> isPinned(part.uv.rows(), false);
+  for (Eigen::Index i = 0; i < pinned.size(); ++i)
+  {
+    isPinned[pinned[i]] = true;
+  }
+  return isPinned;
+}
+
+/// Where each vertex of the moving boundary goes on the reference boundary
+/// drawn at `referenceUV`: boundary landmarks on their partners, the vertices
+/// between at the same fraction of their arc's 3-D length.
+Points2 pinnedOnReference(
+  const PartBoundary& referenceBoundary, const Points2& referenceUV, const PartBoundary& moving)
+{
+  Points2 pinnedUV(moving.size(), 2);
+  for (int i = 0; i < moving.size(); ++i)
+  {
+    const int a = moving.landmark[moving.arcStart[i]];
+    const int b = moving.landmark[moving.arcEnd(moving.arcStart[i])];
+    const auto at =
+      pointAtRatio(referenceBoundary, referenceBoundary.findArc(a, b), moving.ratio[i]);
+    const Eigen::RowVector2d from = referenceUV.row(referenceBoundary.loop[at.position]);
+    const Eigen::RowVector2d to =
+      referenceUV.row(referenceBoundary.loop[referenceBoundary.next(at.position)]);
+    pinnedUV.row(i) = (1.0 - at.t) * from + at.t * to;
+  }
+  return pinnedUV;
+}
+
+/// The reference part mapped onto a disk of its flattening's area and centre,
+/// its boundary round the circle at the spacing it has in the flattening, its
+/// interior by convex combinations (convexCombinationMap): a convex boundary
+/// on which any part with the same boundary correspondence lies unfolded.
+Points2 commonDisk(const FlatPart& reference, const PartBoundary& boundary)
+{
+  double area = 0.0;
+  for (int f = 0; f < reference.triangles.rows(); ++f)
+  {
+    area += signedArea(reference.triangles, reference.uv, f);
+  }
+  Eigen::VectorXd arcLength(boundary.size() + 1);
+  arcLength[0] = 0.0;
+  Eigen::RowVector2d centre = Eigen::RowVector2d::Zero();
+  for (int i = 0; i < boundary.size(); ++i)
+  {
+    const Eigen::RowVector2d here = reference.uv.row(boundary.loop[i]);
+    arcLength[i + 1] =
+      arcLength[i] + (reference.uv.row(boundary.loop[boundary.next(i)]) - here).norm();
+    centre += here / static_cast<double>(boundary.size());
+  }
+  const double radius = std::sqrt(std::abs(area) / pi);
+  Points2 circle(boundary.size(), 2);
+  for (int i = 0; i < boundary.size(); ++i)
+  {
+    const double angle = 2.0 * pi * arcLength[i] / arcLength[boundary.size()];
+    circle.row(i) = centre + radius * Eigen::RowVector2d(std::cos(angle), std::sin(angle));
+  }
+  return convexCombinationMap(reference.positions, reference.triangles, boundary.loop, circle);
+}
+
 /// The interior solved anew with the boundary pinned, from the angles of
 /// the part's own flattening, then relaxed where it folds.
 Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Points2& pinnedUV,
@@ -202,12 +237,8 @@ Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Po
   result.flippedBeforeRepair = countFlipped(moving.triangles, uv);
   if (result.flippedBeforeRepair > 0)
   {
-    std::vector<bool> isPinned(moving.uv.rows(), false);
-    for (Eigen::Index i = 0; i < pinned.size(); ++i)
-    {
-      isPinned[pinned[i]] = true;
-    }
-    result.repairedVertices = repairFolds(moving.triangles, uv, isPinned);
+    result.repairedVertices =
+      repairFolds(moving.triangles, uv, pinnedMask(moving, pinned), localRepairRings);
   }
   return uv;
 }
@@ -233,40 +264,40 @@ BoundaryTransferResult transferBoundary(
   requireSameCycle(referenceBoundary, movingBoundary, names);
 
   BoundaryTransferResult result;
-  const int boundarySize = movingBoundary.size();
-  Indices pinned(boundarySize);
-  Points2 pinnedUV(boundarySize, 2);
-  for (int i = 0; i < boundarySize; ++i)
-  {
-    const int a = movingBoundary.landmark[movingBoundary.arcStart[i]];
-    const int b = movingBoundary.landmark[movingBoundary.arcEnd(movingBoundary.arcStart[i])];
-    const auto at =
-      pointAtRatio(referenceBoundary, referenceBoundary.findArc(a, b), movingBoundary.ratio[i]);
-    const Eigen::RowVector2d from = reference.uv.row(referenceBoundary.loop[at.position]);
-    const Eigen::RowVector2d to =
-      reference.uv.row(referenceBoundary.loop[referenceBoundary.next(at.position)]);
-    pinned[i] = movingBoundary.loop[i];
-    pinnedUV.row(i) = (1.0 - at.t) * from + at.t * to;
-  }
-  result.boundaryVertices = boundarySize;
+  const Indices& pinned = movingBoundary.loop;
+  Points2 pinnedUV = pinnedOnReference(referenceBoundary, reference.uv, movingBoundary);
+  result.boundaryVertices = movingBoundary.size();
   result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
 
   // The interior solved anew from the part's own angles keeps its shape best;
-  // where that folds beyond local repair, carry the part's own (unfolded)
-  // flattening onto the new boundary with the fold-guarded cage instead.
+  // where that folds beyond local repair, or the reference's own flattening
+  // folds, both parts go onto a common disk, where convex combinations
+  // cannot fold.
   result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
-  if (countFlipped(moving.triangles, result.uv) > 0)
+  result.flipped = countFlipped(moving.triangles, result.uv);
+  const int referenceFlipped = countFlipped(reference.triangles, reference.uv);
+  if (result.flipped > 0 || referenceFlipped > 0)
   {
-    const Points2 aligned = alignedToTargets(moving.uv, pinned, pinnedUV);
-    const CageResult carried = moveBoundary(moving.triangles, aligned, pinned, pinnedUV);
-    if (carried.flipped < countFlipped(moving.triangles, result.uv))
+    BoundaryTransferResult onDisk;
+    onDisk.boundaryVertices = result.boundaryVertices;
+    onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
+    onDisk.referenceUV = commonDisk(reference, referenceBoundary);
+    Points2 pinnedOnDisk = pinnedOnReference(referenceBoundary, onDisk.referenceUV, movingBoundary);
+    onDisk.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedOnDisk);
+    onDisk.uv = convexCombinationMap(moving.positions, moving.triangles, pinned, pinnedOnDisk);
+    onDisk.flipped = countFlipped(moving.triangles, onDisk.uv);
+    if (onDisk.flipped > 0)
     {
-      result.uv = carried.uv;
-      result.repairedVertices = carried.repairedVertices;
-      result.carriedByCage = true;
+      onDisk.repairedVertices =
+        repairFolds(moving.triangles, onDisk.uv, pinnedMask(moving, pinned));
+      onDisk.flipped = countFlipped(moving.triangles, onDisk.uv);
+    }
+    if (onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV) <
+      result.flipped + referenceFlipped)
+    {
+      result = std::move(onDisk);
     }
   }
-  result.flipped = countFlipped(moving.triangles, result.uv);
   return result;
 }
 

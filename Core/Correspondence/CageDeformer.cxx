@@ -577,16 +577,6 @@ Points2 splitWhatFolds(PartRefinement& part, const CDT& cage, const Points2& cag
   return follow(part.uv, coordinates, trial, cageOf);
 }
 
-/// How the part may give way to a blocked motion.
-enum class Blocked
-{
-  /// Split the part triangles that would fold (deformByCage).
-  Split,
-  /// Finish guarding the cage alone and leave the folds (moveBoundary,
-  /// whose callers need the part's own triangles).
-  Fold
-};
-
 /// Moves the cage vertices along their paths in steps that keep every cage
 /// triangle and (while `strict`) every part triangle positive, the other
 /// part vertices following their cage coordinates. Cage vertex c is the part
@@ -594,7 +584,7 @@ enum class Blocked
 /// Returns the fraction of the motion done.
 double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize,
   Points2 cagePositions, const std::vector<Path>& paths, const CageOptions& options,
-  Blocked blocked, CageResult& result)
+  CageResult& result)
 {
   const int moving = static_cast<int>(paths.size());
   const int firstMoving = static_cast<int>(cagePositions.rows()) - moving;
@@ -617,7 +607,7 @@ double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize
     }
     const bool cageFits = cagePositive(cage, trial);
     Points2 moved = follow(part.uv, coordinates, trial, cageOf);
-    if (cageFits && strict && fresh && blocked == Blocked::Split && step < splitBelow)
+    if (cageFits && strict && fresh && step < splitBelow)
     {
       moved = splitWhatFolds(part, cage, cagePositions, trial, coordinates, cageOf, moved);
     }
@@ -746,36 +736,10 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
     paths.push_back(landmarkPath(polygon, boundaryPositions, uv.row(landmarks[l]), targets.row(l)));
   }
 
-  const double done =
-    runMotion(part, cageOf, boundarySize, cagePositions, paths, options, Blocked::Split, result);
+  const double done = runMotion(part, cageOf, boundarySize, cagePositions, paths, options, result);
   storePart(part, result);
   result.residualAfter = largestResidual(result.uv, landmarks, targets);
   repairWhatFolded(boundary, landmarks, result);
-  result.converged = done >= 1.0 && result.flipped == 0;
-  return result;
-}
-
-CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& boundary,
-  const Points2& boundaryTargets, const CageOptions& options)
-{
-  CageResult result;
-  PartRefinement part(F, uv);
-  result.residualBefore = largestResidual(uv, boundary, boundaryTargets);
-  const int boundarySize = static_cast<int>(boundary.size());
-  std::vector<int> cageOf(uv.rows(), -1);
-  Points2 cagePositions(boundarySize, 2);
-  std::vector<Path> paths;
-  for (int b = 0; b < boundarySize; ++b)
-  {
-    cageOf[boundary[b]] = b;
-    cagePositions.row(b) = uv.row(boundary[b]);
-    paths.push_back(polyline({uv.row(boundary[b]), boundaryTargets.row(b)}));
-  }
-  const double done =
-    runMotion(part, cageOf, boundarySize, cagePositions, paths, options, Blocked::Fold, result);
-  storePart(part, result);
-  result.residualAfter = largestResidual(result.uv, boundary, boundaryTargets);
-  repairWhatFolded(boundary, Indices(), result);
   result.converged = done >= 1.0 && result.flipped == 0;
   return result;
 }

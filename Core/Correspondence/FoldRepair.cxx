@@ -41,7 +41,7 @@ double signedArea(const Triangles& F, const Points2& uv, int f)
   return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
 }
 
-int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned)
+int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned, int maxRings)
 {
   const int vertexCount = static_cast<int>(uv.rows());
   const auto around = neighbours(F, vertexCount);
@@ -57,7 +57,7 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
     }
   }
   std::set<int> moved;
-  for (int ring = 0; !region.empty() && countFlipped(F, uv) > 0; ++ring)
+  for (int ring = 0; ring <= maxRings && !region.empty() && countFlipped(F, uv) > 0; ++ring)
   {
     for (int sweep = 0; sweep < 100; ++sweep)
     {

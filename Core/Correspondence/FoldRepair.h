@@ -6,6 +6,7 @@
 
 #include "densecorr/Mesh.h"
 
+#include <limits>
 #include <vector>
 
 namespace densecorr
@@ -16,9 +17,10 @@ double signedArea(const Triangles& F, const Points2& uv, int f);
 
 /// Relaxes the free vertices around folded triangles of `uv` towards the
 /// average of their neighbours (a local Tutte embedding), growing the region
-/// ring by ring, until nothing folds or the region stops growing. Returns
-/// the number of vertices moved.
-int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned);
+/// ring by ring, until nothing folds, the region stops growing or it has
+/// grown `maxRings` rings. Returns the number of vertices moved.
+int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned,
+  int maxRings = std::numeric_limits<int>::max());
 
 } // namespace densecorr
 

@@ -66,10 +66,11 @@ struct SideTable
     , flipped(Indices::Zero(static_cast<Eigen::Index>(parts)))
     , repaired(Indices::Zero(static_cast<Eigen::Index>(parts)))
     , liftedEars(Indices::Zero(static_cast<Eigen::Index>(parts)))
+    , commonDisk(Indices::Zero(static_cast<Eigen::Index>(parts)))
     , partner(Indices::Zero(static_cast<Eigen::Index>(parts)))
   {
   }
-  Indices gaveBoundary, flipped, repaired, liftedEars, partner;
+  Indices gaveBoundary, flipped, repaired, liftedEars, commonDisk, partner;
 
   void store(vtkFieldData* field) const
   {
@@ -77,6 +78,7 @@ struct SideTable
     field->AddArray(densecorr::vtk::intArray("PartTransferFlipped", flipped));
     field->AddArray(densecorr::vtk::intArray("PartTransferRepaired", repaired));
     field->AddArray(densecorr::vtk::intArray("PartTransferLiftedEars", liftedEars));
+    field->AddArray(densecorr::vtk::intArray("PartTransferCommonDisk", commonDisk));
     field->AddArray(densecorr::vtk::intArray("PartPartner", partner));
   }
 };
@@ -122,14 +124,25 @@ void vtkDCBoundaryTransfer::ExecuteData(
     const int q = pair.pairing.targetOfSource[p];
     const auto& result = results[p];
     const int movingIndex = fromTarget[p] ? p : q;
+    const int referenceIndex = fromTarget[p] ? q : p;
     (fromTarget[p] ? pair.source : pair.target)
       .parts[movingIndex]
       .scatter(result.uv, fromTarget[p] ? sourceUV : targetUV);
+    const bool onDisk = result.referenceUV.rows() > 0;
+    if (onDisk)
+    {
+      (fromTarget[p] ? pair.target : pair.source)
+        .parts[referenceIndex]
+        .scatter(result.referenceUV, fromTarget[p] ? targetUV : sourceUV);
+    }
     auto& movingTable = fromTarget[p] ? sourceTable : targetTable;
-    (fromTarget[p] ? targetTable : sourceTable).gaveBoundary[fromTarget[p] ? q : p] = 1;
+    auto& referenceTable = fromTarget[p] ? targetTable : sourceTable;
+    referenceTable.gaveBoundary[referenceIndex] = 1;
     movingTable.flipped[movingIndex] = result.flipped;
     movingTable.repaired[movingIndex] = result.repairedVertices;
     movingTable.liftedEars[movingIndex] = result.liftedEars;
+    movingTable.commonDisk[movingIndex] = onDisk ? 1 : 0;
+    referenceTable.commonDisk[referenceIndex] = onDisk ? 1 : 0;
     sourceTable.partner[p] = q;
     targetTable.partner[q] = p;
     if (result.flipped > 0)

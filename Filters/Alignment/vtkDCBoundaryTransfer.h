@@ -10,14 +10,19 @@
  * the reference boundary (boundary landmarks on their partners, the vertices
  * between two landmarks at the same fraction of 3-D arc length) and its
  * interior solved again with that boundary pinned, keeping its own flattened
- * shape; folds are repaired by local relaxation.
+ * shape; folds are repaired by local relaxation. Where folds remain, or the
+ * reference's own flattening folds, both parts are mapped onto one disk
+ * instead (convex combinations, which cannot fold on it), and the map
+ * composes the two.
  *
  * Outputs: the source (0) and the target (1), points moved, with field data
  * per part: `PartGaveBoundary` (1 for the reference side of its pair),
  * `PartTransferFlipped` (folded triangles left after the repair),
  * `PartTransferRepaired` (vertices the repair moved), `PartTransferLiftedEars`
  * (boundary ear tips that the pinned boundary flattened, lifted to their own
- * height) and `PartPartner` (the paired part on the other side).
+ * height), `PartTransferCommonDisk` (1 on both parts of a pair that went
+ * onto a common disk because the pinned solve folded: the reference's
+ * points moved too) and `PartPartner` (the paired part on the other side).
  */
 #ifndef vtkDCBoundaryTransfer_h
 #define vtkDCBoundaryTransfer_h

@@ -98,6 +98,24 @@ def distance(a, b):
     return sum((x - y) ** 2 for x, y in zip(a, b)) ** 0.5
 
 
+def round_trip(forward, backward, source_points, target_triangles):
+    """Mean and 99th percentile of the distance from each source vertex to
+    its image under source -> target -> source."""
+    backward_images = backward.GetPointData().GetArray("SourcePoint")
+    cells = forward.GetPointData().GetArray("TargetCellId")
+    weights = forward.GetPointData().GetArray("TargetBarycentric")
+    distances = []
+    for i in range(len(source_points)):
+        corners = target_triangles[int(cells.GetTuple1(i))]
+        w = weights.GetTuple3(i)
+        back = [sum(w[k] * backward_images.GetTuple3(corners[k])[j] for k in range(3)) for j in range(3)]
+        distances.append(distance(back, source_points[i]))
+    distances.sort()
+    mean, p99 = sum(distances) / len(distances), distances[int(0.99 * len(distances))]
+    print("round trip: mean %.2e, p99 %.2e, max %.2e" % (mean, p99, distances[-1]))
+    return mean, p99
+
+
 class RealPairTest(unittest.TestCase):
     def setUp(self):
         self.scratch = tempfile.mkdtemp(dir=os.environ["DENSECORR_TEST_OUTPUT"])
@@ -114,6 +132,13 @@ class RealPairTest(unittest.TestCase):
             report = json.load(f)
         return (read(os.path.join(output, "source_to_target.vtp")),
                 read(os.path.join(output, "target_to_source.vtp")), report)
+
+    def assertNothingFolds(self, report):
+        self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        for part in report["parts"]:
+            self.assertEqual(part["boundary_transfer"]["flipped"], 0)
+            self.assertEqual(part["cage"]["flipped"], 0)
+            self.assertLess(part["cage"]["landmark_residual_after"], 1e-9)
 
     def assertLandmarksMeet(self, forward, landmarks, target_points, tolerance):
         """Each source landmark (a vertex) maps to its partner's position."""
@@ -183,31 +208,15 @@ class RealPairTest(unittest.TestCase):
         forward, backward, report = self.map(source, target, landmarks)
         target_points, target_triangles = read_off(target)
         source_points, _ = read_off(source)
-        self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        self.assertNothingFolds(report)
         self.assertEqual(sorted(part["cage"]["interior_landmarks"] for part in report["parts"]), [0, 1])
-        for part in report["parts"]:
-            self.assertEqual(part["boundary_transfer"]["flipped"], 0)
-            self.assertEqual(part["cage"]["flipped"], 0)
-            self.assertLess(part["cage"]["landmark_residual_after"], 1e-9)
         self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
-        # Round trip source -> target -> source, in units of the bear's size.
-        backward_images = backward.GetPointData().GetArray("SourcePoint")
-        cells = forward.GetPointData().GetArray("TargetCellId")
-        weights = forward.GetPointData().GetArray("TargetBarycentric")
-        round_trip = []
-        for i in range(len(source_points)):
-            corners = target_triangles[int(cells.GetTuple1(i))]
-            w = weights.GetTuple3(i)
-            back = [sum(w[k] * backward_images.GetTuple3(corners[k])[j] for k in range(3)) for j in range(3)]
-            round_trip.append(distance(back, source_points[i]))
-        round_trip.sort()
-        print("bear: round trip: mean %.2e, p99 %.2e, max %.2e" % (
-            sum(round_trip) / len(round_trip), round_trip[int(0.99 * len(round_trip))], round_trip[-1]))
         # Not exact: the two maps are piecewise linear on different meshes, and
         # where the back's flattening stretches (Linf about 12) one target
         # triangle spans several source ones.
-        self.assertLess(sum(round_trip) / len(round_trip), 0.005)
-        self.assertLess(round_trip[int(0.99 * len(round_trip))], 0.05)
+        mean, p99 = round_trip(forward, backward, source_points, target_triangles)
+        self.assertLess(mean, 0.005)
+        self.assertLess(p99, 0.05)
 
     def test_heads_of_the_readme_example(self):
         # A lion's head onto a human head, both disks, 5 landmarks. The
@@ -219,22 +228,59 @@ class RealPairTest(unittest.TestCase):
         landmarks = os.path.join(data, "heads.landmarks.json")
         forward, backward, report = self.map(source, target, landmarks)
         target_points, _ = read_off(target)
-        self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        self.assertNothingFolds(report)
         for part in report["parts"]:
-            self.assertEqual(part["boundary_transfer"]["flipped"], 0)
             self.assertGreaterEqual(part["boundary_transfer"]["lifted_ears"], 1)
-            self.assertEqual(part["cage"]["flipped"], 0)
         self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
 
-    def test_cow_against_bull_maps_past_the_folds_it_reports(self):
+    def test_man_against_homer(self):
+        # Another body, pose and resolution (17k against 5k vertices): the
+        # man's arms hang, with fingers and toes; Homer's forearms point
+        # forwards. Two hand-written loops: round the wrists and ankles, and
+        # through the head, fingertips and toes as FORMATS.md's example. Each
+        # leaves protrusions inside a part (hands and feet, or fingers and
+        # toes) that the pinned solve folds, so the pairs go onto common disks.
+        source = os.path.join(MESHES, "man.off")
+        target = os.path.join(MESHES, "homer.off")
+        source_points, _ = read_off(source)
+        target_points, target_triangles = read_off(target)
+        diagonal = distance(*[[f(p[k] for p in source_points) for k in range(3)] for f in (min, max)])
+        for name in ("man_homer", "man_homer_extremities"):
+            with self.subTest(landmarks=name):
+                landmarks = os.path.join(TESTING_DATA, name + ".landmarks.json")
+                forward, backward, report = self.map(source, target, landmarks)
+                self.assertNothingFolds(report)
+                self.assertTrue(any(part["boundary_transfer"]["common_disk"] for part in report["parts"]))
+                self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+                mean, p99 = round_trip(forward, backward, source_points, target_triangles)
+                self.assertLess(mean, 0.012 * diagonal)
+                self.assertLess(p99, 0.08 * diagonal)
+
+    def test_cow_against_bull_with_the_tail_on_the_path(self):
         # A loop through the four hooves and the tail's tip. The horns stay
-        # inside the bull's parts, where no flattening keeps them (their area
-        # scale falls below 1e-20), so the alignment folds there; the map must
-        # still be written, every point on a triangle, the folds reported.
+        # inside the bull's parts, where the flattening shrinks them to an
+        # area scale of 1e-24 and folds; the parts go onto common disks.
         data = os.path.join(BUNDLED_DATA, "cow_bull")
         source = os.path.join(data, "cow.off")
         target = os.path.join(data, "bull.off")
         landmarks = os.path.join(TESTING_DATA, "cow_bull_tail.landmarks.json")
+        forward, backward, report = self.map(source, target, landmarks)
+        source_points, _ = read_off(source)
+        target_points, target_triangles = read_off(target)
+        self.assertNothingFolds(report)
+        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+        mean, _ = round_trip(forward, backward, source_points, target_triangles)
+        self.assertLess(mean, 0.015)
+
+    def test_cow_against_bull_maps_past_the_folds_it_reports(self):
+        # The hooves alone on the path: the tail stays inside a cow part too,
+        # shrunk below what double precision keeps, and the cage folds there.
+        # The map must still be written, every point on a triangle, the folds
+        # reported.
+        data = os.path.join(BUNDLED_DATA, "cow_bull")
+        source = os.path.join(data, "cow.off")
+        target = os.path.join(data, "bull.off")
+        landmarks = os.path.join(TESTING_DATA, "cow_bull_hooves.landmarks.json")
         forward, backward, report = self.map(source, target, landmarks)
         source_points, source_triangles = read_off(source)
         target_points, target_triangles = read_off(target)
@@ -247,7 +293,6 @@ class RealPairTest(unittest.TestCase):
                                 for i in range(mapped.GetNumberOfPoints())))
         self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
         print("cow/bull: flipped %s" % report["flipped_triangles"])
-
 
 if __name__ == "__main__":
     unittest.main()

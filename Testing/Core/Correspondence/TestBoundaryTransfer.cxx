@@ -114,3 +114,31 @@ TEST(BoundaryTransfer, MirroredLandmarkOrderIsAFlippedCorrespondence)
       << error.what();
   }
 }
+
+TEST(BoundaryTransfer, AFoldedReferenceSendsBothPartsOntoACommonDiskWhereNeitherFolds)
+{
+  // The reference flattening with one interior vertex pushed through its
+  // neighbours, as a flattening that folds (an LSCM fallback) leaves it.
+  const Part part = bumpySquare(12);
+  Points2 reference = part.positions.leftCols<2>();
+  const int pushed = 5 * 13 + 5;
+  reference.row(pushed) += Eigen::RowVector2d(0.2, 0.15);
+  ASSERT_GT(countFlipped(part.triangles, reference), 0);
+  const Points2 moved = 2.0 * part.positions.leftCols<2>();
+  const auto result = transferBoundary({part.positions, reference, part.triangles, part.landmark},
+    {part.positions, moved, part.triangles, part.landmark});
+  ASSERT_EQ(result.referenceUV.rows(), reference.rows());
+  EXPECT_EQ(countFlipped(part.triangles, result.referenceUV), 0);
+  EXPECT_EQ(result.flipped, 0);
+  // Both copies of the part share the boundary correspondence, so on the
+  // common disk they coincide along the whole boundary and the corners
+  // (the landmarks) meet exactly.
+  const Indices loop = diskBoundaryLoop(part.triangles, static_cast<int>(part.positions.rows()));
+  const double radius =
+    (result.referenceUV.row(loop[0]) - result.referenceUV.colwise().mean()).norm();
+  for (Eigen::Index i = 0; i < loop.size(); ++i)
+  {
+    EXPECT_LT((result.uv.row(loop[i]) - result.referenceUV.row(loop[i])).norm(), 1e-9 * radius)
+      << "boundary vertex " << loop[i];
+  }
+}

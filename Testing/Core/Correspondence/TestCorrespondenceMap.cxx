@@ -257,18 +257,24 @@ PartPairing pairCuts(const CutResult& source, const CutResult& target)
 
 /// Stages 3 and 4 on the source side: each part's boundary placed on its
 /// partner's, then its interior landmarks moved onto the partner's, so that
-/// the pair is aligned as the extractor expects.
-void alignSource(CutSide& source, const CutSide& target, const PartPairing& pairing)
+/// the pair is aligned as the extractor expects. A pair that goes onto a
+/// common disk moves the target part there too.
+void alignSource(CutSide& source, CutSide& target, const PartPairing& pairing)
 {
   for (int p = 0; p < static_cast<int>(source.cut.parts.size()); ++p)
   {
     const PartMesh moving = extractPart(source.cut, p);
     const PartMesh reference = extractPart(target.cut, pairing.targetOfSource[p]);
-    const Points2 referenceUV = reference.gather(target.aligned.planar);
+    Points2 referenceUV = reference.gather(target.aligned.planar);
     const Points2 movingUV = moving.gather(source.aligned.planar);
     const BoundaryTransferResult transfer =
       transferBoundary({reference.V, referenceUV, reference.F, reference.landmark},
         {moving.V, movingUV, moving.F, moving.landmark});
+    if (transfer.referenceUV.rows() > 0)
+    {
+      referenceUV = transfer.referenceUV;
+      reference.scatter(referenceUV, target.aligned.planar);
+    }
     Points2 uv = transfer.uv;
     const Indices loop = diskBoundaryLoop(moving.F, static_cast<int>(moving.V.rows()));
     std::vector<int> landmarks;
@@ -531,7 +537,7 @@ TEST(CorrespondenceMap, CowAndBullAlignedByStagesThreeAndFourMapOntoEachOther)
 {
   CutSide cow =
     cutAndFlatten("cow", "cow_bull.landmarks.json", Side::Source, GeodesicMethod::Smooth);
-  const CutSide bull =
+  CutSide bull =
     cutAndFlatten("bull", "cow_bull.landmarks.json", Side::Target, GeodesicMethod::Smooth);
   const PartPairing pairing = pairCuts(cow.cut, bull.cut);
   alignSource(cow, bull, pairing);
@@ -544,7 +550,8 @@ TEST(CorrespondenceMap, CowAndBullAlignedByStagesThreeAndFourMapOntoEachOther)
   EXPECT_GT(expectSameImageForCopies(cow.cut, map.sourceToTarget, bullSize), 10);
   EXPECT_GT(expectSameImageForCopies(bull.cut, map.targetToSource, cowSize), 10);
   // Boundary landmarks by the arc rule, interior ones (muzzle, tail) onto
-  // their partners even where the bull's flattening folds over.
+  // their partners, also on the pair whose folded bull flattening sent it
+  // onto a common disk.
   expectLandmarksOnPartners(cow.cut, map.sourceToTarget, bull.cut, bullSize);
   expectLandmarksOnPartners(bull.cut, map.targetToSource, cow.cut, cowSize);
   for (const auto& [forward, points] : {std::pair{&map.sourceToTarget, cow.cut.mesh.vertexCount()},

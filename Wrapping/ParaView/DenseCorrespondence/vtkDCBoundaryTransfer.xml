@@ -9,8 +9,12 @@
         is placed on the reference boundary (boundary landmarks on their partners, the vertices
         between two landmarks at the same fraction of 3-D arc length) and its interior solved
         again with that boundary pinned, keeping its own flattened shape. Folded triangles are
-        repaired by local relaxation and counted in the field array PartTransferFlipped;
-        PartGaveBoundary tells which side of each pair was the reference.
+        repaired by local relaxation. Where folds remain (a part whose flattening shrinks a
+        protrusion to nothing, a reference boundary that bends it far), or the reference's own
+        flattening folds, both parts of the pair are mapped onto one disk instead, by convex
+        combinations, which cannot fold there; PartTransferCommonDisk marks those pairs. What
+        stays folded is counted in the field array PartTransferFlipped; PartGaveBoundary tells
+        which side of each pair was the reference.
       </Documentation>
       <InputProperty name="Source" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

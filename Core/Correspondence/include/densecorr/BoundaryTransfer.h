@@ -25,6 +25,9 @@ struct BoundaryTransferResult
 {
   /// #V by 2: the moving part's new planar positions, in the reference's frame.
   Points2 uv;
+  /// Empty, or (when both parts went onto a common disk) #V_reference by 2:
+  /// the reference part's new planar positions.
+  Points2 referenceUV;
   /// Boundary vertices placed on the reference boundary.
   int boundaryVertices = 0;
   /// Flipped (or degenerate) triangles after the interior solve, before and after repair.
@@ -36,9 +39,6 @@ struct BoundaryTransferResult
   /// corners) that the pinned boundary flattened or folded, lifted off the
   /// reference boundary to their own height.
   int liftedEars = 0;
-  /// Whether the part's own flattening was carried onto the new boundary by
-  /// the fold-guarded cage (the fallback) rather than solved anew.
-  bool carriedByCage = false;
 };
 
 /// Places the boundary of `moving` on the planar boundary of `reference`
@@ -49,9 +49,16 @@ struct BoundaryTransferResult
 /// flattened shape (least-squares reconstruction from the angles of its own
 /// flattening), and folds are repaired by relaxing the vertices around them
 /// (uniform convex combinations of their neighbours, in a growing region).
-/// Where folds remain, the part's own unfolded flattening, moved by the
-/// closest similarity, is carried onto the new boundary by moveBoundary
-/// instead, if that folds less. `flipped` tells what is left.
+/// Where folds remain, in the moving part or in the reference's own
+/// flattening (a part whose flattening shrinks a protrusion far
+/// below the rest, or whose boundary the reference bends much), both parts
+/// are mapped onto one disk instead, if that folds less: the reference's
+/// boundary round a circle at its flattened spacing, the moving boundary on
+/// it as before, both interiors by convex combinations, which cannot fold
+/// on a convex boundary (only triangles with all corners on one chord of
+/// the circle can be flat). The map between the parts then composes the two
+/// disk maps; `referenceUV` holds the reference's disk. `flipped` tells what
+/// is left.
 ///
 /// Throws densecorr::Error naming the landmarks when the boundaries do not
 /// carry the same landmarks in the same cyclic order (a mirrored order is

@@ -86,19 +86,6 @@ struct CageResult
 CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& boundary,
   const Indices& landmarks, const Points2& targets, const CageOptions& options = {});
 
-/// Moves the boundary of a flattened part onto new positions in the same
-/// stepped, fold-guarded way: the cage is the constrained triangulation of
-/// the boundary polygon alone, every boundary vertex travels straight to its
-/// target, and the interior follows. Nothing is split: the result keeps the
-/// part's triangles and points, and where they would fold the motion is
-/// finished guarding the cage alone and the folds relaxed locally. The
-/// motion stops (converged false) when the straight motion would make the
-/// polygon fold on itself.
-///
-/// F, uv, boundary as for deformByCage; boundaryTargets: #B by 2.
-CageResult moveBoundary(const Triangles& F, const Points2& uv, const Indices& boundary,
-  const Points2& boundaryTargets, const CageOptions& options = {});
-
 } // namespace densecorr
 
 #endif

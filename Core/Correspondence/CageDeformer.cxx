@@ -152,6 +152,42 @@ CDT::Face_handle nearestInsideFace(const CDT& cdt, const Point& p)
   return nearest;
 }
 
+/// A landmark's target, drawn into the boundary polygon when it lies in the
+/// sliver just outside: the two parts' boundaries share their vertices only
+/// at the boundary landmarks, so where the partner's boundary has vertices
+/// between this part's, it bulges out by up to a boundary triangle's height,
+/// and a partner landmark next to the boundary can lie there. The target
+/// then goes to the closest point of the polygon, nudged inside (the
+/// residual tells by how much). A target farther out than a twentieth of the
+/// polygon's size is an error.
+Eigen::RowVector2d insideTarget(
+  const CDT& polygon, const Points2& boundary, const Eigen::RowVector2d& target, int landmark)
+{
+  const auto face = polygon.locate(toPoint(target));
+  if (!polygon.is_infinite(face) && face->info() == 1)
+  {
+    return target;
+  }
+  const auto nearest = nearestInsideFace(polygon, toPoint(target));
+  const auto corner = [&](int k) {
+    return Eigen::Vector3d(nearest->vertex(k)->point().x(), nearest->vertex(k)->point().y(), 0.0);
+  };
+  const Eigen::Vector3d outside(target.x(), target.y(), 0.0);
+  const Eigen::Vector3d closest = closestPointOnTriangle(outside, corner(0), corner(1), corner(2));
+  const double size = (boundary.colwise().maxCoeff() - boundary.colwise().minCoeff()).norm();
+  if ((closest - outside).norm() > 0.05 * size)
+  {
+    std::ostringstream message;
+    message << "the target of interior landmark " << landmark << " (" << target.x() << ", "
+            << target.y() << ") lies outside the part's boundary, "
+            << (closest - outside).norm() / size << " of the part's size away";
+    throw Error(message.str());
+  }
+  const Eigen::Vector3d centre = (corner(0) + corner(1) + corner(2)) / 3.0;
+  const Eigen::Vector3d inside = closest + 1e-6 * (centre - closest);
+  return Eigen::RowVector2d(inside.x(), inside.y());
+}
+
 /// Cage coordinates of every free part vertex (-1 corners for cage vertices).
 std::vector<CageCoordinates> locate(
   const CDT& cdt, const Points2& uv, const std::vector<int>& cageOf)
@@ -725,15 +761,8 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
   {
     cageOf[landmarks[l]] = boundarySize + l;
     cagePositions.row(boundarySize + l) = uv.row(landmarks[l]);
-    const auto face = polygon.locate(toPoint(targets.row(l)));
-    if (polygon.is_infinite(face) || face->info() != 1)
-    {
-      std::ostringstream message;
-      message << "the target of interior landmark " << l << " (" << targets(l, 0) << ", "
-              << targets(l, 1) << ") lies outside the part's boundary";
-      throw Error(message.str());
-    }
-    paths.push_back(landmarkPath(polygon, boundaryPositions, uv.row(landmarks[l]), targets.row(l)));
+    paths.push_back(landmarkPath(polygon, boundaryPositions, uv.row(landmarks[l]),
+      insideTarget(polygon, boundaryPositions, targets.row(l), l)));
   }
 
   const double done = runMotion(part, cageOf, boundarySize, cagePositions, paths, options, result);

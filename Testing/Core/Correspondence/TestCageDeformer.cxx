@@ -235,7 +235,7 @@ TEST(CageDeformer, CoarseTrianglesAcrossCageEdgesAreSplitNotFolded)
   expectSplitNotFolded(disk, landmarks, targets);
 }
 
-TEST(CageDeformer, TargetsOutsideThePartAreRefused)
+TEST(CageDeformer, TargetsFarOutsideThePartAreRefused)
 {
   const auto disk = square(10);
   Indices landmarks(1);
@@ -243,4 +243,23 @@ TEST(CageDeformer, TargetsOutsideThePartAreRefused)
   Points2 targets(1, 2);
   targets << 1.5, 0.5;
   EXPECT_THROW(deformByCage(disk.triangles, disk.uv, disk.boundary, landmarks, targets), Error);
+}
+
+TEST(CageDeformer, ATargetInTheSliverJustOutsideIsDrawnInside)
+{
+  // Where the partner's boundary bulges between this part's boundary
+  // vertices, a partner landmark next to it lies just outside this polygon.
+  const auto disk = square(10);
+  Indices landmarks(1);
+  landmarks << nearestVertex(disk.uv, 0.5, 0.5);
+  Points2 targets(1, 2);
+  targets << 1.0 + 1e-4, 0.45;
+  const auto result = deformByCage(disk.triangles, disk.uv, disk.boundary, landmarks, targets);
+  EXPECT_TRUE(result.converged);
+  EXPECT_EQ(result.flipped, 0);
+  EXPECT_GE(result.residualAfter, 1e-4 * (1.0 - 1e-9));
+  EXPECT_LT(result.residualAfter, 1.01e-4);
+  const Eigen::RowVector2d arrived = result.uv.row(landmarks[0]);
+  EXPECT_LT(arrived.x(), 1.0);
+  expectValidPart(disk, result);
 }

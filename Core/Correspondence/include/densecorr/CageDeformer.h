@@ -81,8 +81,11 @@ struct CageResult
 /// F: #F by 3 counter-clockwise triangles; uv: #V by 2, unfolded;
 /// boundary: the part's boundary loop, counter-clockwise; landmarks: #L
 /// interior vertex ids; targets: #L by 2 their destinations, inside the
-/// boundary polygon. Throws densecorr::Error when a target lies outside the
-/// polygon or two landmarks share a target.
+/// boundary polygon; one in the sliver just outside it (where the partner's
+/// boundary bulges between this one's vertices) is drawn to the closest point
+/// inside, and the residual tells by how much. Throws densecorr::Error when
+/// a target lies farther outside (a twentieth of the polygon's size) or two
+/// landmarks share a target.
 CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& boundary,
   const Indices& landmarks, const Points2& targets, const CageOptions& options = {});
 

@@ -257,13 +257,14 @@ class RealPairTest(unittest.TestCase):
                 self.assertLess(p99, 0.08 * diagonal)
 
     def test_cow_against_bull_with_the_tail_on_the_path(self):
-        # A loop through the four hooves and the tail's tip. The horns stay
-        # inside the bull's parts, where the flattening shrinks them to an
-        # area scale of 1e-24 and folds; the parts go onto common disks.
+        # The bundled example: a loop through the four hooves and the tail's
+        # tip. The horns stay inside the bull's parts, where the flattening
+        # shrinks them to an area scale of 1e-24 and folds; the parts go onto
+        # common disks.
         data = os.path.join(BUNDLED_DATA, "cow_bull")
         source = os.path.join(data, "cow.off")
         target = os.path.join(data, "bull.off")
-        landmarks = os.path.join(TESTING_DATA, "cow_bull_tail.landmarks.json")
+        landmarks = os.path.join(data, "cow_bull.landmarks.json")
         forward, backward, report = self.map(source, target, landmarks)
         source_points, _ = read_off(source)
         target_points, target_triangles = read_off(target)

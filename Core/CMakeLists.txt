@@ -16,6 +16,10 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
 target_include_directories(DenseCorrCore PRIVATE "${CHOLMOD_INCLUDE_DIR}")
 target_link_libraries(DenseCorrCore PRIVATE "${CHOLMOD_LIBRARY}" "${SUITESPARSECONFIG_LIBRARY}")
+# Private headers shared between areas (Common/CgalSurfaceMesh.h).
+target_include_directories(DenseCorrCore PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+# CGAL's hole filling fairs its patches with Eigen's sparse solvers.
+target_compile_definitions(DenseCorrCore PRIVATE CGAL_EIGEN3_ENABLED)
 # CGAL's exact predicates need a strict floating point model.
 target_compile_options(DenseCorrCore PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 

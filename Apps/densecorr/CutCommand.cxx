@@ -42,7 +42,10 @@ const char* const cutUsage =
   "common options:\n"
   "  --geodesic smooth|dijkstra  smooth geodesics across triangles (default) or\n"
   "                              shortest paths along edges\n"
-  "  --allow-non-disk            keep parts that are not disks, with a warning\n";
+  "  --allow-non-disk            keep parts that are not disks, with a warning\n"
+  "  --keep-holes                do not close the mesh's holes (boundary loops) first:\n"
+  "                              by default all are filled when the file has closed\n"
+  "                              paths, all but the longest when it has none\n";
 
 namespace
 {
@@ -66,6 +69,7 @@ CutSide cutMesh(const std::string& meshFile, const std::string& landmarks, int s
       ? vtkDCPathCutter::SMOOTH
       : vtkDCPathCutter::EDGE_DIJKSTRA);
   cutter->SetAllowNonDiskParts(line.has("allow-non-disk"));
+  cutter->SetFillHoles(!line.has("keep-holes"));
   progress.watch(
     cutter, std::string("cutting ") + (side == vtkDCPathCutter::SOURCE ? "source" : "target"));
   cutter->Update();
@@ -168,7 +172,7 @@ int cutPair(const CommandLine& line, Progress& progress)
 int runCut(const std::vector<std::string>& args)
 {
   const CommandLine line(
-    args, {"landmarks", "side", "output", "paths", "geodesic"}, {"allow-non-disk"});
+    args, {"landmarks", "side", "output", "paths", "geodesic"}, {"allow-non-disk", "keep-holes"});
   Progress progress;
   switch (line.positional().size())
   {

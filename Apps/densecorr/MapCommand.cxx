@@ -154,14 +154,22 @@ json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double secon
     stages.push_back(
       {{"stage", vtkDCDenseCorrespondence::GetStageName(s)}, {"seconds", job->GetStageSeconds(s)}});
   }
-  auto meshReport = [](const std::string& file, vtkPolyData* mapped)
+  auto meshReport = [](const std::string& file, vtkPolyData* mapped, vtkPolyData* aligned)
   {
+    json holes = json::array();
+    if (vtkDataArray* edges = aligned->GetFieldData()->GetArray("FilledHoleEdges"))
+    {
+      for (vtkIdType h = 0; h < edges->GetNumberOfTuples(); ++h)
+      {
+        holes.push_back(static_cast<int>(edges->GetComponent(h, 0)));
+      }
+    }
     return json{{"file", file}, {"points", mapped->GetNumberOfPoints()},
-      {"triangles", mapped->GetNumberOfCells()}};
+      {"triangles", mapped->GetNumberOfCells()}, {"filled_hole_edges", holes}};
   };
   return json{{"format", "densecorr-report"}, {"version", 1},
-    {"source", meshReport(line.positional()[0], job->GetSourceOutput())},
-    {"target", meshReport(line.positional()[1], job->GetTargetOutput())},
+    {"source", meshReport(line.positional()[0], job->GetSourceOutput(), job->GetAlignedSource())},
+    {"target", meshReport(line.positional()[1], job->GetTargetOutput(), job->GetAlignedTarget())},
     {"landmarks", line.required("landmarks")}, {"stages", stages}, {"total_seconds", seconds},
     {"parts", partsReport(job)},
     {"flipped_triangles",

@@ -6,11 +6,13 @@
 #include "densecorr/PlanarLocator.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 namespace densecorr
 {
@@ -514,6 +516,63 @@ Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Poin
   return projected;
 }
 
+namespace
+{
+/// Images on a hole patch of `to` moved to the closest point of the input's
+/// own triangles round the patches: the map is of the input surfaces.
+void keepOffPatches(const AlignedMesh& to, PointMap& map)
+{
+  const auto inputCount = static_cast<int>(to.inputTriangles.rows());
+  if (to.patchStart < 0 || to.patchStart >= inputCount)
+  {
+    return;
+  }
+  std::vector<char> onPatch(static_cast<std::size_t>(to.inputTriangles.maxCoeff()) + 1, 0);
+  for (int f = to.patchStart; f < inputCount; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      onPatch[to.inputTriangles(f, k)] = 1;
+    }
+  }
+  std::vector<int> rim;
+  for (int f = 0; f < to.patchStart; ++f)
+  {
+    const auto corners = to.inputTriangles.row(f);
+    if (onPatch[corners[0]] || onPatch[corners[1]] || onPatch[corners[2]])
+    {
+      rim.push_back(f);
+    }
+  }
+  const auto corner = [&](int f, int k) -> Eigen::Vector3d
+  { return to.position.row(to.inputTriangles(f, k)).transpose(); };
+  for (Eigen::Index p = 0; p < map.inputTriangle.size(); ++p)
+  {
+    if (map.inputTriangle[p] < to.patchStart)
+    {
+      continue;
+    }
+    const Eigen::Vector3d image = map.point.row(p).transpose();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const int f : rim)
+    {
+      Eigen::Vector3d weights;
+      const Eigen::Vector3d closest =
+        closestPointOnTriangle(image, corner(f, 0), corner(f, 1), corner(f, 2), &weights);
+      const double distance = (closest - image).squaredNorm();
+      if (distance < nearest)
+      {
+        nearest = distance;
+        map.inputTriangle[p] = f;
+        map.inputBarycentric.row(p) = weights.transpose();
+        map.point.row(p) = closest.transpose();
+      }
+    }
+    ++map.offPatchCount;
+  }
+}
+} // namespace
+
 Correspondence extractCorrespondence(const AlignedMesh& source, const AlignedMesh& target,
   const PartPairing& pairing, const CorrespondenceOptions& options)
 {
@@ -542,6 +601,8 @@ Correspondence extractCorrespondence(const AlignedMesh& source, const AlignedMes
   result.targetToSource = mapSide(
     {target, targetParts, targetNames, source, sourceParts, sourceNames, pairing.sourceOfTarget},
     options, partDone);
+  keepOffPatches(target, result.sourceToTarget);
+  keepOffPatches(source, result.targetToSource);
   return result;
 }
 

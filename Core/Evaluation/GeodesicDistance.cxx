@@ -4,6 +4,8 @@
 #include "densecorr/HalfedgeTopology.h"
 #include "densecorr/Landmarks.h"
 
+#include "Common/CgalSurfaceMesh.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Surface_mesh.h>
@@ -25,8 +27,8 @@ namespace densecorr
 
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Kernel = CgalKernel;
+using CgalMesh = CgalSurfaceMesh;
 using VertexIndex = CgalMesh::Vertex_index;
 using FaceIndex = CgalMesh::Face_index;
 using ShortestPaths =
@@ -35,27 +37,6 @@ using HeatMethod = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<CgalMe
   CGAL::Heat_method_3::Intrinsic_Delaunay>;
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
-
-CgalMesh toCgal(const TriangleMesh& mesh)
-{
-  CgalMesh cgal;
-  cgal.reserve(mesh.vertexCount(), 3 * mesh.triangleCount(), mesh.triangleCount());
-  for (int v = 0; v < mesh.vertexCount(); ++v)
-  {
-    cgal.add_vertex(Kernel::Point_3(mesh.points(v, 0), mesh.points(v, 1), mesh.points(v, 2)));
-  }
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    const FaceIndex face = cgal.add_face(VertexIndex(mesh.triangles(f, 0)),
-      VertexIndex(mesh.triangles(f, 1)), VertexIndex(mesh.triangles(f, 2)));
-    if (face == CgalMesh::null_face())
-    {
-      throw Error("geodesic distances: triangle " + std::to_string(f) +
-        " makes the mesh non-manifold or misoriented; check it with MeshValidation");
-    }
-  }
-  return cgal;
-}
 
 bool sharesTriangle(const TriangleMesh& mesh, const SurfacePoint& a, const SurfacePoint& b)
 {
@@ -281,7 +262,7 @@ SurfaceGeodesics::SurfaceGeodesics(const TriangleMesh& mesh)
   : impl_(std::make_unique<Impl>())
 {
   impl_->mesh = mesh;
-  impl_->cgal = toCgal(mesh);
+  impl_->cgal = toSurfaceMesh(mesh, "geodesic distances");
   impl_->topology = HalfedgeTopology(mesh.triangles, mesh.vertexCount());
 }
 

@@ -64,7 +64,11 @@ Matrix rowsOf(vtkDataArray* array)
 struct AlignedInput
 {
   densecorr::AlignedMesh mesh;
+  /// Points of the mesh that was cut (the input and its hole patches).
   vtkIdType inputPoints = 0;
+  /// Points and triangles of the input itself, before the hole patches.
+  vtkIdType ownPoints = 0;
+  vtkIdType ownTriangles = 0;
 };
 
 AlignedInput readAligned(vtkPolyData* polyData, const std::string& side)
@@ -111,6 +115,21 @@ AlignedInput readAligned(vtkPolyData* polyData, const std::string& side)
   {
     throw Error(what + ": InputTriangles uses a point beyond the InputPointCount input points");
   }
+  input.ownPoints = input.inputPoints;
+  input.ownTriangles = mesh.inputTriangles.rows();
+  if (vtkDataArray* start = field->GetArray("HoleFillStart"))
+  {
+    input.ownPoints = static_cast<vtkIdType>(start->GetComponent(0, 0));
+    input.ownTriangles = static_cast<vtkIdType>(start->GetComponent(0, 1));
+    if (start->GetNumberOfComponents() != 2 || start->GetNumberOfTuples() != 1 ||
+      input.ownPoints < 1 || input.ownPoints > input.inputPoints || input.ownTriangles < 1 ||
+      input.ownTriangles > mesh.inputTriangles.rows())
+    {
+      throw Error(what + ": HoleFillStart must be one tuple (points, triangles) within the " +
+        "input's InputPointCount and InputTriangles");
+    }
+    mesh.patchStart = static_cast<int>(input.ownTriangles);
+  }
   return input;
 }
 
@@ -123,10 +142,10 @@ vtkSmartPointer<vtkIdTypeArray> countArray(const char* name, int value)
 void fillOutput(const AlignedInput& side, const densecorr::PointMap& map, const std::string& other,
   vtkPolyData* output)
 {
-  const Eigen::Index n = side.inputPoints;
+  const Eigen::Index n = side.ownPoints;
   densecorr::TriangleMesh input;
   input.points = side.mesh.position.topRows(n);
-  input.triangles = side.mesh.inputTriangles;
+  input.triangles = side.mesh.inputTriangles.topRows(side.ownTriangles);
   output->ShallowCopy(densecorr::vtk::toPolyData(input));
   vtkPointData* points = output->GetPointData();
   points->AddArray(densecorr::vtk::idArray((other + "CellId").c_str(), map.inputTriangle.head(n)));
@@ -138,6 +157,7 @@ void fillOutput(const AlignedInput& side, const densecorr::PointMap& map, const 
   field->AddArray(countArray("LandmarkPointCount", map.landmarkCount));
   field->AddArray(countArray("ClosestPointCount", map.closestCount));
   field->AddArray(countArray("BoundaryPointCount", map.boundaryCount));
+  field->AddArray(countArray("OffPatchPointCount", map.offPatchCount));
   field->AddArray(densecorr::vtk::doubleArray(
     "MaxOutsideDistance", Eigen::VectorXd::Constant(1, map.maxOutsideDistance)));
 }

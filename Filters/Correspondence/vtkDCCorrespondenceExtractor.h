@@ -10,7 +10,10 @@
  * frame (same boundary curve, coinciding interior landmarks). Arrays read:
  * cell `PartId`, `InputCellId`; point `Position3D`, `InputCellId`,
  * `InputBarycentric`, `LandmarkId`; field `LandmarkNames`, `InputTriangles`,
- * `InputPointCount`.
+ * `InputPointCount`, and `HoleFillStart` when the cutter filled holes: the
+ * outputs then hold the input's own points and triangles only, and an image
+ * that falls on a hole patch goes to the closest point of the input's own
+ * triangles round it (counted in the field array `OffPatchPointCount`).
  *
  * Parts pair up by the landmarks they hold. Each interior point of a part is
  * located in its partner's planar triangulation (a uniform grid; the closest

@@ -3,6 +3,7 @@
 
 #include "vtkDCPolyDataConversion.h"
 
+#include "densecorr/HoleFilling.h"
 #include "densecorr/Landmarks.h"
 #include "densecorr/PathCutter.h"
 
@@ -22,6 +23,7 @@
 #include <vtkStringArray.h>
 
 #include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkDCPathCutter);
 
@@ -33,33 +35,56 @@ using densecorr::vtk::intArray;
 
 /// Carries the input's point data to every output point by its input
 /// location, and the input's cell data to every output triangle.
-void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut, vtkPolyData* output)
+/// The input's point and cell data carried to the cut mesh (`filled`: the
+/// mesh that was cut). Points that lie on hole patches away from the input's
+/// points, and the patches' cells, get the arrays' null values.
+void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut,
+  const densecorr::FilledHoles& filled, vtkPolyData* output)
 {
   vtkPointData* in = input->GetPointData();
   vtkPointData* out = output->GetPointData();
   const vtkIdType points = cut.mesh.vertexCount();
   out->InterpolateAllocate(in, points);
   vtkNew<vtkIdList> corners;
-  corners->SetNumberOfIds(3);
   for (vtkIdType v = 0; v < points; ++v)
   {
-    vtkIdType size;
-    const vtkIdType* ids;
-    input->GetCellPoints(cut.inputTriangle[v], size, ids);
-    double weights[3];
+    corners->Reset();
+    std::vector<double> weights;
+    bool onInput = true;
     for (int k = 0; k < 3; ++k)
     {
-      corners->SetId(k, ids[k]);
-      weights[k] = cut.inputBarycentric(v, k);
+      const int corner = filled.mesh.triangles(cut.inputTriangle[v], k);
+      const double weight = cut.inputBarycentric(v, k);
+      if (weight > 0.0)
+      {
+        onInput = onInput && corner < filled.inputPoints;
+        corners->InsertNextId(corner);
+        weights.push_back(weight);
+      }
     }
-    out->InterpolatePoint(in, v, corners, weights);
+    if (onInput && !weights.empty())
+    {
+      out->InterpolatePoint(in, v, corners, weights.data());
+    }
+    else
+    {
+      out->NullData(v);
+    }
   }
   vtkCellData* cellsIn = input->GetCellData();
   vtkCellData* cellsOut = output->GetCellData();
   cellsOut->CopyAllocate(cellsIn, cut.mesh.triangleCount());
   for (vtkIdType f = 0; f < cut.mesh.triangleCount(); ++f)
   {
-    cellsOut->CopyData(cellsIn, cut.inputTriangleOfTriangle[f], f);
+    const int from = cut.inputTriangleOfTriangle[f];
+    if (from < filled.inputTriangles)
+    {
+      cellsOut->CopyData(cellsIn, from, f);
+    }
+    else
+    {
+      cellsOut->NullData(f);
+    }
   }
 }
 
@@ -98,8 +123,9 @@ void addPartTables(
 
 /// The input's triangles and point count travel with the segmented mesh, so
 /// that the last stage can express its map on the input meshes.
-void addInputMesh(const densecorr::TriangleMesh& mesh, vtkFieldData* field)
+void addInputMesh(const densecorr::FilledHoles& filled, vtkFieldData* field)
 {
+  const densecorr::TriangleMesh& mesh = filled.mesh;
   vtkNew<vtkIdTypeArray> triangles;
   triangles->SetName("InputTriangles");
   triangles->SetNumberOfComponents(3);
@@ -115,6 +141,30 @@ void addInputMesh(const densecorr::TriangleMesh& mesh, vtkFieldData* field)
   densecorr::Indices count(1);
   count[0] = mesh.vertexCount();
   field->AddArray(idArray("InputPointCount", count));
+  vtkNew<vtkIdTypeArray> patchStart;
+  patchStart->SetName("HoleFillStart");
+  patchStart->SetNumberOfComponents(2);
+  patchStart->SetNumberOfTuples(1);
+  patchStart->SetTypedComponent(0, 0, filled.inputPoints);
+  patchStart->SetTypedComponent(0, 1, filled.inputTriangles);
+  field->AddArray(patchStart);
+  field->AddArray(intArray("FilledHoleEdges",
+    Eigen::Map<const densecorr::Indices>(
+      filled.holeEdges.data(), static_cast<Eigen::Index>(filled.holeEdges.size()))));
+}
+
+/// The mesh to cut: `mesh` with its holes closed when `fill` is set.
+densecorr::FilledHoles meshToCut(const densecorr::TriangleMesh& mesh, bool fill, bool hasPaths)
+{
+  if (fill)
+  {
+    return densecorr::fillHoles(mesh, !hasPaths);
+  }
+  densecorr::FilledHoles unfilled;
+  unfilled.mesh = mesh;
+  unfilled.inputPoints = mesh.vertexCount();
+  unfilled.inputTriangles = mesh.triangleCount();
+  return unfilled;
 }
 
 void fillPaths(const densecorr::CutResult& cut, vtkPolyData* paths)
@@ -195,7 +245,20 @@ void vtkDCPathCutter::ExecuteData(
   options.allowNonDiskParts = this->AllowNonDiskParts;
   options.snap = this->Snap;
   options.progress = this->ProgressRange(0.0, 0.95);
-  const auto cut = densecorr::cutAlongPaths(mesh, landmarks, options, meshName);
+  const auto filled = meshToCut(mesh, this->FillHoles, !landmarks.closedPaths.empty());
+  if (!filled.holeEdges.empty())
+  {
+    std::ostringstream edges;
+    for (const int count : filled.holeEdges)
+    {
+      edges << (edges.tellp() > 0 ? ", " : "") << count;
+    }
+    vtkWarningMacro(
+      << meshName << ": filled " << filled.holeEdges.size() << " holes (boundary loops of "
+      << edges.str()
+      << " edges) so that the paths cut it into disks; nothing maps onto the patches");
+  }
+  const auto cut = densecorr::cutAlongPaths(filled.mesh, landmarks, options, meshName);
   for (const auto& warning : cut.warnings)
   {
     vtkWarningMacro(<< warning);
@@ -203,7 +266,7 @@ void vtkDCPathCutter::ExecuteData(
 
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->ShallowCopy(densecorr::vtk::toPolyData(cut.mesh));
-  carryInputData(input, cut, output);
+  carryInputData(input, cut, filled, output);
   output->GetCellData()->AddArray(idArray("PartId", cut.partOfTriangle));
   output->GetCellData()->AddArray(idArray("InputCellId", cut.inputTriangleOfTriangle));
   output->GetPointData()->AddArray(idArray("OriginalPointId", cut.originalPoint));
@@ -213,7 +276,7 @@ void vtkDCPathCutter::ExecuteData(
   output->GetPointData()->AddArray(intArray("LandmarkId", cut.landmarkOfPoint));
   output->GetCellData()->SetActiveScalars("PartId");
   addPartTables(cut, landmarks, output->GetFieldData());
-  addInputMesh(mesh, output->GetFieldData());
+  addInputMesh(filled, output->GetFieldData());
   fillPaths(cut, vtkPolyData::GetData(outputVector, 1));
 }
 
@@ -227,5 +290,6 @@ void vtkDCPathCutter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "GeodesicMethod: " << (this->GeodesicMethod == SMOOTH ? "smooth" : "edge Dijkstra") << "\n";
   os << indent << "AllowNonDiskParts: " << (this->AllowNonDiskParts ? "on" : "off") << "\n";
+  os << indent << "FillHoles: " << (this->FillHoles ? "on" : "off") << "\n";
   os << indent << "Snap: " << this->Snap << "\n";
 }

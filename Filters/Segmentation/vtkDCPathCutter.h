@@ -22,7 +22,19 @@
  * - field data `LandmarkNames`, and per part `PartLandmarks`,
  *   `PartEulerCharacteristic`, `PartBoundaryLoops`, `PartGenus`; and the
  *   input mesh's triangles `InputTriangles` (3 components) and
- *   `InputPointCount`, so that later stages can speak of the input mesh.
+ *   `InputPointCount`, so that later stages can speak of the input mesh;
+ *   `HoleFillStart` (2 components: the first point and triangle of the hole
+ *   patches, the input's counts when none was filled) and `FilledHoleEdges`
+ *   (boundary edges round each hole filled).
+ *
+ * Holes (FillHoles, on by default): a mesh with boundary loops, such as a
+ * scan, cannot be cut into disks along closed paths. Each loop is closed
+ * first with a refined, faired patch (all loops when the file has closed
+ * paths, all but the longest when it has none: a disk keeps its rim). The
+ * patches' points and triangles come after the input's in InputTriangles
+ * and the output, with InputCellId at or beyond the input's triangle count;
+ * later stages map them along, and the correspondence extractor keeps the
+ * map off them. A warning names the holes filled.
  *
  * Output 1, the paths: one polyline per segment with cell data
  * `FromLandmark`, `ToLandmark`, `Length` and `ClosedPaths`.
@@ -84,6 +96,13 @@ public:
   ///@}
 
   ///@{
+  /// Close the mesh's holes before cutting (default on; see above).
+  vtkSetMacro(FillHoles, bool);
+  vtkGetMacro(FillHoles, bool);
+  vtkBooleanMacro(FillHoles, bool);
+  ///@}
+
+  ///@{
   /// Barycentric distance below which a landmark reuses a vertex or lies on
   /// an edge instead of splitting a triangle (default 1e-3).
   vtkSetClampMacro(Snap, double, 0.0, 0.3);
@@ -107,6 +126,7 @@ private:
   int Side = SOURCE;
   int GeodesicMethod = SMOOTH;
   bool AllowNonDiskParts = false;
+  bool FillHoles = true;
   double Snap = 1e-3;
 };
 

@@ -87,6 +87,22 @@ def resampled_hand(hand_off, output_vtp):
     return refined.GetNumberOfPoints()
 
 
+def punched_copy(path, centres, radius, output):
+    """Writes the mesh of `path` without the triangles whose centre lies
+    within `radius` (a fraction of the bounding box's diagonal) of each of
+    the points `centres`, as a scan leaves holes; returns its triangle count."""
+    points, triangles = read_off(path)
+    diagonal = distance(*[[f(p[k] for p in points) for k in range(3)] for f in (min, max)])
+    kept = [t for t in triangles
+            if all(distance([sum(points[i][k] for i in t) / 3 for k in range(3)], points[c])
+                   > radius * diagonal for c in centres)]
+    with open(output, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(points), len(kept)))
+        f.writelines("%r %r %r\n" % p for p in points)
+        f.writelines("3 %d %d %d\n" % t for t in kept)
+    return len(kept)
+
+
 def read(path):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
@@ -272,6 +288,36 @@ class RealPairTest(unittest.TestCase):
         self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
         mean, _ = round_trip(forward, backward, source_points, target_triangles)
         self.assertLess(mean, 0.015)
+
+    def test_meshes_with_holes_map_as_scans_do(self):
+        # Two holes punched in each source away from its landmarks: in the
+        # bear (one closed path, so every loop is closed) and in the sides of
+        # the lion's head (a disk with no path: its rim stays open).
+        # The holes are filled for the cut, and the maps are of the holed
+        # meshes: their own points, their own triangles, nothing on a patch.
+        bears = (os.path.join(MESHES, "bear.off"), os.path.join(MESHES, "bear_bis.off"),
+                 os.path.join(TESTING_DATA, "bear_bear_bis.landmarks.json"), (5000, 9000))
+        heads = os.path.join(BUNDLED_DATA, "heads")
+        lions = (os.path.join(heads, "lion-head.off"), os.path.join(heads, "mannequin-devil.off"),
+                 os.path.join(heads, "heads.landmarks.json"), (1000, 8000))
+        for source, target, landmarks, centres in (bears, lions):
+            with self.subTest(source=os.path.basename(source)):
+                holed = os.path.join(self.scratch, "holed_" + os.path.basename(source))
+                triangles = punched_copy(source, centres, 0.015, holed)
+                with open(landmarks) as f:
+                    landmark_vertices = [e["source"]["vertex"] for e in json.load(f)["landmarks"]]
+                _, kept = read_off(holed)
+                self.assertTrue(all(any(v in t for t in kept) for v in landmark_vertices))
+                forward, backward, report = self.map(holed, target, landmarks)
+                self.assertEqual(len(report["source"]["filled_hole_edges"]), 2)
+                self.assertEqual(report["target"]["filled_hole_edges"], [])
+                self.assertNothingFolds(report)
+                self.assertEqual(forward.GetNumberOfCells(), triangles)
+                cells = backward.GetPointData().GetArray("SourceCellId")
+                self.assertLess(cells.GetRange()[1], triangles)
+                self.assertGreaterEqual(cells.GetRange()[0], 0)
+                target_points, _ = read_off(target)
+                self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
 
     def test_cow_against_bull_maps_past_the_folds_it_reports(self):
         # The hooves alone on the path: the tail stays inside a cow part too,

@@ -53,6 +53,16 @@
           parts cannot be flattened without distortion along their extra boundaries or handles.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FillHoles" command="SetFillHoles" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Close the mesh's holes (boundary loops, as scans have) before cutting, so that the
+          closed paths cut it into disks: every loop when the landmark file has closed paths, all
+          but the longest when it has none (a disk keeps its rim). Each hole gets a refined,
+          faired patch after the input's points and triangles; the correspondence extractor keeps
+          the map off the patches. A warning names the holes filled.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Snap" command="SetSnap" number_of_elements="1" default_values="0.001">
         <DoubleRangeDomain name="range" min="0" max="0.3"/>
         <Documentation>

@@ -37,6 +37,9 @@ struct AlignedMesh
   Indices landmarkOfPoint;
   /// #T by 3 triangles of the input mesh.
   Triangles inputTriangles;
+  /// The first of inputTriangles that closes a hole (HoleFilling.h); those
+  /// from it on are patches that no image may stay on. -1: no patches.
+  int patchStart = -1;
 };
 
 /// How a point found its image.
@@ -75,6 +78,9 @@ struct PointMap
   int landmarkCount = 0;
   int closestCount = 0;
   int boundaryCount = 0;
+  /// Images that fell on a hole patch of the other side and went to the
+  /// closest point of its own triangles.
+  int offPatchCount = 0;
   /// The largest distance of a Closest point from the partner part, over the
   /// diagonal of that part's planar bounding box (0 when none).
   double maxOutsideDistance = 0.0;

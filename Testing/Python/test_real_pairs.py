@@ -277,16 +277,11 @@ class RealPairTest(unittest.TestCase):
         # tip. The horns stay inside the bull's parts, where the flattening
         # shrinks them to an area scale of 1e-24 and folds; the parts go onto
         # common disks.
-        data = os.path.join(BUNDLED_DATA, "cow_bull")
-        source = os.path.join(data, "cow.off")
-        target = os.path.join(data, "bull.off")
-        landmarks = os.path.join(data, "cow_bull.landmarks.json")
-        forward, backward, report = self.map(source, target, landmarks)
-        source_points, _ = read_off(source)
-        target_points, target_triangles = read_off(target)
+        landmarks = os.path.join(BUNDLED_DATA, "cow_bull", "cow_bull.landmarks.json")
+        forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
         self.assertNothingFolds(report)
-        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
-        mean, _ = round_trip(forward, backward, source_points, target_triangles)
+        self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
+        mean, _ = round_trip(forward, backward, cow[0], bull[1])
         self.assertLess(mean, 0.015)
 
     def test_meshes_with_holes_map_as_scans_do(self):
@@ -324,22 +319,24 @@ class RealPairTest(unittest.TestCase):
         # shrunk below what double precision keeps, and the cage folds there.
         # The map must still be written, every point on a triangle, the folds
         # reported.
-        data = os.path.join(BUNDLED_DATA, "cow_bull")
-        source = os.path.join(data, "cow.off")
-        target = os.path.join(data, "bull.off")
         landmarks = os.path.join(TESTING_DATA, "cow_bull_hooves.landmarks.json")
-        forward, backward, report = self.map(source, target, landmarks)
-        source_points, source_triangles = read_off(source)
-        target_points, target_triangles = read_off(target)
-        self.assertEqual(forward.GetNumberOfPoints(), len(source_points))
-        self.assertEqual(backward.GetNumberOfPoints(), len(target_points))
-        for mapped, prefix, triangles in ((forward, "Target", target_triangles),
-                                          (backward, "Source", source_triangles)):
+        forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
+        self.assertEqual(forward.GetNumberOfPoints(), len(cow[0]))
+        self.assertEqual(backward.GetNumberOfPoints(), len(bull[0]))
+        for mapped, prefix, triangles in ((forward, "Target", bull[1]), (backward, "Source", cow[1])):
             cells = mapped.GetPointData().GetArray(prefix + "CellId")
             self.assertTrue(all(0 <= cells.GetTuple1(i) < len(triangles)
                                 for i in range(mapped.GetNumberOfPoints())))
-        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+        self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
         print("cow/bull: flipped %s" % report["flipped_triangles"])
+
+    def map_cow_to_bull(self, landmarks):
+        """The bundled cow mapped onto the bull, with both meshes' points and triangles."""
+        data = os.path.join(BUNDLED_DATA, "cow_bull")
+        source = os.path.join(data, "cow.off")
+        target = os.path.join(data, "bull.off")
+        return self.map(source, target, landmarks) + (read_off(source), read_off(target))
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -3,8 +3,8 @@
 
 #include "vtkDCPolyDataConversion.h"
 
-#include "densecorr/HoleFilling.h"
 #include "densecorr/Landmarks.h"
+#include "densecorr/MeshToCut.h"
 #include "densecorr/PathCutter.h"
 
 #include <vtkCellArray.h>
@@ -34,12 +34,11 @@ using densecorr::vtk::idArray;
 using densecorr::vtk::intArray;
 
 /// Carries the input's point data to every output point by its input
-/// location, and the input's cell data to every output triangle.
-/// The input's point and cell data carried to the cut mesh (`filled`: the
-/// mesh that was cut). Points that lie on hole patches away from the input's
+/// location, and the input's cell data to every output triangle (`prepared`:
+/// what was cut). Points that lie on hole patches away from the input's
 /// points, and the patches' cells, get the arrays' null values.
 void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut,
-  const densecorr::FilledHoles& filled, vtkPolyData* output)
+  const densecorr::MeshToCut& prepared, vtkPolyData* output)
 {
   vtkPointData* in = input->GetPointData();
   vtkPointData* out = output->GetPointData();
@@ -53,11 +52,11 @@ void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut,
     bool onInput = true;
     for (int k = 0; k < 3; ++k)
     {
-      const int corner = filled.mesh.triangles(cut.inputTriangle[v], k);
+      const int corner = prepared.triangles(cut.inputTriangle[v], k);
       const double weight = cut.inputBarycentric(v, k);
       if (weight > 0.0)
       {
-        onInput = onInput && corner < filled.inputPoints;
+        onInput = onInput && corner < prepared.inputPoints;
         corners->InsertNextId(corner);
         weights.push_back(weight);
       }
@@ -77,7 +76,7 @@ void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut,
   for (vtkIdType f = 0; f < cut.mesh.triangleCount(); ++f)
   {
     const int from = cut.inputTriangleOfTriangle[f];
-    if (from < filled.inputTriangles)
+    if (from < prepared.inputTriangles)
     {
       cellsOut->CopyData(cellsIn, from, f);
     }
@@ -123,48 +122,33 @@ void addPartTables(
 
 /// The input's triangles and point count travel with the segmented mesh, so
 /// that the last stage can express its map on the input meshes.
-void addInputMesh(const densecorr::FilledHoles& filled, vtkFieldData* field)
+void addInputMesh(const densecorr::MeshToCut& prepared, vtkFieldData* field)
 {
-  const densecorr::TriangleMesh& mesh = filled.mesh;
   vtkNew<vtkIdTypeArray> triangles;
   triangles->SetName("InputTriangles");
   triangles->SetNumberOfComponents(3);
-  triangles->SetNumberOfTuples(mesh.triangleCount());
-  for (int f = 0; f < mesh.triangleCount(); ++f)
+  triangles->SetNumberOfTuples(prepared.triangles.rows());
+  for (Eigen::Index f = 0; f < prepared.triangles.rows(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      triangles->SetTypedComponent(f, k, mesh.triangles(f, k));
+      triangles->SetTypedComponent(f, k, prepared.triangles(f, k));
     }
   }
   field->AddArray(triangles);
   densecorr::Indices count(1);
-  count[0] = mesh.vertexCount();
+  count[0] = prepared.mesh.vertexCount();
   field->AddArray(idArray("InputPointCount", count));
   vtkNew<vtkIdTypeArray> patchStart;
   patchStart->SetName("HoleFillStart");
   patchStart->SetNumberOfComponents(2);
   patchStart->SetNumberOfTuples(1);
-  patchStart->SetTypedComponent(0, 0, filled.inputPoints);
-  patchStart->SetTypedComponent(0, 1, filled.inputTriangles);
+  patchStart->SetTypedComponent(0, 0, prepared.inputPoints);
+  patchStart->SetTypedComponent(0, 1, prepared.inputTriangles);
   field->AddArray(patchStart);
   field->AddArray(intArray("FilledHoleEdges",
     Eigen::Map<const densecorr::Indices>(
-      filled.holeEdges.data(), static_cast<Eigen::Index>(filled.holeEdges.size()))));
-}
-
-/// The mesh to cut: `mesh` with its holes closed when `fill` is set.
-densecorr::FilledHoles meshToCut(const densecorr::TriangleMesh& mesh, bool fill, bool hasPaths)
-{
-  if (fill)
-  {
-    return densecorr::fillHoles(mesh, !hasPaths);
-  }
-  densecorr::FilledHoles unfilled;
-  unfilled.mesh = mesh;
-  unfilled.inputPoints = mesh.vertexCount();
-  unfilled.inputTriangles = mesh.triangleCount();
-  return unfilled;
+      prepared.holeEdges.data(), static_cast<Eigen::Index>(prepared.holeEdges.size()))));
 }
 
 void fillPaths(const densecorr::CutResult& cut, vtkPolyData* paths)
@@ -245,20 +229,27 @@ void vtkDCPathCutter::ExecuteData(
   options.allowNonDiskParts = this->AllowNonDiskParts;
   options.snap = this->Snap;
   options.progress = this->ProgressRange(0.0, 0.95);
-  const auto filled = meshToCut(mesh, this->FillHoles, !landmarks.closedPaths.empty());
-  if (!filled.holeEdges.empty())
+  const auto prepared = densecorr::meshToCut(mesh, landmarks, this->FillHoles);
+  if (prepared.droppedComponents > 0)
+  {
+    vtkWarningMacro(<< meshName << ": " << prepared.droppedComponents
+                    << " connected components hold no landmark (" << prepared.droppedTriangles
+                    << " triangles): they are left out, their points unmapped");
+  }
+  if (!prepared.holeEdges.empty())
   {
     std::ostringstream edges;
-    for (const int count : filled.holeEdges)
+    for (const int count : prepared.holeEdges)
     {
       edges << (edges.tellp() > 0 ? ", " : "") << count;
     }
     vtkWarningMacro(
-      << meshName << ": filled " << filled.holeEdges.size() << " holes (boundary loops of "
+      << meshName << ": filled " << prepared.holeEdges.size() << " holes (boundary loops of "
       << edges.str()
       << " edges) so that the paths cut it into disks; nothing maps onto the patches");
   }
-  const auto cut = densecorr::cutAlongPaths(filled.mesh, landmarks, options, meshName);
+  auto cut = densecorr::cutAlongPaths(prepared.mesh, prepared.landmarks, options, meshName);
+  densecorr::carryToInput(prepared, cut);
   for (const auto& warning : cut.warnings)
   {
     vtkWarningMacro(<< warning);
@@ -266,7 +257,7 @@ void vtkDCPathCutter::ExecuteData(
 
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->ShallowCopy(densecorr::vtk::toPolyData(cut.mesh));
-  carryInputData(input, cut, filled, output);
+  carryInputData(input, cut, prepared, output);
   output->GetCellData()->AddArray(idArray("PartId", cut.partOfTriangle));
   output->GetCellData()->AddArray(idArray("InputCellId", cut.inputTriangleOfTriangle));
   output->GetPointData()->AddArray(idArray("OriginalPointId", cut.originalPoint));
@@ -276,7 +267,7 @@ void vtkDCPathCutter::ExecuteData(
   output->GetPointData()->AddArray(intArray("LandmarkId", cut.landmarkOfPoint));
   output->GetCellData()->SetActiveScalars("PartId");
   addPartTables(cut, landmarks, output->GetFieldData());
-  addInputMesh(filled, output->GetFieldData());
+  addInputMesh(prepared, output->GetFieldData());
   fillPaths(cut, vtkPolyData::GetData(outputVector, 1));
 }
 

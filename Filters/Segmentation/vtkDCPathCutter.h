@@ -34,7 +34,9 @@
  * patches' points and triangles come after the input's in InputTriangles
  * and the output, with InputCellId at or beyond the input's triangle count;
  * later stages map them along, and the correspondence extractor keeps the
- * map off them. A warning names the holes filled.
+ * map off them. A warning names the holes filled. Connected components that
+ * hold no landmark (a scan's debris) are left out of the cut, with a
+ * warning: their points are used by no output triangle and stay unmapped.
  *
  * Output 1, the paths: one polyline per segment with cell data
  * `FromLandmark`, `ToLandmark`, `Length` and `ClosedPaths`.

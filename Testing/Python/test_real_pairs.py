@@ -103,6 +103,23 @@ def punched_copy(path, centres, radius, output):
     return len(kept)
 
 
+def with_debris(path, output):
+    """Writes the mesh of `path` with a small loose octahedron beside it, as
+    a scan picks up; returns the counts of the original points and triangles."""
+    points, triangles = read_off(path)
+    corner = [max(p[k] for p in points) + 0.05 for k in range(3)]
+    octahedron = [tuple(corner[k] + 0.02 * d * (k == axis) for k in range(3))
+                  for axis in range(3) for d in (1, -1)]
+    n = len(points)
+    faces = [(0, 2, 4), (2, 1, 4), (1, 3, 4), (3, 0, 4), (2, 0, 5), (1, 2, 5), (3, 1, 5), (0, 3, 5)]
+    with open(output, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (n + 6, len(triangles) + 8))
+        f.writelines("%r %r %r\n" % p for p in points + octahedron)
+        f.writelines("3 %d %d %d\n" % t for t in triangles)
+        f.writelines("3 %d %d %d\n" % tuple(n + i for i in t) for t in faces)
+    return n, len(triangles)
+
+
 def read(path):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
@@ -313,6 +330,21 @@ class RealPairTest(unittest.TestCase):
                 self.assertGreaterEqual(cells.GetRange()[0], 0)
                 target_points, _ = read_off(target)
                 self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+
+    def test_loose_pieces_without_landmarks_are_left_unmapped(self):
+        # A scan's debris: a loose piece that holds no landmark has nothing to
+        # map to. It is left out of the cut; its points have no image and no
+        # point maps onto it, and the rest maps as without it.
+        source = os.path.join(self.scratch, "bear_with_debris.off")
+        points, triangles = with_debris(os.path.join(MESHES, "bear.off"), source)
+        landmarks = os.path.join(TESTING_DATA, "bear_bear_bis.landmarks.json")
+        forward, backward, report = self.map(source, os.path.join(MESHES, "bear_bis.off"), landmarks)
+        self.assertNothingFolds(report)
+        cells = forward.GetPointData().GetArray("TargetCellId")
+        self.assertEqual([cells.GetTuple1(points + i) for i in range(6)], [-1] * 6)
+        self.assertGreaterEqual(min(cells.GetTuple1(i) for i in range(points)), 0)
+        self.assertEqual(forward.GetNumberOfCells(), triangles + 8)
+        self.assertLess(backward.GetPointData().GetArray("SourceCellId").GetRange()[1], triangles)
 
     def test_cow_against_bull_maps_past_the_folds_it_reports(self):
         # The hooves alone on the path: the tail stays inside a cow part too,

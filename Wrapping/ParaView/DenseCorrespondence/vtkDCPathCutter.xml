@@ -9,7 +9,8 @@
         cuts the mesh along them. The first output is the segmented mesh with the cell array
         PartId and the point arrays OriginalPointId, InputCellId, InputBarycentric, UncutPointId
         and LandmarkId; the second output holds the paths as polylines with their lengths.
-        Every part must be a topological disk.
+        Every part must be a topological disk: holes are closed first (FillHoles), and connected
+        components that hold no landmark are left out with a warning.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -238,6 +238,40 @@ Triangles patchMesh(const TriangleMesh& mesh, const HalfedgeTopology& topology,
   }
   return corners;
 }
+/// Whether each vertex is joined to `start` through triangles.
+std::vector<char> reachedFrom(const TriangleMesh& mesh, int start)
+{
+  std::vector<std::vector<int>> trianglesOf(mesh.vertexCount());
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      trianglesOf[mesh.triangles(f, k)].push_back(f);
+    }
+  }
+  std::vector<char> reached(mesh.vertexCount(), 0);
+  std::vector<int> stack{start};
+  reached[start] = 1;
+  while (!stack.empty())
+  {
+    const int v = stack.back();
+    stack.pop_back();
+    for (const int f : trianglesOf[v])
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int w = mesh.triangles(f, k);
+        if (!reached[w])
+        {
+          reached[w] = 1;
+          stack.push_back(w);
+        }
+      }
+    }
+  }
+  return reached;
+}
+
 } // namespace
 
 struct SurfaceGeodesics::Impl
@@ -284,6 +318,25 @@ Eigen::VectorXd SurfaceGeodesics::distancesFrom(
   const SurfacePoint& seed, DistanceMethod method) const
 {
   impl_->checkPoint(seed, "seed");
+  // Neither method tells unreachable vertices apart (the exact one gives -1,
+  // the heat method the largest double), so those of other components are
+  // set to infinity here.
+  Eigen::VectorXd distance = surfaceDistances(seed, method);
+  const std::vector<char> reached = reachedFrom(
+    impl_->mesh, seed.isVertex() ? seed.vertex : impl_->mesh.triangles(seed.triangle, 0));
+  for (Eigen::Index v = 0; v < distance.size(); ++v)
+  {
+    if (!reached[v])
+    {
+      distance[v] = infinity;
+    }
+  }
+  return distance;
+}
+
+Eigen::VectorXd SurfaceGeodesics::surfaceDistances(
+  const SurfacePoint& seed, DistanceMethod method) const
+{
   CgalMesh& cgal = impl_->cgal;
   Eigen::VectorXd distance = Eigen::VectorXd::Constant(impl_->mesh.vertexCount(), infinity);
   if (resolve(method) == DistanceMethod::Exact)

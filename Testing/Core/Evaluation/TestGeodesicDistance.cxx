@@ -86,6 +86,27 @@ TEST(GeodesicDistance, SphereMatchesGreatCircles)
   }
 }
 
+/// A loose piece beside the mesh is out of reach: infinitely far by either
+/// method, the rest as without it.
+TEST(GeodesicDistance, OtherComponentsAreInfinitelyFar)
+{
+  const auto sphere = densecorr::testing::cgalMesh("sphere");
+  densecorr::TriangleMesh both;
+  both.points.resize(2 * sphere.vertexCount(), 3);
+  both.points << sphere.points, sphere.points.rowwise() + Eigen::RowVector3d(5.0, 0.0, 0.0);
+  both.triangles.resize(2 * sphere.triangleCount(), 3);
+  both.triangles << sphere.triangles, sphere.triangles.array() + sphere.vertexCount();
+  const SurfaceGeodesics alone(sphere);
+  const SurfaceGeodesics geodesics(both);
+  for (const DistanceMethod method : {DistanceMethod::Exact, DistanceMethod::Heat})
+  {
+    const Eigen::VectorXd d = geodesics.distancesFrom(vertexPoint(both, 0), method);
+    const Eigen::VectorXd reference = alone.distancesFrom(vertexPoint(sphere, 0), method);
+    EXPECT_LT((d.head(sphere.vertexCount()) - reference).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_TRUE(d.tail(sphere.vertexCount()).array().isInf().all());
+  }
+}
+
 /// The heat method against exact geodesics on a real mesh, and their times.
 TEST(GeodesicDistance, HeatIsCloseToExactOnBull)
 {

@@ -31,7 +31,8 @@ constexpr int exactTriangleLimit = 20000;
 
 /// Geodesic distances on one mesh. Builds CGAL's halfedge mesh once for many
 /// queries. The mesh must be an oriented manifold (MeshValidation); points no
-/// triangle uses get infinite distances.
+/// triangle uses, and those of other components than the seed's, get
+/// infinite distances.
 class SurfaceGeodesics
 {
 public:
@@ -59,6 +60,8 @@ public:
   DistanceMethod resolve(DistanceMethod method) const;
 
 private:
+  /// distancesFrom before the vertices out of reach are set to infinity.
+  Eigen::VectorXd surfaceDistances(const SurfacePoint& seed, DistanceMethod method) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

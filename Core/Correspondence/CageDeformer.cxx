@@ -708,7 +708,9 @@ void repairWhatFolded(const Indices& boundary, const Indices& landmarks, CageRes
       pinned[(*held)[i]] = true;
     }
   }
-  result.repairedVertices = repairFolds(result.triangles, result.uv, pinned);
+  // Folds left by round-off are local; relaxing farther only costs time
+  // (minutes on a 10k-point part, sweeping ring after ring).
+  result.repairedVertices = repairFolds(result.triangles, result.uv, pinned, 16);
   result.flipped = flippedTriangles(result.triangles, result.uv);
 }
 

@@ -4,6 +4,7 @@ import unittest
 
 import densecorr
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 
 MESHES = os.environ["DENSECORR_CGAL_MESHES"]
 TESTING_DATA = os.environ["DENSECORR_TESTING_DATA"]
@@ -22,6 +23,27 @@ class CutTest(unittest.TestCase):
         self.assertEqual(paths.GetNumberOfCells(), 5)
         lengths = vtk_to_numpy(paths.GetCellData().GetArray("Length"))
         self.assertAlmostEqual(float(lengths.sum()), 3.14159, delta=0.1)
+
+    def test_holes_are_closed_unless_kept(self):
+        # The sphere with the fan round one vertex taken out: a hole away
+        # from the landmarks and their path.
+        mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
+        holed = vtkPolyData()
+        holed.SetPoints(mesh.GetPoints())
+        kept = vtkCellArray()
+        for c in range(mesh.GetNumberOfCells()):
+            ids = [mesh.GetCell(c).GetPointId(k) for k in range(3)]
+            if 40 not in ids:
+                kept.InsertNextCell(3, ids)
+        holed.SetPolys(kept)
+        segmented, _ = densecorr.cut(holed, SPHERE_LANDMARKS, side="source")
+        holes = vtk_to_numpy(segmented.GetFieldData().GetArray("FilledHoleEdges"))
+        self.assertEqual(holes.tolist(), [6])  # the vertex's six neighbours
+        parts = vtk_to_numpy(segmented.GetCellData().GetArray("PartId"))
+        self.assertEqual(sorted(set(parts.tolist())), [0, 1])
+        with self.assertRaises(RuntimeError) as raised:
+            densecorr.cut(holed, SPHERE_LANDMARKS, side="source", fill_holes=False)
+        self.assertIn("not a topological disk", str(raised.exception))
 
     def test_errors_name_the_landmark(self):
         mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))

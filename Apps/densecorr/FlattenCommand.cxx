@@ -39,8 +39,10 @@ void printMetrics(vtkPolyData* flat)
   auto value = [&](const char* name, vtkIdType p)
   { return field->GetArray(name)->GetComponent(p, 0); };
   auto count = [&](const char* name, vtkIdType p) { return std::lround(value(name, p)); };
+  // Degenerate triangles are counted apart from the flipped ones; the
+  // Flipped cell array marks both when their signed area is below zero.
   std::cout << "part  method  iterations  stretch L2  stretch Linf  angle error (mean, max deg)  "
-               "flipped  time (s)\n";
+               "flipped  degenerate  time (s)\n";
   for (vtkIdType p = 0; p < method->GetNumberOfValues(); ++p)
   {
     std::cout << std::setw(4) << p << "  " << std::setw(6) << method->GetValue(p) << "  "
@@ -49,8 +51,9 @@ void printMetrics(vtkPolyData* flat)
               << std::setw(12) << value("PartStretchLinf", p) << "  " << std::setprecision(3)
               << std::setw(12) << value("PartAngleErrorMean", p) * 180.0 / M_PI << ", "
               << std::setw(8) << value("PartAngleErrorMax", p) * 180.0 / M_PI << "        "
-              << std::setw(7) << count("PartFlipped", p) << "  " << std::setw(8)
-              << value("PartSeconds", p) << "\n";
+              << std::setw(7) << count("PartFlipped", p) << "  " << std::setw(10)
+              << count("PartDegenerate", p) << "  " << std::setw(8) << value("PartSeconds", p)
+              << "\n";
     if (count("PartConverged", p) == 0)
     {
       std::cout << "      " << note->GetValue(p) << "\n";

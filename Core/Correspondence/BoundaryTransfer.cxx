@@ -225,6 +225,29 @@ Points2 commonDisk(const FlatPart& reference, const PartBoundary& boundary)
   return convexCombinationMap(reference.positions, reference.triangles, boundary.loop, circle);
 }
 
+/// Both parts on the reference's common disk: the moving boundary placed on
+/// it as on the reference's flattening, the interior by convex combinations.
+BoundaryTransferResult onCommonDisk(const FlatPart& reference,
+  const PartBoundary& referenceBoundary, const FlatPart& moving, const PartBoundary& movingBoundary)
+{
+  BoundaryTransferResult result;
+  result.boundaryVertices = movingBoundary.size();
+  result.referenceUV = commonDisk(reference, referenceBoundary);
+  Points2 pinnedUV = pinnedOnReference(referenceBoundary, result.referenceUV, movingBoundary);
+  result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
+  const Indices& pinned = movingBoundary.loop;
+  result.uv = convexCombinationMap(moving.positions, moving.triangles, pinned, pinnedUV);
+  result.flipped = countFlipped(moving.triangles, result.uv);
+  if (result.flipped > 0)
+  {
+    // Only ears and triangles along one chord of the circle can be flat.
+    result.repairedVertices =
+      repairFolds(moving.triangles, result.uv, pinnedMask(moving, pinned), localRepairRings);
+    result.flipped = countFlipped(moving.triangles, result.uv);
+  }
+  return result;
+}
+
 /// The interior solved anew with the boundary pinned, from the angles of
 /// the part's own flattening, then relaxed where it folds.
 Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Points2& pinnedUV,
@@ -278,20 +301,9 @@ BoundaryTransferResult transferBoundary(
   const int referenceFlipped = countFlipped(reference.triangles, reference.uv);
   if (result.flipped > 0 || referenceFlipped > 0)
   {
-    BoundaryTransferResult onDisk;
-    onDisk.boundaryVertices = result.boundaryVertices;
+    BoundaryTransferResult onDisk =
+      onCommonDisk(reference, referenceBoundary, moving, movingBoundary);
     onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
-    onDisk.referenceUV = commonDisk(reference, referenceBoundary);
-    Points2 pinnedOnDisk = pinnedOnReference(referenceBoundary, onDisk.referenceUV, movingBoundary);
-    onDisk.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedOnDisk);
-    onDisk.uv = convexCombinationMap(moving.positions, moving.triangles, pinned, pinnedOnDisk);
-    onDisk.flipped = countFlipped(moving.triangles, onDisk.uv);
-    if (onDisk.flipped > 0)
-    {
-      onDisk.repairedVertices =
-        repairFolds(moving.triangles, onDisk.uv, pinnedMask(moving, pinned));
-      onDisk.flipped = countFlipped(moving.triangles, onDisk.uv);
-    }
     if (onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV) <
       result.flipped + referenceFlipped)
     {

@@ -35,8 +35,9 @@ using densecorr::vtk::intArray;
 
 /// Carries the input's point data to every output point by its input
 /// location, and the input's cell data to every output triangle (`prepared`:
-/// what was cut). Points that lie on hole patches away from the input's
-/// points, and the patches' cells, get the arrays' null values.
+/// what was cut). Points that no triangle uses, points that lie on hole
+/// patches away from the input's points, and the patches' cells get the
+/// arrays' null values.
 void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut,
   const densecorr::MeshToCut& prepared, vtkPolyData* output)
 {
@@ -45,12 +46,13 @@ void carryInputData(vtkPolyData* input, const densecorr::CutResult& cut,
   const vtkIdType points = cut.mesh.vertexCount();
   out->InterpolateAllocate(in, points);
   vtkNew<vtkIdList> corners;
+  std::vector<double> weights;
   for (vtkIdType v = 0; v < points; ++v)
   {
     corners->Reset();
-    std::vector<double> weights;
-    bool onInput = true;
-    for (int k = 0; k < 3; ++k)
+    weights.clear();
+    bool onInput = cut.inputTriangle[v] >= 0;
+    for (int k = 0; k < 3 && onInput; ++k)
     {
       const int corner = prepared.triangles(cut.inputTriangle[v], k);
       const double weight = cut.inputBarycentric(v, k);

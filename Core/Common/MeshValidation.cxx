@@ -189,7 +189,7 @@ Context classifyTriangles(const TriangleMesh& mesh, MeshReport& report)
     }
     if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0])
     {
-      note(report.degenerateTriangles, report.examples.degenerateTriangles, t);
+      note(report.repeatedCornerTriangles, report.examples.repeatedCornerTriangles, t);
       continue;
     }
     context.topological[t] = 1;
@@ -417,7 +417,8 @@ std::string MeshReport::errors() const
     out, "points with non-finite coordinates", nonFinitePoints, examples.nonFinitePoints, none);
   problemLine(out, "triangles with corner indices out of range", outOfRangeTriangles,
     examples.outOfRangeTriangles, none);
-  problemLine(out, "degenerate triangles", degenerateTriangles, examples.degenerateTriangles, none);
+  problemLine(out, "triangles with a repeated corner", repeatedCornerTriangles,
+    examples.repeatedCornerTriangles, none);
   problemLine(out, "duplicate triangles", duplicateTriangles, examples.duplicateTriangles, none);
   problemLine(out, "non-manifold edges", nonManifoldEdges, examples.nonManifoldEdges, none);
   problemLine(out, "misoriented edges", misorientedEdges, examples.misorientedEdges, none);
@@ -443,6 +444,8 @@ std::string MeshReport::summary() const
   out << errors();
   problemLine(
     out, "unreferenced points", unreferencedPoints, examples.unreferencedPoints, "warning: ");
+  problemLine(
+    out, "degenerate triangles", degenerateTriangles, examples.degenerateTriangles, "warning: ");
   if (components > 1)
   {
     out << "warning: " << components << " connected components\n";

@@ -120,6 +120,20 @@ def with_debris(path, output):
     return n, len(triangles)
 
 
+def with_flat_triangles(path, triangles, output):
+    """Writes the mesh of `path` with each of `triangles` made flat (its
+    third corner moved onto the middle of the opposite edge), as marching
+    cubes leaves some where it puts two points at one place."""
+    points, faces = read_off(path)
+    for t in triangles:
+        a, b, c = faces[t]
+        points[c] = tuple((points[a][k] + points[b][k]) / 2 for k in range(3))
+    with open(output, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(points), len(faces)))
+        f.writelines("%r %r %r\n" % p for p in points)
+        f.writelines("3 %d %d %d\n" % t for t in faces)
+
+
 def read(path):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
@@ -345,6 +359,20 @@ class RealPairTest(unittest.TestCase):
         self.assertGreaterEqual(min(cells.GetTuple1(i) for i in range(points)), 0)
         self.assertEqual(forward.GetNumberOfCells(), triangles + 8)
         self.assertLess(backward.GetPointData().GetArray("SourceCellId").GetRange()[1], triangles)
+
+    def test_flat_triangles_are_mapped_too(self):
+        # Three triangles of the bear flattened to zero area: a warning, not
+        # an error, and the map is as sound as without them.
+        source = os.path.join(self.scratch, "bear_flat.off")
+        with_flat_triangles(os.path.join(MESHES, "bear.off"), (1000, 7000, 15000), source)
+        landmarks = os.path.join(TESTING_DATA, "bear_bear_bis.landmarks.json")
+        target = os.path.join(MESHES, "bear_bis.off")
+        forward, backward, report = self.map(source, target, landmarks)
+        self.assertNothingFolds(report)
+        target_points, target_triangles = read_off(target)
+        self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
+        mean, _ = round_trip(forward, backward, read_off(source)[0], target_triangles)
+        self.assertLess(mean, 0.005)
 
     def test_cow_against_bull_maps_past_the_folds_it_reports(self):
         # The hooves alone on the path: the tail stays inside a cow part too,

@@ -101,8 +101,9 @@ TriangleMesh keepTriangles(const TriangleMesh& mesh, Keep keep)
 
 int problems(const MeshReport& r)
 {
-  return r.nonFinitePoints + r.outOfRangeTriangles + r.degenerateTriangles + r.duplicateTriangles +
-    r.nonManifoldEdges + r.misorientedEdges + r.nonManifoldVertices;
+  return r.nonFinitePoints + r.outOfRangeTriangles + r.repeatedCornerTriangles +
+    r.degenerateTriangles + r.duplicateTriangles + r.nonManifoldEdges + r.misorientedEdges +
+    r.nonManifoldVertices;
 }
 
 bool contains(const std::string& text, const std::string& part)
@@ -178,7 +179,7 @@ TEST(MeshValidation, DefectsOfCGALMeshes)
 {
   const MeshReport sliding =
     densecorr::validateMesh(densecorr::testing::cgalMesh("degtri_sliding"));
-  EXPECT_FALSE(sliding.usable());
+  EXPECT_TRUE(sliding.usable()); // four flat triangles: a warning
   EXPECT_EQ(sliding.degenerateTriangles, 4);
   const MeshReport shuffled =
     densecorr::validateMesh(densecorr::testing::cgalMesh("cube-shuffled"));
@@ -224,7 +225,7 @@ TEST(MeshValidation, AgreesWithHalfedgeTopologyOnEveryCGALMesh)
     }
     ASSERT_EQ(edgesOk, topology != nullptr) << name << "\n" << report.summary();
     ++checked;
-    if (!topology || report.degenerateTriangles > 0)
+    if (!topology || report.repeatedCornerTriangles + report.degenerateTriangles > 0)
     {
       continue;
     }
@@ -249,17 +250,28 @@ TEST(MeshValidation, AgreesWithHalfedgeTopologyOnEveryCGALMesh)
 TEST(MeshValidation, DegenerateTriangles)
 {
   // Collinear corners, a repeated corner, and a sliver far below rounding
-  // noise at the mesh's scale; a thin but real sliver is fine.
+  // noise at the mesh's scale; a thin but real sliver is fine. Only the
+  // repeated corner makes the mesh unusable: the flat ones are warnings.
   const TriangleMesh mesh =
     makeMesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0.5, 1e-15, 0}, {0.5, 1e-5, 0}, {0, 2, 0}},
       {{0, 1, 2}, {0, 0, 5}, {0, 1, 3}, {0, 1, 4}, {0, 2, 5}});
   const MeshReport report = densecorr::validateMesh(mesh);
-  EXPECT_EQ(report.degenerateTriangles, 3);
-  EXPECT_EQ(report.examples.degenerateTriangles, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(report.repeatedCornerTriangles, 1);
+  EXPECT_EQ(report.examples.repeatedCornerTriangles, (std::vector<int>{1}));
+  EXPECT_EQ(report.degenerateTriangles, 2);
+  EXPECT_EQ(report.examples.degenerateTriangles, (std::vector<int>{0, 2}));
   EXPECT_FALSE(report.usable());
   EXPECT_EQ(report.genus, -1);
-  EXPECT_TRUE(contains(report.errors(), "degenerate triangles: 3 (first: 0, 1, 2)"))
+  EXPECT_TRUE(contains(report.errors(), "triangles with a repeated corner: 1 (first: 1)"))
     << report.errors();
+  EXPECT_FALSE(contains(report.errors(), "degenerate")) << report.errors();
+  EXPECT_TRUE(contains(report.summary(), "warning: degenerate triangles: 2 (first: 0, 2)"))
+    << report.summary();
+
+  // Without the repeated corner the flat triangles alone are allowed.
+  const TriangleMesh flat =
+    makeMesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 2, 0}}, {{0, 1, 2}, {0, 2, 3}});
+  EXPECT_TRUE(densecorr::validateMesh(flat).usable());
 }
 
 TEST(MeshValidation, DuplicateTriangles)
@@ -409,8 +421,8 @@ TEST(MeshValidation, ExamplesAreTheFirstFewOfMany)
   mesh.points = densecorr::Points::Random(3, 3);
   mesh.triangles = densecorr::Triangles::Zero(12, 3);
   const MeshReport report = densecorr::validateMesh(mesh);
-  EXPECT_EQ(report.degenerateTriangles, 12);
-  EXPECT_EQ(report.examples.degenerateTriangles, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(report.repeatedCornerTriangles, 12);
+  EXPECT_EQ(report.examples.repeatedCornerTriangles, (std::vector<int>{0, 1, 2, 3, 4}));
 }
 
 TEST(MeshValidation, AMillionTrianglesQuickly)

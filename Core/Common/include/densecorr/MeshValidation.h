@@ -15,8 +15,8 @@ namespace densecorr
 /// few offenders of each kind (lowest ids) for messages.
 ///
 /// Topology is that of the triangles whose corners are valid, distinct point
-/// indices; the others are only counted (outOfRangeTriangles, or
-/// degenerateTriangles for a repeated corner).
+/// indices; the others are only counted (outOfRangeTriangles,
+/// repeatedCornerTriangles).
 struct MeshReport
 {
   /// How many offenders of each kind `examples` keeps.
@@ -28,8 +28,13 @@ struct MeshReport
   int nonFinitePoints = 0;
   /// Triangles with a corner index outside [0, points).
   int outOfRangeTriangles = 0;
-  /// A repeated corner, or twice the area at most 1e-12 times the squared
+  /// Triangles that name one point twice.
+  int repeatedCornerTriangles = 0;
+  /// Distinct corners, but twice the area at most 1e-12 times the squared
   /// bounding-box diagonal: below that the cross product is rounding noise.
+  /// A warning: such triangles (marching cubes leaves them where it puts two
+  /// points at one place) keep the topology, and the stages work on angles
+  /// that they clamp away from 0 and pi.
   int degenerateTriangles = 0;
   /// Triangles with the same three points as a lower-numbered one, in any
   /// order or orientation.
@@ -57,14 +62,14 @@ struct MeshReport
 
   struct Examples
   {
-    std::vector<int> nonFinitePoints, outOfRangeTriangles, degenerateTriangles, duplicateTriangles,
-      nonManifoldVertices, unreferencedPoints;
+    std::vector<int> nonFinitePoints, outOfRangeTriangles, repeatedCornerTriangles,
+      degenerateTriangles, duplicateTriangles, nonManifoldVertices, unreferencedPoints;
     /// Edges as (lower point, higher point).
     std::vector<std::array<int, 2>> nonManifoldEdges, misorientedEdges;
   } examples;
 
   /// Whether the pipeline can work with the mesh: at least one triangle,
-  /// finite points, valid indices, no degenerate or duplicate triangle, edge-
+  /// finite points, valid indices, no repeated-corner or duplicate triangle, edge-
   /// and vertex-manifold, consistently oriented. Unreferenced points and
   /// several components are allowed.
   bool usable() const;

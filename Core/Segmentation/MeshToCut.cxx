@@ -66,25 +66,20 @@ std::vector<char> landmarkedRoots(
   }
   return landmarked;
 }
-} // namespace
 
-MeshToCut meshToCut(const TriangleMesh& mesh, const CutInput& input, bool fillHoles)
+/// The triangles of the components that hold landmarks, in order; counts
+/// the others in `prepared`.
+std::vector<int> landmarkedTriangles(
+  const TriangleMesh& mesh, const CutInput& input, MeshToCut& prepared)
 {
-  MeshToCut prepared;
-  prepared.inputPoints = mesh.vertexCount();
-  prepared.inputTriangles = mesh.triangleCount();
-  prepared.landmarks = input;
-
   const std::vector<int> component = triangleComponents(mesh);
   const std::vector<char> landmarked = landmarkedRoots(mesh, component, input);
-  std::vector<int> keptIndex(mesh.triangleCount(), -1);
   std::vector<int> kept;
   std::vector<char> droppedRoot(mesh.vertexCount(), 0);
   for (int f = 0; f < mesh.triangleCount(); ++f)
   {
     if (landmarked[component[f]])
     {
-      keptIndex[f] = static_cast<int>(kept.size());
       kept.push_back(f);
     }
     else if (!droppedRoot[component[f]])
@@ -94,11 +89,25 @@ MeshToCut meshToCut(const TriangleMesh& mesh, const CutInput& input, bool fillHo
     }
   }
   prepared.droppedTriangles = mesh.triangleCount() - static_cast<int>(kept.size());
+  return kept;
+}
+} // namespace
+
+MeshToCut meshToCut(const TriangleMesh& mesh, const CutInput& input, bool fillHoles)
+{
+  MeshToCut prepared;
+  prepared.inputPoints = mesh.vertexCount();
+  prepared.inputTriangles = mesh.triangleCount();
+  prepared.landmarks = input;
+
+  const std::vector<int> kept = landmarkedTriangles(mesh, input, prepared);
+  std::vector<int> keptIndex(mesh.triangleCount(), -1);
   TriangleMesh landmarkedPart;
   landmarkedPart.points = mesh.points;
   landmarkedPart.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
   for (std::size_t i = 0; i < kept.size(); ++i)
   {
+    keptIndex[kept[i]] = static_cast<int>(i);
     landmarkedPart.triangles.row(static_cast<Eigen::Index>(i)) = mesh.triangles.row(kept[i]);
   }
   for (SurfacePoint& p : prepared.landmarks.landmarks)

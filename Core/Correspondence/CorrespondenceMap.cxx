@@ -523,7 +523,8 @@ namespace
 void keepOffPatches(const AlignedMesh& to, PointMap& map)
 {
   const auto inputCount = static_cast<int>(to.inputTriangles.rows());
-  if (to.patchStart < 0 || to.patchStart >= inputCount)
+  const bool anyOnPatch = to.patchStart >= 0 && (map.inputTriangle.array() >= to.patchStart).any();
+  if (!anyOnPatch)
   {
     return;
   }

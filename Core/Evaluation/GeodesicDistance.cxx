@@ -238,40 +238,6 @@ Triangles patchMesh(const TriangleMesh& mesh, const HalfedgeTopology& topology,
   }
   return corners;
 }
-/// Whether each vertex is joined to `start` through triangles.
-std::vector<char> reachedFrom(const TriangleMesh& mesh, int start)
-{
-  std::vector<std::vector<int>> trianglesOf(mesh.vertexCount());
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      trianglesOf[mesh.triangles(f, k)].push_back(f);
-    }
-  }
-  std::vector<char> reached(mesh.vertexCount(), 0);
-  std::vector<int> stack{start};
-  reached[start] = 1;
-  while (!stack.empty())
-  {
-    const int v = stack.back();
-    stack.pop_back();
-    for (const int f : trianglesOf[v])
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const int w = mesh.triangles(f, k);
-        if (!reached[w])
-        {
-          reached[w] = 1;
-          stack.push_back(w);
-        }
-      }
-    }
-  }
-  return reached;
-}
-
 } // namespace
 
 struct SurfaceGeodesics::Impl
@@ -322,16 +288,26 @@ Eigen::VectorXd SurfaceGeodesics::distancesFrom(
   // the heat method the largest double), so those of other components are
   // set to infinity here.
   Eigen::VectorXd distance = surfaceDistances(seed, method);
-  const std::vector<char> reached = reachedFrom(
-    impl_->mesh, seed.isVertex() ? seed.vertex : impl_->mesh.triangles(seed.triangle, 0));
-  for (Eigen::Index v = 0; v < distance.size(); ++v)
+  const HalfedgeTopology& topology = impl_->topology;
+  const int seedEdge = seed.isVertex() ? topology.outgoing(seed.vertex) : 0;
+  Indices component;
+  if (seedEdge < 0 || topology.labelComponents(component) == 1)
   {
-    if (!reached[v])
+    return distance;
+  }
+  const int seedFace = seed.isVertex() ? HalfedgeTopology::face(seedEdge) : seed.triangle;
+  Eigen::VectorXd reachable = Eigen::VectorXd::Constant(distance.size(), infinity);
+  for (int f = 0; f < topology.faceCount(); ++f)
+  {
+    if (component[f] == component[seedFace])
     {
-      distance[v] = infinity;
+      for (int k = 0; k < 3; ++k)
+      {
+        reachable[topology.triangles()(f, k)] = distance[topology.triangles()(f, k)];
+      }
     }
   }
-  return distance;
+  return reachable;
 }
 
 Eigen::VectorXd SurfaceGeodesics::surfaceDistances(

@@ -1,67 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/MeshToCut.h"
 
+#include "densecorr/HalfedgeTopology.h"
 #include "densecorr/HoleFilling.h"
 
 #include <algorithm>
-#include <numeric>
 
 namespace densecorr
 {
 
 namespace
 {
-/// The connected component (of triangles sharing points) of each triangle.
-std::vector<int> triangleComponents(const TriangleMesh& mesh)
+/// Whether each component of `componentOfFace` holds a landmark (all of them
+/// when there are no landmarks at all).
+std::vector<char> landmarkedComponents(const HalfedgeTopology& topology,
+  const Indices& componentOfFace, int components, const CutInput& input)
 {
-  std::vector<int> parent(mesh.vertexCount());
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto root = [&](int v)
-  {
-    while (parent[v] != v)
-    {
-      v = parent[v] = parent[parent[v]];
-    }
-    return v;
-  };
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    for (int k = 1; k < 3; ++k)
-    {
-      parent[root(mesh.triangles(f, k))] = root(mesh.triangles(f, 0));
-    }
-  }
-  std::vector<int> component(mesh.triangleCount());
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    component[f] = root(mesh.triangles(f, 0));
-  }
-  return component;
-}
-
-/// Whether each component root holds a landmark.
-std::vector<char> landmarkedRoots(
-  const TriangleMesh& mesh, const std::vector<int>& component, const CutInput& input)
-{
-  std::vector<int> rootOfVertex(mesh.vertexCount(), -1);
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      rootOfVertex[mesh.triangles(f, k)] = component[f];
-    }
-  }
-  std::vector<char> landmarked(mesh.vertexCount(), 0);
-  if (input.landmarks.empty())
-  {
-    std::fill(landmarked.begin(), landmarked.end(), 1);
-  }
+  std::vector<char> landmarked(components, input.landmarks.empty() ? 1 : 0);
   for (const SurfacePoint& p : input.landmarks)
   {
-    const int root = p.isVertex() ? rootOfVertex[p.vertex] : component[p.triangle];
-    if (root >= 0)
+    const int face = p.isVertex()
+      ? (topology.outgoing(p.vertex) >= 0 ? HalfedgeTopology::face(topology.outgoing(p.vertex))
+                                          : -1)
+      : p.triangle;
+    if (face >= 0)
     {
-      landmarked[root] = 1;
+      landmarked[componentOfFace[face]] = 1;
     }
   }
   return landmarked;
@@ -72,20 +36,20 @@ std::vector<char> landmarkedRoots(
 std::vector<int> landmarkedTriangles(
   const TriangleMesh& mesh, const CutInput& input, MeshToCut& prepared)
 {
-  const std::vector<int> component = triangleComponents(mesh);
-  const std::vector<char> landmarked = landmarkedRoots(mesh, component, input);
+  // The mesh is vertex-manifold (MeshValidation), so edge-connected
+  // components are those of triangles sharing points.
+  const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  Indices component;
+  const int components = topology.labelComponents(component);
+  const std::vector<char> landmarked = landmarkedComponents(topology, component, components, input);
+  prepared.droppedComponents =
+    static_cast<int>(std::count(landmarked.begin(), landmarked.end(), 0));
   std::vector<int> kept;
-  std::vector<char> droppedRoot(mesh.vertexCount(), 0);
   for (int f = 0; f < mesh.triangleCount(); ++f)
   {
     if (landmarked[component[f]])
     {
       kept.push_back(f);
-    }
-    else if (!droppedRoot[component[f]])
-    {
-      droppedRoot[component[f]] = 1;
-      ++prepared.droppedComponents;
     }
   }
   prepared.droppedTriangles = mesh.triangleCount() - static_cast<int>(kept.size());

@@ -108,15 +108,7 @@ densecorr::Triangles inputTriangles(vtkPolyData* mesh)
     throw densecorr::Error("source: has no field array 'InputTriangles' (3 components); run the "
                            "path cutter (vtkDCPathCutter) first");
   }
-  densecorr::Triangles triangles(array->GetNumberOfTuples(), 3);
-  for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      triangles(t, k) = static_cast<int>(array->GetComponent(t, k));
-    }
-  }
-  return triangles;
+  return densecorr::vtk::toTriangles(array);
 }
 
 /// Sets the cutter's point arrays of added point `id`, which lies in cell

@@ -205,6 +205,35 @@ vtkSmartPointer<vtkIdTypeArray> idArray(const char* name, const Indices& values)
   return array;
 }
 
+Triangles toTriangles(vtkDataArray* array)
+{
+  Triangles triangles(array->GetNumberOfTuples(), 3);
+  for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      triangles(t, k) = static_cast<int>(array->GetComponent(t, k));
+    }
+  }
+  return triangles;
+}
+
+vtkSmartPointer<vtkIdTypeArray> triangleArray(const char* name, const Triangles& triangles)
+{
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(triangles.rows());
+  for (Eigen::Index t = 0; t < triangles.rows(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      array->SetTypedComponent(t, k, triangles(t, k));
+    }
+  }
+  return array;
+}
+
 vtkSmartPointer<vtkIntArray> intArray(const char* name, const Indices& values)
 {
   auto array = vtkSmartPointer<vtkIntArray>::New();

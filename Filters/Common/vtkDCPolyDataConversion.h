@@ -48,9 +48,15 @@ DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> readMesh(const std::string& 
 /// The values of a one-component integer array as a vector.
 DENSECORRCOMMON_EXPORT Indices toIndices(vtkDataArray* array);
 
+/// The tuples of a three-component array as triangles (rows of point ids).
+DENSECORRCOMMON_EXPORT Triangles toTriangles(vtkDataArray* array);
+
 /// A named vtkIdTypeArray with one component per entry of `values`.
 DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkIdTypeArray> idArray(
   const char* name, const Indices& values);
+/// A named vtkIdTypeArray with three components, one tuple per triangle.
+DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkIdTypeArray> triangleArray(
+  const char* name, const Triangles& triangles);
 /// A named vtkIntArray with one component per entry of `values`.
 DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkIntArray> intArray(
   const char* name, const Indices& values);

@@ -66,9 +66,9 @@ struct AlignedInput
   densecorr::AlignedMesh mesh;
   /// Points of the mesh that was cut (the input and its hole patches).
   vtkIdType inputPoints = 0;
-  /// Points and triangles of the input itself, before the hole patches.
+  /// Points of the input itself, before the hole patches' (whose triangles
+  /// start at mesh.patchStart).
   vtkIdType ownPoints = 0;
-  vtkIdType ownTriangles = 0;
 };
 
 AlignedInput readAligned(vtkPolyData* polyData, const std::string& side)
@@ -101,7 +101,7 @@ AlignedInput readAligned(vtkPolyData* polyData, const std::string& side)
   mesh.landmarkOfPoint =
     densecorr::vtk::toIndices(requiredArray(points, "point", "LandmarkId", 1, what, cutter));
   mesh.inputTriangles =
-    rowsOf<densecorr::Triangles>(requiredArray(field, "field", "InputTriangles", 3, what, cutter));
+    densecorr::vtk::toTriangles(requiredArray(field, "field", "InputTriangles", 3, what, cutter));
   vtkDataArray* count = requiredArray(field, "field", "InputPointCount", 1, what, cutter);
   input.inputPoints =
     count->GetNumberOfTuples() == 1 ? static_cast<vtkIdType>(count->GetComponent(0, 0)) : 0;
@@ -116,19 +116,18 @@ AlignedInput readAligned(vtkPolyData* polyData, const std::string& side)
     throw Error(what + ": InputTriangles uses a point beyond the InputPointCount input points");
   }
   input.ownPoints = input.inputPoints;
-  input.ownTriangles = mesh.inputTriangles.rows();
+  mesh.patchStart = static_cast<int>(mesh.inputTriangles.rows());
   if (vtkDataArray* start = field->GetArray("HoleFillStart"))
   {
     input.ownPoints = static_cast<vtkIdType>(start->GetComponent(0, 0));
-    input.ownTriangles = static_cast<vtkIdType>(start->GetComponent(0, 1));
+    mesh.patchStart = static_cast<int>(start->GetComponent(0, 1));
     if (start->GetNumberOfComponents() != 2 || start->GetNumberOfTuples() != 1 ||
-      input.ownPoints < 1 || input.ownPoints > input.inputPoints || input.ownTriangles < 1 ||
-      input.ownTriangles > mesh.inputTriangles.rows())
+      input.ownPoints < 1 || input.ownPoints > input.inputPoints || mesh.patchStart < 1 ||
+      mesh.patchStart > mesh.inputTriangles.rows())
     {
       throw Error(what + ": HoleFillStart must be one tuple (points, triangles) within the " +
         "input's InputPointCount and InputTriangles");
     }
-    mesh.patchStart = static_cast<int>(input.ownTriangles);
   }
   return input;
 }
@@ -145,7 +144,7 @@ void fillOutput(const AlignedInput& side, const densecorr::PointMap& map, const 
   const Eigen::Index n = side.ownPoints;
   densecorr::TriangleMesh input;
   input.points = side.mesh.position.topRows(n);
-  input.triangles = side.mesh.inputTriangles.topRows(side.ownTriangles);
+  input.triangles = side.mesh.inputTriangles.topRows(side.mesh.patchStart);
   output->ShallowCopy(densecorr::vtk::toPolyData(input));
   vtkPointData* points = output->GetPointData();
   points->AddArray(densecorr::vtk::idArray((other + "CellId").c_str(), map.inputTriangle.head(n)));

@@ -126,18 +126,7 @@ void addPartTables(
 /// that the last stage can express its map on the input meshes.
 void addInputMesh(const densecorr::MeshToCut& prepared, vtkFieldData* field)
 {
-  vtkNew<vtkIdTypeArray> triangles;
-  triangles->SetName("InputTriangles");
-  triangles->SetNumberOfComponents(3);
-  triangles->SetNumberOfTuples(prepared.triangles.rows());
-  for (Eigen::Index f = 0; f < prepared.triangles.rows(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      triangles->SetTypedComponent(f, k, prepared.triangles(f, k));
-    }
-  }
-  field->AddArray(triangles);
+  field->AddArray(densecorr::vtk::triangleArray("InputTriangles", prepared.triangles));
   densecorr::Indices count(1);
   count[0] = prepared.mesh.vertexCount();
   field->AddArray(idArray("InputPointCount", count));

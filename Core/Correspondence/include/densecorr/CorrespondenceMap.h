@@ -38,7 +38,8 @@ struct AlignedMesh
   /// #T by 3 triangles of the input mesh.
   Triangles inputTriangles;
   /// The first of inputTriangles that closes a hole (HoleFilling.h); those
-  /// from it on are patches that no image may stay on. -1: no patches.
+  /// from it on are patches that no image may stay on. -1, or the count of
+  /// inputTriangles: no patches.
   int patchStart = -1;
 };
 

@@ -39,6 +39,18 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown through the algorithms when a progress callback asks them to stop
+/// (a user cancelled): not a fault of the input. Everything the algorithm
+/// held is released on the way out; callers report it as cancelled.
+class Cancelled : public std::runtime_error
+{
+public:
+  Cancelled()
+    : std::runtime_error("cancelled")
+  {
+  }
+};
+
 } // namespace densecorr
 
 #endif

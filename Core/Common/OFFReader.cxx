@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/OFFReader.h"
 
-#include <fstream>
+#include "MeshFileParsing.h"
+
 #include <sstream>
 #include <vector>
 
@@ -10,65 +11,89 @@ namespace densecorr
 
 namespace
 {
+using detail::Tokens;
+
+// The fewest bytes a vertex ("0 0 0\n") and a face ("3 0 1 2\n") can take:
+// counts in the header beyond what the file can hold are rejected at once.
+constexpr long long minVertexBytes = 6;
+constexpr long long minFaceBytes = 8;
+
 /// Yields the non-empty, comment-free lines of an OFF file with their numbers.
 class OFFLines
 {
 public:
-  OFFLines(std::istream& in, std::string name)
-    : in_(in)
+  OFFLines(std::string_view text, std::size_t start, std::string name)
+    : lines_(text, start)
     , name_(std::move(name))
   {
   }
 
-  std::istringstream next(const char* expected)
+  Tokens next(const char* expected)
   {
-    std::string line;
-    while (std::getline(in_, line))
+    std::string_view line;
+    while (lines_.next(line))
     {
-      ++number_;
       const auto hash = line.find('#');
-      if (hash != std::string::npos)
+      if (hash != std::string_view::npos)
       {
-        line.erase(hash);
+        line = line.substr(0, hash);
       }
-      if (line.find_first_not_of(" \t\r") != std::string::npos)
+      Tokens tokens(line);
+      if (!tokens.atEnd())
       {
-        return std::istringstream(line);
+        return tokens;
       }
     }
     fail(std::string("unexpected end of file, expected ") + expected);
-    return {};
   }
 
   [[noreturn]] void fail(const std::string& what) const
   {
     std::ostringstream message;
-    message << name_ << ":" << number_ << ": " << what;
+    message << name_ << ":" << lines_.number() << ": " << what;
     throw Error(message.str());
   }
 
 private:
-  std::istream& in_;
+  detail::Lines lines_;
   std::string name_;
-  int number_ = 0;
 };
-} // namespace
 
-TriangleMesh readOFF(std::istream& in, const std::string& name)
+/// Reads up to three counts from `tokens` into `counts`; how many were there.
+/// Fails on a token that is not an integer.
+int readCounts(Tokens& tokens, long long counts[3], const OFFLines& lines)
 {
-  OFFLines lines(in, name);
+  int read = 0;
+  for (std::string_view token = tokens.next(); !token.empty(); token = tokens.next())
+  {
+    if (read == 3 || !detail::parseInteger(token, counts[read]))
+    {
+      lines.fail(
+        "expected vertex, face and (optionally) edge counts, found '" + std::string(token) + "'");
+    }
+    ++read;
+  }
+  return read;
+}
+
+TriangleMesh parseOFF(const std::string& text, const std::string& name)
+{
+  OFFLines lines(text, detail::afterByteOrderMark(text), name);
   auto header = lines.next("the OFF header");
-  std::string keyword;
-  header >> keyword;
-  long long counts[3] = {-1, -1, -1};
+  const std::string keyword(header.next());
+  long long counts[3] = {-1, -1, 0};
   if (keyword == "OFF")
   {
-    header >> counts[0] >> counts[1] >> counts[2];
-    if (!header)
+    // "OFF V F E", "OFF V F" or the counts on a line of their own.
+    int read = readCounts(header, counts, lines);
+    if (read == 0)
     {
-      // The counts may also stand on the next line.
       auto countLine = lines.next("vertex, face and edge counts");
-      countLine >> counts[0] >> counts[1] >> counts[2];
+      read = readCounts(countLine, counts, lines);
+    }
+    if (read < 2)
+    {
+      lines.fail("expected vertex and face counts after OFF");
     }
   }
   else if (keyword.size() > 3 && keyword.compare(keyword.size() - 3, 3, "OFF") == 0)
@@ -79,69 +104,92 @@ TriangleMesh readOFF(std::istream& in, const std::string& name)
   {
     lines.fail("not an OFF file: the header is '" + keyword + "', expected 'OFF'");
   }
-  if (counts[0] < 0 || counts[1] < 0)
+  const long long vertexCount = counts[0];
+  const long long faceCount = counts[1];
+  if (vertexCount < 0 || faceCount < 0)
   {
     lines.fail("expected non-negative vertex and face counts after OFF");
   }
+  // Checked before anything is allocated from them.
+  const long long bytes = static_cast<long long>(text.size());
+  if (vertexCount > detail::maxMeshElements || vertexCount > bytes / minVertexBytes ||
+    faceCount > bytes / minFaceBytes ||
+    vertexCount * minVertexBytes + faceCount * minFaceBytes > bytes)
+  {
+    lines.fail("truncated or damaged: the header promises " + std::to_string(vertexCount) +
+      " vertices and " + std::to_string(faceCount) + " faces, more than the " +
+      std::to_string(bytes) + " bytes of the file can hold");
+  }
 
   TriangleMesh mesh;
-  mesh.points.resize(counts[0], 3);
-  for (long long i = 0; i < counts[0]; ++i)
+  mesh.points.resize(vertexCount, 3);
+  for (long long i = 0; i < vertexCount; ++i)
   {
     auto line = lines.next("a vertex");
-    line >> mesh.points(i, 0) >> mesh.points(i, 1) >> mesh.points(i, 2);
-    if (!line)
+    for (int c = 0; c < 3; ++c)
     {
-      lines.fail("vertex " + std::to_string(i) + " needs three coordinates");
+      const std::string_view token = line.next();
+      double& value = mesh.points(i, c);
+      if (token.empty() || !detail::parseDouble(token, value))
+      {
+        lines.fail("vertex " + std::to_string(i) + " needs three coordinates");
+      }
+      if (!std::isfinite(value))
+      {
+        lines.fail(detail::nonFiniteMessage(i, value));
+      }
     }
   }
-  std::vector<Eigen::Vector3i> triangles;
-  triangles.reserve(counts[1]);
-  for (long long f = 0; f < counts[1]; ++f)
+  detail::TriangleList triangles;
+  std::vector<long long> polygon;
+  for (long long f = 0; f < faceCount; ++f)
   {
     auto line = lines.next("a face");
-    int corners = 0;
-    line >> corners;
-    if (!line || corners < 3)
+    long long corners = 0;
+    if (!detail::parseInteger(line.next(), corners) || corners < 3)
     {
       lines.fail("face " + std::to_string(f) + " needs at least 3 corners");
     }
-    std::vector<int> polygon(corners);
-    for (int& index : polygon)
+    // A face's corners stand on its line: a count beyond its tokens is wrong,
+    // and nothing is allocated from it.
+    if (static_cast<unsigned long long>(corners) > line.remaining())
     {
-      line >> index;
-      if (!line)
+      lines.fail(
+        "face " + std::to_string(f) + " lists fewer than " + std::to_string(corners) + " corners");
+    }
+    polygon.resize(static_cast<std::size_t>(corners));
+    for (long long& index : polygon)
+    {
+      if (!detail::parseInteger(line.next(), index))
       {
-        lines.fail("face " + std::to_string(f) + " lists fewer than " + std::to_string(corners) +
-          " corners");
+        lines.fail("face " + std::to_string(f) + " has a corner that is not a vertex index");
       }
-      if (index < 0 || index >= counts[0])
+      if (index < 0 || index >= vertexCount)
       {
         lines.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
-          " of " + std::to_string(counts[0]));
+          " of " + std::to_string(vertexCount));
       }
     }
-    for (int k = 1; k + 1 < corners; ++k)
+    triangles.addFan(polygon, polygon.size());
+    if (static_cast<long long>(triangles.size()) > detail::maxMeshElements)
     {
-      triangles.emplace_back(polygon[0], polygon[k], polygon[k + 1]);
+      lines.fail("more triangles than densecorr can index");
     }
   }
-  mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-  {
-    mesh.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
-  }
+  mesh.triangles = triangles.take();
   return mesh;
+}
+} // namespace
+
+TriangleMesh readOFF(std::istream& in, const std::string& name)
+{
+  return detail::guardMemory(name, [&] { return parseOFF(detail::readAll(in), name); });
 }
 
 TriangleMesh readOFF(const std::string& fileName)
 {
-  std::ifstream in(fileName);
-  if (!in)
-  {
-    throw Error(fileName + ": cannot open file");
-  }
-  return readOFF(in, fileName);
+  return detail::guardMemory(
+    fileName, [&] { return parseOFF(detail::readFile(fileName), fileName); });
 }
 
 } // namespace densecorr

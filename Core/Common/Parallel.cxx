@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/Parallel.h"
 
+#include "densecorr/Mesh.h"
+
 #include <dlfcn.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -96,17 +99,101 @@ int threadCount(int requested, int count)
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return std::max(1, std::min(requested > 0 ? requested : hardware, count));
 }
+
+using Clock = std::chrono::steady_clock;
+const auto pollInterval =
+  std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(pollSeconds));
+
+/// One running parallelFor, as its tasks' threads see it.
+struct Loop
+{
+  /// Set once a task, `finished` or `poll` threw: no task starts any more.
+  std::atomic<bool> stopping{false};
+  /// The loop whose task started this one, if any: its stop stops this too.
+  const Loop* outer = nullptr;
+  /// Only while the loop runs on the calling thread: its poll, and when that last ran.
+  const std::function<void()>* poll = nullptr;
+  Clock::time_point lastPoll = Clock::now();
+
+  bool stopped() const
+  {
+    for (const Loop* loop = this; loop; loop = loop->outer)
+    {
+      if (loop->stopping.load(std::memory_order_relaxed))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+/// The loop whose task the calling thread runs now.
+thread_local Loop* currentLoop = nullptr;
+
+/// Makes `loop` the current one of this thread while this lives.
+class ScopedLoop
+{
+public:
+  explicit ScopedLoop(Loop* loop)
+    : saved_(currentLoop)
+  {
+    currentLoop = loop;
+  }
+  ~ScopedLoop() { currentLoop = saved_; }
+  ScopedLoop(const ScopedLoop&) = delete;
+  ScopedLoop& operator=(const ScopedLoop&) = delete;
+
+private:
+  Loop* saved_;
+};
+
+/// What parallelCheckpoint throws in a stopping loop: a Cancelled that is
+/// only the echo of another exception, which is the one to rethrow.
+class LoopStopping : public Cancelled
+{
+};
 } // namespace
 
-void parallelFor(int count, const std::function<void(int)>& task,
-  const std::function<void(int)>& finished, int threads)
+void parallelCheckpoint()
 {
-  std::vector<std::exception_ptr> errors(std::max(count, 0));
+  Loop* loop = currentLoop;
+  if (!loop)
+  {
+    return;
+  }
+  if (loop->stopped())
+  {
+    throw LoopStopping();
+  }
+  if (loop->poll && *loop->poll)
+  {
+    const auto now = Clock::now();
+    if (now - loop->lastPoll >= pollInterval)
+    {
+      loop->lastPoll = now;
+      (*loop->poll)();
+    }
+  }
+}
+
+void parallelFor(int count, const std::function<void(int)>& task,
+  const std::function<void(int)>& finished, int threads, const std::function<void()>& poll)
+{
   const int workers = threadCount(threads, count);
+  Loop loop;
+  loop.outer = currentLoop;
   if (workers == 1)
   {
+    // Exceptions go straight out: nothing else runs, so nothing is left to stop.
+    loop.poll = &poll;
+    const ScopedLoop scope(&loop);
     for (int i = 0; i < count; ++i)
     {
+      if (loop.outer && loop.outer->stopped())
+      {
+        throw LoopStopping();
+      }
       task(i);
       if (finished)
       {
@@ -116,69 +203,115 @@ void parallelFor(int count, const std::function<void(int)>& task,
     return;
   }
 
+  struct Failure
+  {
+    std::exception_ptr error;
+    /// Thrown by parallelCheckpoint because the loop was stopping.
+    bool echo = false;
+  };
+  std::vector<Failure> failures(std::max(count, 0));
   const ScopedSetting blas = singleThreadedBLAS();
   std::atomic<int> next{0};
   std::mutex mutex;
   std::condition_variable ended;
   int done = 0;
+  int exited = 0;
   auto work = [&]
   {
     const ScopedSetting openMP = singleThreadedOpenMP();
-    for (int i = next++; i < count; i = next++)
+    const ScopedLoop scope(&loop);
+    while (!loop.stopped())
     {
+      const int i = next++;
+      if (i >= count)
+      {
+        break;
+      }
       try
       {
         task(i);
       }
+      catch (const LoopStopping&)
+      {
+        failures[i] = {std::current_exception(), true};
+        loop.stopping = true;
+      }
       catch (...)
       {
-        errors[i] = std::current_exception();
+        failures[i] = {std::current_exception(), false};
+        loop.stopping = true;
       }
       const std::lock_guard<std::mutex> lock(mutex);
       ++done;
       ended.notify_one();
     }
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++exited;
+    ended.notify_one();
   };
   {
-    // Joined however this block ends, even if `finished` throws.
+    // Joined however this block ends, even if `finished` or `poll` throws;
+    // the running tasks are then told to stop first.
     struct Pool
     {
+      Loop& loop;
       std::vector<std::thread> threads;
       ~Pool()
       {
+        loop.stopping = true;
         for (auto& thread : threads)
         {
           thread.join();
         }
       }
-    } pool;
+    } pool{loop, {}};
     for (int w = 0; w < workers; ++w)
     {
       pool.threads.emplace_back(work);
     }
-    for (int reported = 0; reported < count;)
+    auto lastPoll = Clock::now();
+    for (int reported = 0;;)
     {
       int now = 0;
+      bool allExited = false;
       {
         std::unique_lock<std::mutex> lock(mutex);
-        ended.wait(lock, [&] { return done > reported; });
+        ended.wait_until(
+          lock, lastPoll + pollInterval, [&] { return done > reported || exited == workers; });
         now = done;
+        allExited = exited == workers;
       }
       while (reported < now)
       {
         ++reported;
-        if (finished)
+        if (finished && !loop.stopped())
         {
           finished(reported);
         }
       }
+      if (allExited)
+      {
+        break;
+      }
+      if (poll && Clock::now() - lastPoll >= pollInterval)
+      {
+        poll();
+        lastPoll = Clock::now();
+      }
+      else if (!poll)
+      {
+        lastPoll = Clock::now();
+      }
     }
   }
-  for (const auto& error : errors)
+  for (const bool echoes : {false, true})
   {
-    if (error)
+    for (const auto& failure : failures)
     {
-      std::rethrow_exception(error);
+      if (failure.error && failure.echo == echoes)
+      {
+        std::rethrow_exception(failure.error);
+      }
     }
   }
 }

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/Mesh.h"
 #include "densecorr/Parallel.h"
 
 #include <gtest/gtest.h>
@@ -75,7 +76,7 @@ TEST(Parallel, TasksRunAtTheSameTime)
   EXPECT_TRUE(bothStarted);
 }
 
-TEST(Parallel, RethrowsTheLowestFailingTaskAfterAllHaveRun)
+TEST(Parallel, RethrowsTheLowestFailingTask)
 {
   std::atomic<int> runs{0};
   try
@@ -97,7 +98,143 @@ TEST(Parallel, RethrowsTheLowestFailingTaskAfterAllHaveRun)
   {
     EXPECT_STREQ(error.what(), "task 3");
   }
-  EXPECT_EQ(runs, 10);
+  EXPECT_LE(runs, 10);
+}
+
+/// Calls parallelCheckpoint() until it throws (or 10 s pass): a long task
+/// that only a stop of its loop (or a cancel from its poll) ends.
+void runUntilStopped()
+{
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline)
+  {
+    densecorr::parallelCheckpoint();
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+}
+
+TEST(Parallel, AfterATaskThrowsNoOtherStartsAndTheRunningOnesAreStopped)
+{
+  // Task 0 throws once task 1 runs, and task 1 runs until its loop stops,
+  // so neither thread takes another task: none of 2 .. 99 may start.
+  std::vector<std::atomic<int>> runs(100);
+  std::atomic<bool> oneStopped{false};
+  try
+  {
+    densecorr::parallelFor(
+      100,
+      [&](int i)
+      {
+        ++runs[i];
+        if (i == 0)
+        {
+          const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+          while (runs[1] == 0 && std::chrono::steady_clock::now() < deadline)
+          {
+            std::this_thread::yield();
+          }
+          throw densecorr::Error("task 0 failed");
+        }
+        if (i == 1)
+        {
+          try
+          {
+            runUntilStopped();
+          }
+          catch (const densecorr::Cancelled&)
+          {
+            oneStopped = true;
+            throw;
+          }
+        }
+      },
+      {}, 2);
+    ADD_FAILURE() << "no exception";
+  }
+  catch (const densecorr::Error& error)
+  {
+    // Task 1's Cancelled only echoes task 0's error, which comes out unchanged.
+    EXPECT_STREQ(error.what(), "task 0 failed");
+  }
+  catch (const std::exception& error)
+  {
+    ADD_FAILURE() << "another exception: " << error.what();
+  }
+  EXPECT_EQ(runs[0], 1);
+  EXPECT_EQ(runs[1], 1);
+  EXPECT_TRUE(oneStopped);
+  for (int i = 2; i < 100; ++i)
+  {
+    EXPECT_EQ(runs[i], 0) << "task " << i << " started after task 0 threw";
+  }
+}
+
+TEST(Parallel, ACancelFromFinishedStopsTheLoopAndComesOutAsCancelled)
+{
+  // Task 0 ends at once and `finished` cancels; every other task runs until
+  // stopped, so at most the one that task 0's thread took next also starts.
+  std::atomic<int> runs{0};
+  bool cancelled = false;
+  try
+  {
+    densecorr::parallelFor(
+      50,
+      [&](int i)
+      {
+        ++runs;
+        if (i > 0)
+        {
+          runUntilStopped();
+        }
+      },
+      [&](int) { throw densecorr::Cancelled(); }, 2);
+  }
+  catch (const densecorr::Cancelled&)
+  {
+    cancelled = true;
+  }
+  EXPECT_TRUE(cancelled);
+  EXPECT_LE(runs, 3);
+}
+
+TEST(Parallel, PollRunsWhileTasksRunAndMayCancel)
+{
+  for (const int threads : {1, 2})
+  {
+    std::atomic<int> runs{0};
+    int polls = 0;
+    bool cancelled = false;
+    try
+    {
+      densecorr::parallelFor(
+        10,
+        [&](int)
+        {
+          ++runs;
+          runUntilStopped();
+        },
+        {}, threads,
+        [&]
+        {
+          if (++polls == 2)
+          {
+            throw densecorr::Cancelled();
+          }
+        });
+    }
+    catch (const densecorr::Cancelled&)
+    {
+      cancelled = true;
+    }
+    EXPECT_TRUE(cancelled) << threads << " threads";
+    EXPECT_EQ(polls, 2) << threads << " threads";
+    EXPECT_EQ(runs, threads) << threads << " threads";
+  }
+}
+
+TEST(Parallel, CheckpointOutsideALoopDoesNothing)
+{
+  EXPECT_NO_THROW(densecorr::parallelCheckpoint());
 }
 
 #ifdef DENSECORR_TEST_OPENMP

@@ -4,25 +4,35 @@
 #include "vtkDCPolyDataConversion.h"
 
 #include "densecorr/MeshValidation.h"
+#include "densecorr/OBJReader.h"
 #include "densecorr/OFFReader.h"
+#include "densecorr/PLYReader.h"
+#include "densecorr/STLReader.h"
 
 #include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkExecutive.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkObjectFactory.h>
-#include <vtkPLYReader.h>
+#include <vtkOutputWindow.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
-#include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
+#include <functional>
+#include <new>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
 
 vtkStandardNewMacro(vtkDCMeshReader);
 
@@ -36,8 +46,38 @@ std::string lowerExtension(const std::string& fileName)
   return extension;
 }
 
-/// Collects the error messages a VTK reader emits, so they can be reported
-/// as one densecorr::Error instead of scattered output.
+std::string upper(std::string text)
+{
+  std::transform(text.begin(), text.end(), text.begin(),
+    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return text;
+}
+
+/// A VTK message without VTK's "ERROR: In FILE, line N" line and its
+/// "vtkClass (0x...): " prefix.
+std::string cleanMessage(std::string message)
+{
+  if (message.rfind("ERROR: In ", 0) == 0 || message.rfind("Warning: In ", 0) == 0 ||
+    message.rfind("Generic Warning: In ", 0) == 0)
+  {
+    const auto newline = message.find('\n');
+    message.erase(0, newline == std::string::npos ? message.size() : newline + 1);
+  }
+  const auto prefix = message.find("): ");
+  if (prefix != std::string::npos && message.rfind("vtk", 0) == 0 && message.find(" (0x") < prefix)
+  {
+    message.erase(0, prefix + 3);
+  }
+  while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+  {
+    message.pop_back();
+  }
+  return message;
+}
+
+/// Collects the error and warning messages a VTK reader, its executive and
+/// (for XML) its parser emit, so that they reach the user as one
+/// densecorr::Error instead of VTK's console output and pipeline dump.
 class ErrorCollector
 {
 public:
@@ -45,22 +85,397 @@ public:
   {
     this->Callback->SetClientData(this);
     this->Callback->SetCallback(
-      [](vtkObject*, unsigned long, void* clientData, void* callData)
+      [](vtkObject* caller, unsigned long, void* clientData, void* callData)
       {
         auto* self = static_cast<ErrorCollector*>(clientData);
-        if (callData && self->Messages.empty())
+        // The executive's "returned failure for request" dump says nothing
+        // the reader's own message does not: observed only to be silent.
+        if (!callData || vtkExecutive::SafeDownCast(caller))
         {
-          self->Messages = static_cast<const char*>(callData);
+          return;
+        }
+        const std::string message = cleanMessage(static_cast<const char*>(callData));
+        if (!message.empty() && self->Messages.size() < 3 &&
+          std::find(self->Messages.begin(), self->Messages.end(), message) == self->Messages.end())
+        {
+          self->Messages.push_back(message);
         }
       });
     reader->AddObserver(vtkCommand::ErrorEvent, this->Callback);
     reader->AddObserver(vtkCommand::WarningEvent, this->Callback);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    reader->GetExecutive()->AddObserver(vtkCommand::WarningEvent, this->Callback);
+    if (auto* xml = vtkXMLReader::SafeDownCast(reader))
+    {
+      xml->SetReaderErrorObserver(this->Callback);
+      xml->SetParserErrorObserver(this->Callback);
+    }
   }
-  std::string Messages;
+
+  void add(const std::string& text)
+  {
+    const std::string message = cleanMessage(text);
+    if (!message.empty() && this->Messages.size() < 3 &&
+      std::find(this->Messages.begin(), this->Messages.end(), message) == this->Messages.end())
+    {
+      this->Messages.push_back(message);
+    }
+  }
+
+  std::string joined() const
+  {
+    std::string text;
+    for (const auto& message : this->Messages)
+    {
+      text += (text.empty() ? "" : "; ") + message;
+    }
+    return text;
+  }
+
+  std::vector<std::string> Messages;
 
 private:
   vtkNew<vtkCallbackCommand> Callback;
 };
+
+/// An output window that hands every message to a function: VTK's messages
+/// without an object to observe (vtkGenericWarningMacro, as the legacy
+/// reader's "Error reading ascii data") reach the error this way.
+class vtkDCCapturingOutputWindow : public vtkOutputWindow
+{
+public:
+  static vtkDCCapturingOutputWindow* New();
+  vtkTypeMacro(vtkDCCapturingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override
+  {
+    if (text && this->Sink)
+    {
+      this->Sink(text);
+    }
+  }
+  std::function<void(const char*)> Sink;
+};
+vtkStandardNewMacro(vtkDCCapturingOutputWindow);
+
+/// Installs a capturing output window for its lifetime (the output window is
+/// process-wide: reads are expected on one thread at a time).
+class OutputCapture
+{
+public:
+  explicit OutputCapture(std::function<void(const char*)> sink)
+    : Previous(vtkOutputWindow::GetInstance())
+  {
+    this->Window->Sink = std::move(sink);
+    vtkOutputWindow::SetInstance(this->Window);
+  }
+  ~OutputCapture() { vtkOutputWindow::SetInstance(this->Previous); }
+  OutputCapture(const OutputCapture&) = delete;
+  OutputCapture& operator=(const OutputCapture&) = delete;
+
+private:
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkNew<vtkDCCapturingOutputWindow> Window;
+};
+
+std::string readWholeFile(const std::string& fileName)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    throw densecorr::Error(fileName + ": cannot open file");
+  }
+  std::ostringstream contents;
+  contents << in.rdbuf();
+  return contents.str();
+}
+
+/// Whether count items of at least `bytes` bytes each fit in `available`.
+bool fits(long long count, unsigned long long bytes, unsigned long long available)
+{
+  return count >= 0 && static_cast<unsigned long long>(count) <= available / bytes;
+}
+
+bool parseCount(const std::string& token, long long& value)
+{
+  if (token.empty() || token.size() > 19 ||
+    token.find_first_not_of("-+0123456789") != std::string::npos)
+  {
+    return false;
+  }
+  try
+  {
+    value = std::stoll(token);
+    return true;
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+}
+
+unsigned long long legacyTypeSize(const std::string& type)
+{
+  const std::string t = upper(type);
+  if (t == "DOUBLE" || t == "LONG" || t == "UNSIGNED_LONG" || t == "VTKTYPEINT64" ||
+    t == "VTKTYPEUINT64" || t == "VTKIDTYPE")
+  {
+    return 8;
+  }
+  if (t == "FLOAT" || t == "INT" || t == "UNSIGNED_INT")
+  {
+    return 4;
+  }
+  if (t == "SHORT" || t == "UNSIGNED_SHORT")
+  {
+    return 2;
+  }
+  if (t == "CHAR" || t == "UNSIGNED_CHAR" || t == "SIGNED_CHAR" || t == "BIT")
+  {
+    return 1;
+  }
+  return 0;
+}
+
+/// Checks what a legacy .vtk file's text declares before VTK allocates from
+/// it: a polydata dataset, and every count (points, cells, attributes, field
+/// arrays) within what the file's size can hold.
+void checkLegacyHeader(const std::string& fileName, const std::string& data)
+{
+  std::istringstream lines(data);
+  std::string line;
+  std::getline(lines, line);
+  if (line.rfind("# vtk DataFile Version", 0) != 0)
+  {
+    throw densecorr::Error(
+      fileName + ": not a legacy VTK file (its first line is not '# vtk DataFile Version ...')");
+  }
+  std::getline(lines, line); // the title
+  std::string mode;
+  std::getline(lines, line);
+  std::istringstream(line) >> mode;
+  mode = upper(mode);
+  if (mode != "ASCII" && mode != "BINARY")
+  {
+    throw densecorr::Error(fileName +
+      ": the third line of a legacy VTK file must say ASCII or BINARY, not '" + line.substr(0, 80) +
+      "'");
+  }
+  const bool binary = mode == "BINARY";
+  const unsigned long long size = data.size();
+  // An ascii value takes at least 2 bytes (a digit and a separator).
+  const auto valueBytes = [&](unsigned long long binaryBytes)
+  { return binary ? binaryBytes : 2ull; };
+  bool sawDataset = false;
+  long long attributeCount = -1;
+  int number = 3;
+  while (std::getline(lines, line))
+  {
+    ++number;
+    std::istringstream tokens(line);
+    std::vector<std::string> words;
+    for (std::string word; words.size() < 5 && tokens >> word;)
+    {
+      words.push_back(word);
+    }
+    if (words.empty())
+    {
+      continue;
+    }
+    const std::string keyword = upper(words[0]);
+    const auto fail = [&](const std::string& why)
+    {
+      throw densecorr::Error(fileName + ":" + std::to_string(number) +
+        ": damaged legacy VTK file: '" + line.substr(0, 80) + "' " + why);
+    };
+    const auto tooLarge = [&]()
+    { fail("promises more than the " + std::to_string(size) + " bytes of the file can hold"); };
+    long long first = 0;
+    long long second = 0;
+    if (!sawDataset)
+    {
+      if (keyword != "DATASET")
+      {
+        throw densecorr::Error(fileName + ":" + std::to_string(number) +
+          ": expected 'DATASET POLYDATA' in the legacy VTK header, found '" + line.substr(0, 80) +
+          "'");
+      }
+      if (words.size() < 2 || upper(words[1]) != "POLYDATA")
+      {
+        throw densecorr::Error(fileName + ": holds a legacy VTK DATASET " +
+          (words.size() < 2 ? std::string("(none)") : words[1]) +
+          "; densecorr reads only POLYDATA meshes");
+      }
+      sawDataset = true;
+    }
+    else if (keyword == "POINTS" && words.size() >= 3)
+    {
+      const unsigned long long typeSize = legacyTypeSize(words[2]);
+      if (!parseCount(words[1], first) || typeSize == 0)
+      {
+        fail("is not 'POINTS count type'");
+      }
+      if (!fits(first, 3 * valueBytes(typeSize), size))
+      {
+        tooLarge();
+      }
+    }
+    else if ((keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
+               keyword == "TRIANGLE_STRIPS") &&
+      words.size() >= 3)
+    {
+      if (!parseCount(words[1], first) || !parseCount(words[2], second))
+      {
+        fail("is not '" + keyword + " count size'");
+      }
+      if (!fits(first, valueBytes(4), size) || !fits(second, valueBytes(4), size))
+      {
+        tooLarge();
+      }
+    }
+    else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && words.size() >= 2)
+    {
+      if (!parseCount(words[1], attributeCount))
+      {
+        fail("is not '" + keyword + " count'");
+      }
+      if (!fits(attributeCount, valueBytes(1), size))
+      {
+        tooLarge();
+      }
+    }
+    else if ((keyword == "SCALARS" || keyword == "COLOR_SCALARS" ||
+               keyword == "TEXTURE_COORDINATES") &&
+      words.size() >= 3)
+    {
+      // SCALARS name type [components], COLOR_SCALARS name components,
+      // TEXTURE_COORDINATES name dimension type.
+      const std::string& count =
+        keyword == "SCALARS" ? (words.size() >= 4 ? words[3] : std::string("1")) : words[2];
+      if (parseCount(count, first) &&
+        (first < 0 || (attributeCount > 0 && !fits(first, valueBytes(1), size / attributeCount))))
+      {
+        tooLarge();
+      }
+    }
+    else if (keyword == "LOOKUP_TABLE" && words.size() >= 3 && parseCount(words[2], first))
+    {
+      if (!fits(first, valueBytes(4), size))
+      {
+        tooLarge();
+      }
+    }
+    else if ((keyword == "FIELD" && words.size() >= 3) ||
+      (keyword == "INFORMATION" && words.size() >= 2))
+    {
+      if (!parseCount(words[keyword == "FIELD" ? 2 : 1], first) || !fits(first, 2, size))
+      {
+        tooLarge();
+      }
+    }
+    else if (words.size() == 4 && legacyTypeSize(words[3]) > 0 && parseCount(words[1], first) &&
+      parseCount(words[2], second))
+    {
+      // A field array: name components tuples type.
+      if (!fits(first, 1, size) || !fits(second, 1, size) ||
+        (first > 0 && !fits(second, valueBytes(legacyTypeSize(words[3])), size / first)))
+      {
+        tooLarge();
+      }
+    }
+  }
+  if (!sawDataset)
+  {
+    throw densecorr::Error(fileName + ": the legacy VTK header has no DATASET line");
+  }
+}
+
+/// The sum of every XML attribute `name="N"` in `data`; -1 if one is not a
+/// non-negative integer.
+long long sumOfAttribute(const std::string& data, const std::string& name)
+{
+  const std::string key = name + "=\"";
+  long long sum = 0;
+  for (auto at = data.find(key); at != std::string::npos; at = data.find(key, at + 1))
+  {
+    // Only whole attribute names: "NumberOfPoints", not "XNumberOfPoints".
+    if (at > 0 && std::isalnum(static_cast<unsigned char>(data[at - 1])))
+    {
+      continue;
+    }
+    const auto begin = at + key.size();
+    const auto end = data.find('"', begin);
+    long long value = 0;
+    if (end == std::string::npos || !parseCount(data.substr(begin, end - begin), value) ||
+      value < 0 || sum > (1ll << 62) - value)
+    {
+      return -1;
+    }
+    sum += value;
+  }
+  return sum;
+}
+
+/// Checks a .vtp's declared sizes against the file's before VTK allocates
+/// arrays of those sizes: uncompressed, a value takes at least a byte;
+/// compressed, zlib cannot shrink data more than about 1032 times.
+void checkXMLCounts(const std::string& fileName, const std::string& data)
+{
+  const auto root = data.find("<VTKFile");
+  if (root == std::string::npos)
+  {
+    throw densecorr::Error(fileName + ": not a VTK XML file (no <VTKFile> element)");
+  }
+  const auto typeAt = data.find("type=\"", root);
+  if (typeAt != std::string::npos && data.compare(typeAt + 6, 9, "PolyData\"") != 0 &&
+    typeAt < data.find('>', root))
+  {
+    throw densecorr::Error(fileName + ": holds VTK XML type '" +
+      data.substr(typeAt + 6, std::min<std::size_t>(data.find('"', typeAt + 6) - typeAt - 6, 40)) +
+      "'; densecorr reads only PolyData (.vtp) meshes");
+  }
+  const bool compressed = data.find("compressor=\"", root) != std::string::npos;
+  const unsigned long long budget =
+    static_cast<unsigned long long>(data.size()) * (compressed ? 1100ull : 1ull);
+  const long long points = sumOfAttribute(data, "NumberOfPoints");
+  long long cells = 0;
+  for (const char* name : {"NumberOfVerts", "NumberOfLines", "NumberOfStrips", "NumberOfPolys"})
+  {
+    const long long count = sumOfAttribute(data, name);
+    cells = count < 0 || cells < 0 ? -1 : cells + count;
+  }
+  const long long tuples = sumOfAttribute(data, "NumberOfTuples");
+  const auto fail = [&](const std::string& what)
+  {
+    throw densecorr::Error(fileName + ": damaged VTK XML file: " + what + " more than the " +
+      std::to_string(data.size()) + " bytes of the file can hold");
+  };
+  if (!fits(points, 3, budget))
+  {
+    fail("NumberOfPoints=\"...\" promises");
+  }
+  if (!fits(cells, 1, budget))
+  {
+    fail("the NumberOf{Verts,Lines,Strips,Polys} attributes promise");
+  }
+  if (!fits(tuples, 1, budget))
+  {
+    fail("NumberOfTuples=\"...\" promises");
+  }
+  // Every array has as many tuples as points or cells: its components too are bounded.
+  const std::string key = "NumberOfComponents=\"";
+  const long long elements = std::max({points, cells, 1ll});
+  for (auto at = data.find(key); at != std::string::npos; at = data.find(key, at + 1))
+  {
+    long long components = 0;
+    const auto begin = at + key.size();
+    const auto end = data.find('"', begin);
+    if (end == std::string::npos || !parseCount(data.substr(begin, end - begin), components) ||
+      !fits(components, 1, budget / static_cast<unsigned long long>(elements)))
+    {
+      fail("NumberOfComponents=\"...\" promises");
+    }
+  }
+}
 
 vtkSmartPointer<vtkAlgorithm> vtkReaderFor(const std::string& extension, const char* fileName)
 {
@@ -77,52 +492,78 @@ vtkSmartPointer<vtkAlgorithm> vtkReaderFor(const std::string& extension, const c
     legacy->SetFileName(fileName);
     reader = legacy;
   }
-  else if (extension == ".ply")
-  {
-    auto ply = vtkSmartPointer<vtkPLYReader>::New();
-    ply->SetFileName(fileName);
-    reader = ply;
-  }
-  else if (extension == ".obj")
-  {
-    auto obj = vtkSmartPointer<vtkOBJReader>::New();
-    obj->SetFileName(fileName);
-    reader = obj;
-  }
-  else if (extension == ".stl")
-  {
-    auto stl = vtkSmartPointer<vtkSTLReader>::New();
-    stl->SetFileName(fileName);
-    reader = stl;
-  }
   return reader;
 }
 
-bool fileContains(const std::string& fileName, const std::string& text)
+/// Every cell's point ids in range and every coordinate finite, checked
+/// before anything indexes points through cells (even with Validate off).
+void checkIndicesAndCoordinates(vtkPolyData* mesh, const std::string& fileName)
 {
-  std::ifstream in(fileName, std::ios::binary);
-  std::string chunk(1 << 16, '\0');
-  in.read(&chunk[0], static_cast<std::streamsize>(chunk.size()));
-  chunk.resize(static_cast<std::size_t>(in.gcount()));
-  return chunk.find(text) != std::string::npos;
+  const vtkIdType pointCount = mesh->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < pointCount; ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    for (double value : x)
+    {
+      if (!std::isfinite(value))
+      {
+        throw densecorr::Error(fileName + ": vertex " + std::to_string(i) +
+          " has a non-finite coordinate (" +
+          (std::isnan(value) ? "nan"
+              : value > 0    ? "inf"
+                             : "-inf") +
+          ")");
+      }
+    }
+  }
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType cell = 0;
+  vtkIdType size;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(size, ids); ++cell)
+  {
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= pointCount)
+      {
+        throw densecorr::Error(fileName + ": face " + std::to_string(cell) + " refers to vertex " +
+          std::to_string(ids[k]) + " of " + std::to_string(pointCount));
+      }
+    }
+  }
 }
 
 vtkSmartPointer<vtkPolyData> readWithVTK(const std::string& fileName, const std::string& extension)
 {
+  const std::string contents = readWholeFile(fileName);
+  if (extension == ".vtk")
+  {
+    checkLegacyHeader(fileName, contents);
+  }
+  else
+  {
+    checkXMLCounts(fileName, contents);
+  }
+  const bool appendedMode = contents.find("format=\"appended\"") != std::string::npos;
   auto reader = vtkReaderFor(extension, fileName.c_str());
   ErrorCollector errors(reader);
-  reader->Update();
+  {
+    OutputCapture capture([&errors](const char* text) { errors.add(text); });
+    reader->Update();
+  }
   auto* output = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  const bool appendedXML = extension == ".vtp" && (!output || output->GetNumberOfPoints() == 0) &&
-    fileContains(fileName, "format=\"appended\"");
-  if (!errors.Messages.empty() || !output || appendedXML)
+  const bool appendedXML =
+    extension == ".vtp" && (!output || output->GetNumberOfPoints() == 0) && appendedMode;
+  const std::string messages = errors.joined();
+  if (!messages.empty() || !output || appendedXML)
   {
     std::string message = fileName + ": could not be read";
-    if (!errors.Messages.empty())
+    if (!messages.empty())
     {
-      message += " (" + errors.Messages + ")";
+      message += " (" + messages + ")";
     }
-    if (appendedXML || errors.Messages.find("not well-formed") != std::string::npos)
+    if (appendedXML || messages.find("not well-formed") != std::string::npos)
     {
       message += ". XML files written in appended mode (VTK's default) cannot be read by this "
                  "VTK; write it again in binary (inline) or ascii data mode, e.g. in ParaView "
@@ -131,7 +572,31 @@ vtkSmartPointer<vtkPolyData> readWithVTK(const std::string& fileName, const std:
     }
     throw densecorr::Error(message);
   }
-  return output;
+  vtkSmartPointer<vtkPolyData> mesh = output;
+  return mesh;
+}
+
+/// The mesh of a file densecorr reads itself, as vtkPolyData.
+vtkSmartPointer<vtkPolyData> readWithCore(const std::string& fileName, const std::string& extension)
+{
+  if (extension == ".off")
+  {
+    return densecorr::vtk::toPolyData(densecorr::readOFF(fileName));
+  }
+  if (extension == ".ply")
+  {
+    return densecorr::vtk::toPolyData(densecorr::readPLY(fileName));
+  }
+  if (extension == ".stl")
+  {
+    return densecorr::vtk::toPolyData(densecorr::readSTL(fileName));
+  }
+  return densecorr::vtk::toPolyData(densecorr::readOBJ(fileName));
+}
+
+bool readByCore(const std::string& extension)
+{
+  return extension == ".off" || extension == ".ply" || extension == ".stl" || extension == ".obj";
 }
 } // namespace
 
@@ -148,7 +613,7 @@ vtkDCMeshReader::~vtkDCMeshReader()
 bool vtkDCMeshReader::CanReadFile(const char* fileName)
 {
   const std::string extension = lowerExtension(fileName ? fileName : "");
-  return extension == ".off" || vtkReaderFor(extension, fileName) != nullptr;
+  return readByCore(extension) || extension == ".vtp" || extension == ".vtk";
 }
 
 void vtkDCMeshReader::ExecuteData(vtkInformationVector**, vtkInformationVector* outputVector)
@@ -159,24 +624,47 @@ void vtkDCMeshReader::ExecuteData(vtkInformationVector**, vtkInformationVector* 
     throw densecorr::Error("vtkDCMeshReader: no FileName given");
   }
   const std::string fileName = this->FileName;
+  if (vtksys::SystemTools::FileIsDirectory(fileName))
+  {
+    throw densecorr::Error(fileName + ": is a directory, not a mesh file");
+  }
   if (!vtksys::SystemTools::FileExists(fileName, true))
   {
     throw densecorr::Error(fileName + ": no such file");
   }
   const std::string extension = lowerExtension(fileName);
-  vtkSmartPointer<vtkPolyData> mesh;
-  if (extension == ".off")
-  {
-    mesh = densecorr::vtk::toPolyData(densecorr::readOFF(fileName));
-  }
-  else if (CanReadFile(fileName.c_str()))
-  {
-    mesh = densecorr::vtk::triangulateInOrder(readWithVTK(fileName, extension));
-  }
-  else
+  if (!CanReadFile(fileName.c_str()))
   {
     throw densecorr::Error(fileName + ": unknown mesh format '" + extension +
       "' (densecorr reads .vtp, .vtk, .ply, .obj, .stl and .off)");
+  }
+  if (vtksys::SystemTools::FileLength(fileName) == 0)
+  {
+    throw densecorr::Error(fileName + ": is empty");
+  }
+  vtkSmartPointer<vtkPolyData> mesh;
+  try
+  {
+    if (readByCore(extension))
+    {
+      mesh = readWithCore(fileName, extension);
+    }
+    else
+    {
+      mesh = densecorr::vtk::triangulateInOrder(readWithVTK(fileName, extension));
+      checkIndicesAndCoordinates(mesh, fileName);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw densecorr::Error(fileName +
+      ": out of memory while reading it (is the file damaged, or "
+      "larger than this machine can hold?)");
+  }
+  catch (const std::length_error&)
+  {
+    throw densecorr::Error(
+      fileName + ": out of memory while reading it (a size in the file is too large)");
   }
   if (this->Validate)
   {

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/Landmarks.h"
 
+#include "densecorr/FileWriting.h"
+
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -12,6 +15,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 namespace densecorr
 {
@@ -58,45 +62,46 @@ std::string shortText(const Json& value)
   throw Error(fileName + ": " + (where.empty() ? "" : where + ": ") + what);
 }
 
-/// Finds the first key repeated within one JSON object while parsing:
-/// nlohmann::json keeps only the last value, which would hide an error.
-class DuplicateKeyFinder
+/// Finds the first key repeated within one JSON object: nlohmann::json
+/// keeps only the last value, which would hide an error. A SAX pass of its
+/// own: nlohmann's parser with a callback scans the enclosing array at every
+/// object's end, quadratic in the number of landmarks (27 s for 100k).
+class DuplicateKeyFinder : public nlohmann::json_sax<Json>
 {
 public:
   /// Where the repeated key is: object keys and array indices from the root.
   std::vector<std::string> path;
-  std::string key;
+  std::string repeatedKey;
 
-  bool onEvent(Json::parse_event_t event, const Json& parsed)
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(false); }
+  bool start_array(std::size_t) override { return open(true); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+  bool key(string_t& name) override
   {
-    using Event = Json::parse_event_t;
-    if ((event == Event::value || event == Event::object_start || event == Event::array_start) &&
-      !stack_.empty() && stack_.back().isArray)
+    Frame& object = stack_.back();
+    object.key = name;
+    if (!object.keys.insert(name).second && repeatedKey.empty())
     {
-      ++stack_.back().index;
-    }
-    if (event == Event::object_start || event == Event::array_start)
-    {
-      stack_.push_back({event == Event::array_start, -1, {}, {}});
-    }
-    else if (event == Event::object_end || event == Event::array_end)
-    {
-      stack_.pop_back();
-    }
-    else if (event == Event::key)
-    {
-      Frame& object = stack_.back();
-      object.key = parsed.get<std::string>();
-      if (!object.keys.insert(object.key).second && key.empty())
+      repeatedKey = name;
+      for (std::size_t i = 0; i + 1 < stack_.size(); ++i)
       {
-        key = object.key;
-        for (std::size_t i = 0; i + 1 < stack_.size(); ++i)
-        {
-          path.push_back(stack_[i].isArray ? std::to_string(stack_[i].index) : stack_[i].key);
-        }
+        path.push_back(stack_[i].isArray ? std::to_string(stack_[i].index) : stack_[i].key);
       }
     }
     return true;
+  }
+  /// Syntax errors are left to the parse that builds the document.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override
+  {
+    return false;
   }
 
 private:
@@ -108,6 +113,26 @@ private:
     std::set<std::string> keys;
   };
   std::vector<Frame> stack_;
+
+  bool value()
+  {
+    if (!stack_.empty() && stack_.back().isArray)
+    {
+      ++stack_.back().index;
+    }
+    return true;
+  }
+  bool open(bool isArray)
+  {
+    value();
+    stack_.push_back({isArray, -1, {}, {}});
+    return true;
+  }
+  bool close()
+  {
+    stack_.pop_back();
+    return true;
+  }
 };
 
 /// How messages name landmark i: by its name when it has a usable one.
@@ -147,15 +172,57 @@ std::string describePath(const Json& document, const std::vector<std::string>& p
   return pointer.empty() ? std::string() : "at " + pointer;
 }
 
+/// A landmark file nests four levels deep; anything far deeper is hostile,
+/// and nlohmann's recursive dump() (used for messages) would overflow the
+/// stack on it. Checked on the raw text, before anything is built from it.
+void requireShallowNesting(const std::string& text, const std::string& fileName)
+{
+  constexpr int maxDepth = 64;
+  int depth = 0;
+  int line = 1;
+  bool inString = false;
+  for (std::size_t i = 0; i < text.size(); ++i)
+  {
+    const char c = text[i];
+    if (c == '\n')
+    {
+      ++line;
+    }
+    if (inString)
+    {
+      if (c == '\\')
+      {
+        ++i;
+      }
+      else if (c == '"')
+      {
+        inString = false;
+      }
+    }
+    else if (c == '"')
+    {
+      inString = true;
+    }
+    else if ((c == '[' || c == '{') && ++depth > maxDepth)
+    {
+      fail(fileName, "line " + std::to_string(line),
+        "arrays and objects nested more than " + std::to_string(maxDepth) +
+          " levels deep (a landmark file needs 4)");
+    }
+    else if (c == ']' || c == '}')
+    {
+      --depth;
+    }
+  }
+}
+
 Json parseJson(const std::string& text, const std::string& fileName)
 {
-  DuplicateKeyFinder finder;
+  requireShallowNesting(text, fileName);
   Json document;
   try
   {
-    document = Json::parse(text,
-      [&finder](int, Json::parse_event_t event, Json& parsed)
-      { return finder.onEvent(event, parsed); });
+    document = Json::parse(text);
   }
   catch (const Json::exception& error)
   {
@@ -166,9 +233,12 @@ Json parseJson(const std::string& text, const std::string& fileName)
     fail(
       fileName, "", "not valid JSON: " + (end == std::string::npos ? what : what.substr(end + 2)));
   }
-  if (!finder.key.empty())
+  DuplicateKeyFinder finder;
+  Json::sax_parse(text, &finder);
+  if (!finder.repeatedKey.empty())
   {
-    fail(fileName, describePath(document, finder.path), "duplicate key " + inQuotes(finder.key));
+    fail(fileName, describePath(document, finder.path),
+      "duplicate key " + inQuotes(finder.repeatedKey));
   }
   return document;
 }
@@ -343,6 +413,7 @@ std::vector<Landmark> readLandmarkList(const Json& document, const std::string& 
     fail(fileName, "", "\"landmarks\" is empty: a landmark file needs at least one landmark");
   }
   std::vector<Landmark> landmarks;
+  std::unordered_map<std::string, std::size_t> indexOfName;
   for (std::size_t i = 0; i < list->size(); ++i)
   {
     const Json& entry = (*list)[i];
@@ -367,14 +438,12 @@ std::vector<Landmark> readLandmarkList(const Json& document, const std::string& 
     }
     Landmark landmark;
     landmark.name = name.get<std::string>();
-    for (std::size_t j = 0; j < landmarks.size(); ++j)
+    const auto [earlier, isNew] = indexOfName.emplace(landmark.name, i);
+    if (!isNew)
     {
-      if (landmarks[j].name == landmark.name)
-      {
-        fail(fileName, where,
-          "duplicate \"name\": landmarks " + std::to_string(j) + " and " + std::to_string(i) +
-            " are both called " + inQuotes(landmark.name));
-      }
+      fail(fileName, where,
+        "duplicate \"name\": landmarks " + std::to_string(earlier->second) + " and " +
+          std::to_string(i) + " are both called " + inQuotes(landmark.name));
     }
     landmark.source = readLocation(entry.at("source"), fileName, where + " (source)");
     landmark.target = readLocation(entry.at("target"), fileName, where + " (target)");
@@ -383,13 +452,18 @@ std::vector<Landmark> readLandmarkList(const Json& document, const std::string& 
   return landmarks;
 }
 
-std::vector<int> readPath(const Json& path, const LandmarkFile& file, const std::string& where)
+using NameIndex = std::unordered_map<std::string, int>;
+
+std::vector<int> readPath(
+  const Json& path, const LandmarkFile& file, const NameIndex& names, const std::string& where)
 {
   if (!path.is_array())
   {
     fail(file.fileName, where, "expected an array of landmark names, got " + shortText(path));
   }
   std::vector<int> indices;
+  // Where each landmark stands in this path, so that a repeat is found in one pass.
+  std::unordered_map<int, std::size_t> entryOf;
   for (std::size_t k = 0; k < path.size(); ++k)
   {
     const std::string entry = "entry " + std::to_string(k);
@@ -398,17 +472,18 @@ std::vector<int> readPath(const Json& path, const LandmarkFile& file, const std:
       fail(file.fileName, where, entry + " must be a landmark name, got " + shortText(path[k]));
     }
     const std::string& name = path[k].get_ref<const std::string&>();
-    const int index = file.indexOf(name);
-    if (index < 0)
+    const auto found = names.find(name);
+    if (found == names.end())
     {
       fail(file.fileName, where, entry + " names " + inQuotes(name) + ", which is not a landmark");
     }
-    const auto earlier = std::find(indices.begin(), indices.end(), index);
-    if (earlier != indices.end())
+    const int index = found->second;
+    const auto [earlier, isNew] = entryOf.emplace(index, k);
+    if (!isNew)
     {
       fail(file.fileName, where,
         "landmark " + inQuotes(name) + " appears twice (entries " +
-          std::to_string(earlier - indices.begin()) + " and " + std::to_string(k) +
+          std::to_string(earlier->second) + " and " + std::to_string(k) +
           "); a landmark may appear at most once within a path");
     }
     indices.push_back(index);
@@ -436,10 +511,15 @@ std::vector<std::vector<int>> readPaths(const Json& document, const LandmarkFile
       "\"closed_paths\" must be an array of paths (arrays of landmark names), got " +
         shortText(*paths));
   }
+  NameIndex names;
+  for (std::size_t i = 0; i < file.landmarks.size(); ++i)
+  {
+    names.emplace(file.landmarks[i].name, static_cast<int>(i));
+  }
   std::vector<std::vector<int>> result;
   for (std::size_t j = 0; j < paths->size(); ++j)
   {
-    result.push_back(readPath((*paths)[j], file, "closed path " + std::to_string(j)));
+    result.push_back(readPath((*paths)[j], file, names, "closed path " + std::to_string(j)));
   }
   return result;
 }
@@ -613,29 +693,90 @@ SurfacePoint onFace(const TriangleMesh& mesh, const LandmarkLocation& location, 
   return onTriangle(mesh, location.face, location.barycentric / location.barycentric.sum());
 }
 
+/// The first earlier landmark within `tolerance` of each landmark, found
+/// through a grid of cells as wide as the tolerance (a file may hold tens of
+/// thousands of landmarks: comparing all pairs took minutes).
 void requireDistinct(
   const TriangleMesh& mesh, const std::vector<SurfacePoint>& points, const ResolveContext& context)
 {
-  const double scale = (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
+  const Eigen::RowVector3d low = mesh.points.colwise().minCoeff();
+  const double scale = (mesh.points.colwise().maxCoeff() - low).norm();
   const double tolerance = coincidenceTolerance * scale;
-  std::vector<Eigen::Vector3d> positions;
-  for (const SurfacePoint& point : points)
+  const double cellSize = tolerance > 0.0 ? tolerance : 1.0;
+  using Cell = std::array<long long, 3>;
+  const auto cellOf = [&](const Eigen::Vector3d& x)
   {
-    positions.push_back(position(mesh, point));
-  }
-  for (std::size_t i = 0; i < positions.size(); ++i)
-  {
-    for (std::size_t j = 0; j < i; ++j)
+    Cell cell;
+    for (int k = 0; k < 3; ++k)
     {
-      if ((positions[i] - positions[j]).norm() <= tolerance)
+      cell[k] = static_cast<long long>(std::floor((x[k] - low[k]) / cellSize));
+    }
+    return cell;
+  };
+  const auto hash = [](const Cell& c)
+  { return std::hash<long long>()(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL); };
+  std::unordered_map<Cell, std::vector<int>, decltype(hash)> grid(points.size(), hash);
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    positions.push_back(position(mesh, points[i]));
+    const Cell cell = cellOf(positions[i]);
+    int earliest = -1;
+    for (long long dx = -1; dx <= 1; ++dx)
+    {
+      for (long long dy = -1; dy <= 1; ++dy)
       {
-        std::ostringstream where;
-        where << "resolves to the same point of " << context.meshName << " as landmark "
-              << inQuotes(context.file.landmarks[j].name) << " ("
-              << positions[i].transpose().format(Eigen::IOFormat(12, 0, ", ")) << ")";
-        context.fail(static_cast<int>(i), where.str());
+        for (long long dz = -1; dz <= 1; ++dz)
+        {
+          const auto found = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          if (found == grid.end())
+          {
+            continue;
+          }
+          for (const int j : found->second)
+          {
+            if ((positions[i] - positions[j]).norm() <= tolerance && (earliest < 0 || j < earliest))
+            {
+              earliest = j;
+            }
+          }
+        }
       }
     }
+    if (earliest >= 0)
+    {
+      std::ostringstream where;
+      where << "resolves to the same point of " << context.meshName << " as landmark "
+            << inQuotes(context.file.landmarks[earliest].name) << " ("
+            << positions[i].transpose().format(Eigen::IOFormat(12, 0, ", ")) << ")";
+      context.fail(static_cast<int>(i), where.str());
+    }
+    grid[cell].push_back(static_cast<int>(i));
+  }
+}
+
+/// A point landmark is snapped to the surface; one this far from the mesh
+/// (in bounding-box diagonals) is a mistake (wrong units or frame), and one
+/// far enough away overflows the squared distances the search compares.
+constexpr double farPointLimit = 10.0;
+
+void requireNearTheMesh(const TriangleMesh& mesh, const Eigen::Vector3d& point, int landmark,
+  const ResolveContext& context)
+{
+  const Eigen::Vector3d low = mesh.points.colwise().minCoeff().transpose();
+  const Eigen::Vector3d high = mesh.points.colwise().maxCoeff().transpose();
+  const double diagonal = (high - low).norm();
+  // The largest coordinate gap to the box: no squares, so no overflow.
+  const double gap = (low - point).cwiseMax(point - high).cwiseMax(0.0).maxCoeff();
+  if (!(gap <= farPointLimit * diagonal))
+  {
+    context.fail(landmark,
+      "point (" + numberText(point[0]) + ", " + numberText(point[1]) + ", " + numberText(point[2]) +
+        ") lies at least " + numberText(gap) + " from " + context.meshName + ", more than " +
+        numberText(farPointLimit) + " times its size (bounding-box diagonal " +
+        numberText(diagonal) +
+        "): a point landmark must lie on or near the surface; check its coordinates and units");
   }
 }
 } // namespace
@@ -694,13 +835,7 @@ void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
   // Reading the text back applies every rule of the format before a byte is
   // written, so a file densecorr writes is always one it reads.
   parseLandmarks(text, fileName);
-  std::ofstream out(fileName, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out)
-  {
-    throw Error(fileName + ": cannot write file");
-  }
+  writeWholeFile(fileName, text, fileName);
 }
 
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -807,6 +942,13 @@ std::vector<SurfacePoint> closestSurfacePoints(const TriangleMesh& mesh,
   std::vector<SurfacePoint> result;
   for (std::size_t i = 0; i < n; ++i)
   {
+    if (bestTriangle[i] < 0)
+    {
+      // Only a query whose squared distance to every triangle overflows, or
+      // a NaN, gets here.
+      throw Error("closestSurfacePoints: query " + std::to_string(i) +
+        " is too far from the mesh (or not a number) for its distance to be computed");
+    }
     result.push_back(onTriangle(mesh, bestTriangle[i], bestWeights[i]));
   }
   if (distances)
@@ -843,6 +985,7 @@ std::vector<SurfacePoint> resolveLandmarks(const LandmarkFile& file, Side side,
         resolved[i] = onFace(mesh, location, i, context);
         break;
       case LandmarkLocation::Kind::Point:
+        requireNearTheMesh(mesh, location.point, i, context);
         snapped.push_back(i);
         queries.push_back(location.point);
         break;

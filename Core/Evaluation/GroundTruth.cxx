@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/GroundTruth.h"
 
+#include "densecorr/FileWriting.h"
 #include "densecorr/GeodesicDistance.h"
 
 #include <Eigen/Geometry>
@@ -202,12 +203,7 @@ void writeGroundTruth(
     out << p.triangle << "," << p.barycentric[0] << "," << p.barycentric[1] << ","
         << p.barycentric[2] << "\n";
   }
-  std::ofstream file(fileName, std::ios::binary);
-  file << out.str();
-  if (!file.flush())
-  {
-    throw Error(fileName + ": cannot write the ground-truth file");
-  }
+  writeWholeFile(fileName, out.str(), fileName);
 }
 
 GroundTruthEvaluation evaluateGroundTruth(const TriangleMesh& target,

@@ -643,3 +643,81 @@ TEST(ResolveLandmarks, TwoLandmarksOnOnePointAreAnError)
   file.landmarks[1].target = faceLocation(twin, half);
   EXPECT_NE(resolveError(file, mesh).find("resolves to the same point"), std::string::npos);
 }
+
+// Hostile files (issue 11): each ends in an error that names the entry, not
+// in a crash, a stack overflow or minutes of work.
+
+TEST(ResolveLandmarks, APointFarFromTheMeshIsAnErrorNotACrash)
+{
+  const auto mesh = densecorr::testing::cgalMesh("bull");
+  for (const double far : {1e300, -1e300, 1e6})
+  {
+    const std::string message =
+      resolveError(singleLandmarkFile(pointLocation(Eigen::Vector3d(far, 0.0, 0.0))), mesh);
+    EXPECT_NE(message.find("landmark \"only\" (target): point ("), std::string::npos) << message;
+    EXPECT_NE(message.find("must lie on or near the surface"), std::string::npos) << message;
+  }
+  // Within ten diagonals it is snapped as before.
+  const Eigen::Vector3d near = 5.0 * mesh.points.colwise().maxCoeff().transpose();
+  EXPECT_EQ(resolveError(singleLandmarkFile(pointLocation(near)), mesh), "(no error)");
+}
+
+TEST(Landmarks, DeepNestingIsRejectedBeforeItIsBuilt)
+{
+  const std::string deep = std::string(75000, '[') + std::string(75000, ']');
+  const std::string message =
+    errorOf(document(R"({"name": "a", "source": )" + deep + R"(, "target": {"vertex": 0}})"));
+  EXPECT_EQ(message,
+    "pair.landmarks.json: line 1: arrays and objects nested more than 64 levels deep (a landmark "
+    "file needs 4)");
+  // Brackets inside strings are text, not nesting.
+  const std::string name = std::string(100, '[') + "\\\"" + std::string(100, '{');
+  EXPECT_EQ(errorOf(withThird(R"({"name": ")" + name + R"(", "source": {"vertex": 4},
+                               "target": {"vertex": 5}})")),
+    "(no error)");
+}
+
+TEST(Landmarks, ManyLandmarksAreCheckedInOnePass)
+{
+  // 100k landmarks and a path through all of them: the name checks used to
+  // compare every pair (27 s to reject such a file).
+  const int count = 100000;
+  std::string list, path;
+  for (int i = 0; i < count; ++i)
+  {
+    const std::string name = "l" + std::to_string(i);
+    list += std::string(i ? "," : "") + R"({"name": ")" + name + R"(", "source": {"vertex": )" +
+      std::to_string(i) + R"(}, "target": {"vertex": )" + std::to_string(i) + "}}";
+    path += std::string(i ? ",\"" : "\"") + name + "\"";
+  }
+  const auto file =
+    densecorr::parseLandmarks(document(list, R"(, "closed_paths": [[)" + path + "]]"), fileName);
+  ASSERT_EQ(file.landmarks.size(), static_cast<std::size_t>(count));
+  ASSERT_EQ(file.closedPaths.size(), 1u);
+  EXPECT_EQ(file.closedPaths[0][count - 1], count - 1);
+  EXPECT_EQ(errorOf(document(list + R"(,{"name": "l5", "source": {"vertex": 0},
+                                       "target": {"vertex": 0}})")),
+    "pair.landmarks.json: landmark \"l5\": duplicate \"name\": landmarks 5 and 100000 are both "
+    "called \"l5\"");
+  EXPECT_EQ(errorOf(document(list, R"(, "closed_paths": [[)" + path + R"(, "l7"]])")),
+    "pair.landmarks.json: closed path 0: landmark \"l7\" appears twice (entries 7 and 100000); a "
+    "landmark may appear at most once within a path");
+}
+
+TEST(ResolveLandmarks, ManyDistinctLandmarksResolveAndACoincidentOneIsFound)
+{
+  const auto mesh = densecorr::testing::cgalMesh("bull");
+  LandmarkFile file;
+  file.fileName = fileName;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    file.landmarks.push_back({"v" + std::to_string(v), vertexLocation(v), vertexLocation(v)});
+  }
+  EXPECT_EQ(resolveError(file, mesh), "(no error)");
+  file.landmarks.push_back({"again", vertexLocation(0), vertexLocation(4321)});
+  const std::string message = resolveError(file, mesh);
+  EXPECT_NE(message.find("landmark \"again\" (target): resolves to the same point of bull.off as "
+                         "landmark \"v4321\""),
+    std::string::npos)
+    << message;
+}

@@ -118,7 +118,10 @@ double edgePathLength(const TriangleMesh& mesh, const HalfedgeTopology& topology
   double best = infinity;
   while (!queue.empty() && queue.top().first < best)
   {
-    const auto [d, v] = queue.top();
+    // Not a structured binding: the lambda below uses d and v, and capturing
+    // structured bindings is C++20 (clang refuses it in C++17).
+    const double d = queue.top().first;
+    const int v = queue.top().second;
     queue.pop();
     if (d > distance[v])
     {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -40,6 +41,33 @@ double secondsSince(Clock::time_point start)
 {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
+
+/// ABFOptions::progress with the fraction done so far: tick() reports it
+/// again between the steps of one stage, so that a cancel is seen promptly.
+class Progress
+{
+public:
+  explicit Progress(const std::function<void(double)>& callback)
+    : callback_(callback)
+  {
+  }
+  void set(double fraction)
+  {
+    fraction_ = std::max(fraction_, std::min(fraction, 1.0));
+    tick();
+  }
+  void tick() const
+  {
+    if (callback_)
+    {
+      callback_(fraction_);
+    }
+  }
+
+private:
+  const std::function<void(double)>& callback_;
+  double fraction_ = 0.0;
+};
 
 /// The 3-D angles, scaled to 2 pi around interior vertices, then clamped.
 Eigen::VectorXd optimalAngles(const Eigen::VectorXd& angles3d, const Triangles& F,
@@ -75,7 +103,8 @@ struct Residual
 /// the last iterate either way.
 template <typename Factorization>
 bool preconditionedCG(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
-  const Factorization& preconditioner, double tolerance, int maxIterations, Eigen::VectorXd& x)
+  const Factorization& preconditioner, double tolerance, int maxIterations, Eigen::VectorXd& x,
+  const Progress& progress)
 {
   const double target = tolerance * b.norm();
   x = preconditioner.solve(b);
@@ -89,6 +118,7 @@ bool preconditionedCG(const Eigen::SparseMatrix<double>& A, const Eigen::VectorX
     {
       return true;
     }
+    progress.tick();
     const Eigen::VectorXd Ap = A.selfadjointView<Eigen::Lower>() * p;
     const double step = rz / p.dot(Ap);
     x += step * p;
@@ -114,8 +144,9 @@ class ABFNewton
 {
 public:
   ABFNewton(const Triangles& F, Eigen::VectorXd beta, const std::vector<int>& interiorOfVertex,
-    int interiorCount)
-    : schur_(F, interiorOfVertex, interiorCount)
+    int interiorCount, const Progress& progress)
+    : progress_(progress)
+    , schur_(F, interiorOfVertex, interiorCount)
     , beta_(std::move(beta))
     , alpha_(beta_)
     , energyCurvature_(2.0 / beta_.array().square())
@@ -172,14 +203,18 @@ public:
   std::optional<Residual> step(const Residual& current)
   {
     updateHessian();
+    progress_.tick();
     const Eigen::VectorXd rhs = assemble();
+    progress_.tick();
     Eigen::VectorXd lambdaVertex = lambdaVertex_;
     if (rhs.size() > 0 && !solve(rhs, lambdaVertex))
     {
       return std::nullopt;
     }
+    progress_.tick();
     Eigen::VectorXd lambdaTriangle(faceCount_);
     const Eigen::VectorXd delta = angleStep(lambdaVertex, lambdaTriangle);
+    progress_.tick();
     const double largestMultiplier = std::max(lambdaTriangle.cwiseAbs().maxCoeff(),
       lambdaVertex.size() > 0 ? lambdaVertex.cwiseAbs().maxCoeff() : 0.0);
     meritWeight_ = std::max(meritWeight_, 2.0 * largestMultiplier);
@@ -197,6 +232,7 @@ public:
       lambdaTriangle_ = lambdaTriangleOld + fraction * (lambdaTriangle - lambdaTriangleOld);
       lambdaVertex_ = lambdaVertexOld + fraction * (lambdaVertex - lambdaVertexOld);
       next = residual();
+      progress_.tick();
       const bool meritDecreases =
         energy() + meritWeight_ * next.constraintSum <= merit + 1e-4 * fraction * slope;
       const bool gradientDecreases =
@@ -348,7 +384,8 @@ private:
   bool solve(const Eigen::VectorXd& rhs, Eigen::VectorXd& solution)
   {
     if (factorizations_ > 0 &&
-      preconditionedCG(schur_.matrix(), rhs, solver_, reuseTolerance, reuseIterations, solution))
+      preconditionedCG(
+        schur_.matrix(), rhs, solver_, reuseTolerance, reuseIterations, solution, progress_))
     {
       return true;
     }
@@ -356,6 +393,7 @@ private:
     {
       solver_.analyzePattern(schur_.matrix());
     }
+    progress_.tick();
     solver_.factorize(schur_.matrix());
     ++factorizations_;
     if (solver_.info() != Eigen::Success)
@@ -404,6 +442,7 @@ private:
     return t;
   }
 
+  const Progress& progress_;
   detail::FaceBlockMatrix schur_;
   detail::SparseCholesky solver_;
   int factorizations_ = 0;
@@ -530,8 +569,16 @@ struct NewtonOutcome
   std::string state;
 };
 
+/// The share of flattenABF's progress that Newton's k-th iteration ends at:
+/// it usually converges in 4 to 6.
+double newtonProgress(int k)
+{
+  return 0.8 * (1.0 - std::pow(0.6, k));
+}
+
 NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boundary,
-  const Eigen::VectorXd& angles3d, const ABFOptions& options, FlattenResult& result)
+  const Eigen::VectorXd& angles3d, const ABFOptions& options, FlattenResult& result,
+  Progress& progress)
 {
   std::vector<int> interiorOfVertex(V.rows(), 0);
   for (Eigen::Index i = 0; i < boundary.size(); ++i)
@@ -546,8 +593,9 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
       interior = interiorCount++;
     }
   }
-  ABFNewton newton(
-    F, optimalAngles(angles3d, F, interiorOfVertex, options), interiorOfVertex, interiorCount);
+  ABFNewton newton(F, optimalAngles(angles3d, F, interiorOfVertex, options), interiorOfVertex,
+    interiorCount, progress);
+  progress.tick();
 
   const auto start = Clock::now();
   Residual residual = newton.residual();
@@ -561,6 +609,7 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
   {
     const std::optional<Residual> next = newton.step(residual);
     ++result.iterations;
+    progress.set(newtonProgress(result.iterations));
     outcome.solved = next.has_value();
     if (outcome.solved)
     {
@@ -603,6 +652,8 @@ std::string newtonSummary(
 FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& options)
 {
   const auto start = Clock::now();
+  Progress progress(options.progress);
+  progress.set(0.0);
   const Indices boundary = diskBoundaryLoop(F, static_cast<int>(V.rows()));
   if (!V.allFinite())
   {
@@ -610,14 +661,16 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
   }
   const Eigen::VectorXd angles3d = cornerAngles(V, F);
   FlattenResult result;
-  const NewtonOutcome newton = runNewton(V, F, boundary, angles3d, options, result);
+  const NewtonOutcome newton = runNewton(V, F, boundary, angles3d, options, result, progress);
   const std::string summary = newtonSummary(newton, result, options);
+  progress.set(newtonProgress(options.maxIterations));
   Reconstruction abf;
   abf.failure = "ABF++ gave non-finite angles";
   if (newton.angles.allFinite())
   {
     abf = reconstruct(V, F, boundary, newton.angles);
   }
+  progress.set(0.9);
   const auto accept = [&](const Reconstruction& chosen, FlattenMethod method,
                         const Eigen::VectorXd& angles, const std::string& note)
   {
@@ -627,6 +680,7 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
     result.note = note + chosen.quality.protrusionHint();
     result.smallestAreaScale = chosen.quality.smallestScale;
     result.seconds = secondsSince(start);
+    progress.set(1.0);
     return result;
   };
   if (result.converged && abf.usable())
@@ -640,6 +694,7 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
   // than LSCM's, so the one of the two that stretches less without folding
   // is kept.
   const Reconstruction lscm = reconstruct(V, F, boundary, angles3d);
+  progress.set(0.97);
   if (!lscm.failure.empty() && !abf.usable())
   {
     throw Error("flattenABF: " + summary + "; its reconstruction " + abf.describe() +

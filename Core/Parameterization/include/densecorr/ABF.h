@@ -4,6 +4,7 @@
 
 #include "densecorr/Mesh.h"
 
+#include <functional>
 #include <string>
 
 namespace densecorr
@@ -33,6 +34,14 @@ struct ABFOptions
   /// (radians), so that needles and caps get bounded weights 1/angle^2.
   double minimumAngle = 3.14159265358979323846 / 180.0;
   double maximumAngle = 3.14159265358979323846 * 179.0 / 180.0;
+  /// Called with the fraction done, in [0, 1], between all the steps of each
+  /// Newton iteration (and of its conjugate gradients, its line search) and
+  /// around the reconstructions: at least every few hundredths of a second on
+  /// a 100k-triangle part, whose sparse Cholesky factorisations, about a
+  /// tenth of a second each, are the longest stretches between calls. It may
+  /// throw densecorr::Cancelled to stop (see densecorr/Parallel.h, "Progress
+  /// and cancelling").
+  std::function<void(double)> progress;
 };
 
 /// How a flattening was made.

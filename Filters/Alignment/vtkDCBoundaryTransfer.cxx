@@ -96,6 +96,9 @@ void vtkDCBoundaryTransfer::ExecuteData(
   const int parts = static_cast<int>(pair.source.parts.size());
   std::vector<densecorr::BoundaryTransferResult> results(parts);
   std::vector<char> fromTarget(parts);
+  // transferBoundary has no progress of its own: this thread checks for an
+  // abort while the parts run, and a cancel starts no further part.
+  PartProgress progress(this, parts);
   densecorr::parallelFor(
     parts,
     [&](int p)
@@ -117,7 +120,7 @@ void vtkDCBoundaryTransfer::ExecuteData(
           std::to_string(q) + ": " + error.what());
       }
     },
-    [&](int done) { this->UpdateProgress(static_cast<double>(done) / parts); });
+    progress.Finished(), 0, progress.Poll());
 
   for (int p = 0; p < parts; ++p)
   {

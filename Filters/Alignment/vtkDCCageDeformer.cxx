@@ -271,6 +271,7 @@ void vtkDCCageDeformer::ExecuteData(
   std::vector<SplitPart> splits;
   for (int p = 0; p < parts; ++p)
   {
+    this->CheckAbortOrThrow();
     const int q = pair.pairing.targetOfSource[p];
     const auto& sourcePart = pair.source.parts[p];
     const auto& targetPart = pair.target.parts[q];

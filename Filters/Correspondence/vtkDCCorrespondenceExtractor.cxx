@@ -179,6 +179,7 @@ void vtkDCCorrespondenceExtractor::ExecuteData(
     densecorr::pairParts(densecorr::vtk::partLandmarkSets(sourceData, "source mesh"),
       densecorr::vtk::partLandmarkSets(targetData, "target mesh"), names);
   this->UpdateProgress(0.05);
+  this->CheckAbortOrThrow();
 
   densecorr::CorrespondenceOptions options;
   options.outsideTolerance = this->OutsideTolerance;

@@ -202,16 +202,19 @@ void vtkDCIsopointEvaluator::ExecuteData(
   densecorr::requireUsableMesh(target, "target_to_source");
   const densecorr::SurfacePoint seed = this->Seed(source);
   this->UpdateProgress(0.05);
+  this->CheckAbortOrThrow();
 
   const densecorr::SurfaceGeodesics geodesics(source);
   const Eigen::VectorXd distance =
     geodesics.distancesFrom(seed, coreDistanceMethod(this->DistanceMethod));
   this->UpdateProgress(0.4);
+  this->CheckAbortOrThrow();
   densecorr::IsopointOptions options;
   options.isocurves = this->NumberOfIsocurves;
   const auto result =
     densecorr::evaluateIsopoints(source, target, sourceToTarget, targetToSource, distance, options);
   this->UpdateProgress(0.6);
+  this->CheckAbortOrThrow();
 
   vtkPolyData* sourcePoints = vtkPolyData::GetData(outputVector, 0);
   std::vector<Eigen::Vector3d> positions;

@@ -113,15 +113,20 @@ void vtkDCABFFlattener::ExecuteData(
   };
   std::vector<PartFlattening> results(parts.size());
   std::vector<densecorr::vtk::PartIndex> indices(parts.size());
+  // Each part reports its progress from its own thread; this thread shows
+  // the sum and checks for an abort while they run (a cancel stops them).
+  PartProgress progress(this, static_cast<int>(parts.size()));
   densecorr::parallelFor(
     static_cast<int>(parts.size()),
     [&](int p)
     {
       indices[p] = densecorr::vtk::indexPart(mesh.triangles, mesh.vertexCount(), parts[p]);
       const densecorr::Points positions = indices[p].gather(mesh.points);
+      densecorr::ABFOptions partOptions = options;
+      partOptions.progress = progress.Part(p);
       try
       {
-        results[p].flat = densecorr::flattenABF(positions, indices[p].triangles, options);
+        results[p].flat = densecorr::flattenABF(positions, indices[p].triangles, partOptions);
       }
       catch (const densecorr::Error& error)
       {
@@ -130,7 +135,7 @@ void vtkDCABFFlattener::ExecuteData(
       results[p].distortion =
         densecorr::measureDistortion(positions, indices[p].triangles, results[p].flat.uv);
     },
-    [&](int done) { this->UpdateProgress(static_cast<double>(done) / parts.size()); });
+    progress.Finished(), 0, progress.Poll());
 
   PartTable table;
   for (std::size_t p = 0; p < parts.size(); ++p)

@@ -187,8 +187,17 @@ void vtkDCDenseCorrespondence::ExecuteData(
   // cores busy (OpenBLAS), and two side by side were measured slower.
   for (int s = 0; s < NUMBER_OF_STAGES; ++s)
   {
+    this->CheckAbortOrThrow();
     stages.Running = s;
+    stages.stage(s)->SetAbortExecute(0);
     stages.run(s);
+    if (stages.stage(s)->GetLastUpdateCancelled())
+    {
+      // Aborted through this filter (OnStageProgress): the stage must run
+      // again next time, and nothing after it runs now.
+      stages.stage(s)->Modified();
+      throw densecorr::Cancelled();
+    }
     this->RequireSuccess(s);
   }
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(stages.Extractor->GetOutput(0));
@@ -215,6 +224,12 @@ void vtkDCDenseCorrespondence::OnStageProgress(
     return;
   }
   job->UpdateProgress(progressBefore(s) + stageWeight[s] * *static_cast<double*>(data));
+  // An abort of this filter (during the update just now, or before) aborts
+  // the stage that runs now: it sees it at its next progress report.
+  if (job->GetAbortExecute())
+  {
+    job->Stages->stage(s)->AbortExecuteOn();
+  }
 }
 
 void vtkDCDenseCorrespondence::OnStageWarning(

@@ -283,19 +283,29 @@ DistanceMethod SurfaceGeodesics::resolve(DistanceMethod method) const
                                                            : DistanceMethod::Heat;
 }
 
-Eigen::VectorXd SurfaceGeodesics::distancesFrom(
-  const SurfacePoint& seed, DistanceMethod method) const
+Eigen::VectorXd SurfaceGeodesics::distancesFrom(const SurfacePoint& seed, DistanceMethod method,
+  const std::function<void(double)>& progress) const
 {
   impl_->checkPoint(seed, "seed");
+  const auto report = [&](double fraction)
+  {
+    if (progress)
+    {
+      progress(fraction);
+    }
+  };
+  report(0.0);
   // Neither method tells unreachable vertices apart (the exact one gives -1,
   // the heat method the largest double), so those of other components are
   // set to infinity here.
-  Eigen::VectorXd distance = surfaceDistances(seed, method);
+  Eigen::VectorXd distance = surfaceDistances(seed, method, report);
+  report(0.95);
   const HalfedgeTopology& topology = impl_->topology;
   const int seedEdge = seed.isVertex() ? topology.outgoing(seed.vertex) : 0;
   Indices component;
   if (seedEdge < 0 || topology.labelComponents(component) == 1)
   {
+    report(1.0);
     return distance;
   }
   const int seedFace = seed.isVertex() ? HalfedgeTopology::face(seedEdge) : seed.triangle;
@@ -310,12 +320,15 @@ Eigen::VectorXd SurfaceGeodesics::distancesFrom(
       }
     }
   }
+  report(1.0);
   return reachable;
 }
 
-Eigen::VectorXd SurfaceGeodesics::surfaceDistances(
-  const SurfacePoint& seed, DistanceMethod method) const
+Eigen::VectorXd SurfaceGeodesics::surfaceDistances(const SurfacePoint& seed, DistanceMethod method,
+  const std::function<void(double)>& progress) const
 {
+  // The loops over the vertices report every this many.
+  constexpr int reportEvery = 8192;
   CgalMesh& cgal = impl_->cgal;
   Eigen::VectorXd distance = Eigen::VectorXd::Constant(impl_->mesh.vertexCount(), infinity);
   if (resolve(method) == DistanceMethod::Exact)
@@ -330,9 +343,15 @@ Eigen::VectorXd SurfaceGeodesics::surfaceDistances(
       paths.add_source_point(nudged(cgalLocation(cgal, seed.triangle,
         impl_->mesh.triangles.row(seed.triangle).transpose(), seed.barycentric)));
     }
+    progress(0.05);
     paths.build_sequence_tree();
+    progress(0.8);
     for (const VertexIndex v : cgal.vertices())
     {
+      if (static_cast<int>(v) % reportEvery == 0)
+      {
+        progress(0.8 + 0.15 * static_cast<int>(v) / distance.size());
+      }
       if (!cgal.is_isolated(v))
       {
         distance[static_cast<int>(v)] = paths.shortest_distance_to_source_points(v).first;
@@ -349,18 +368,33 @@ Eigen::VectorXd SurfaceGeodesics::surfaceDistances(
     seed.barycentric.maxCoeff(&k);
     corner = impl_->mesh.triangles(seed.triangle, static_cast<int>(k));
   }
-  auto map = cgal.add_property_map<VertexIndex, double>("v:heat", 0.0).first;
-  HeatMethod heat(cgal);
-  heat.add_source(VertexIndex(corner));
-  heat.estimate_geodesic_distances(map);
+  // The property map is removed however this ends (a cancel included), so
+  // that the mesh is left as it was.
+  struct ScopedMap
+  {
+    CgalMesh& mesh;
+    CgalMesh::Property_map<VertexIndex, double> map;
+    ~ScopedMap() { mesh.remove_property_map(map); }
+  } scoped{cgal, cgal.add_property_map<VertexIndex, double>("v:heat", 0.0).first};
+  progress(0.05);
+  {
+    HeatMethod heat(cgal);
+    progress(0.4);
+    heat.add_source(VertexIndex(corner));
+    heat.estimate_geodesic_distances(scoped.map);
+  }
+  progress(0.9);
   for (const VertexIndex v : cgal.vertices())
   {
+    if (static_cast<int>(v) % reportEvery == 0)
+    {
+      progress(0.9 + 0.05 * static_cast<int>(v) / distance.size());
+    }
     if (!cgal.is_isolated(v))
     {
-      distance[static_cast<int>(v)] = map[v];
+      distance[static_cast<int>(v)] = scoped.map[v];
     }
   }
-  cgal.remove_property_map(map);
   return distance;
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 
 namespace densecorr
@@ -43,9 +44,14 @@ public:
   SurfaceGeodesics(SurfaceGeodesics&&) noexcept;
   SurfaceGeodesics& operator=(SurfaceGeodesics&&) noexcept;
 
-  /// #V distances from `seed` to every vertex.
-  Eigen::VectorXd distancesFrom(
-    const SurfacePoint& seed, DistanceMethod method = DistanceMethod::Automatic) const;
+  /// #V distances from `seed` to every vertex. `progress`, when given, is
+  /// called with the fraction done and may throw densecorr::Cancelled (see
+  /// densecorr/Parallel.h, "Progress and cancelling"): before and after
+  /// CGAL's computation and through the loops over the vertices; CGAL's
+  /// sequence tree (Exact) and heat solve cannot be interrupted themselves.
+  Eigen::VectorXd distancesFrom(const SurfacePoint& seed,
+    DistanceMethod method = DistanceMethod::Automatic,
+    const std::function<void(double)>& progress = {}) const;
 
   /// The exact geodesic distance between two points of the surface (infinite
   /// when they are on different components). Two points of one triangle are
@@ -61,7 +67,8 @@ public:
 
 private:
   /// distancesFrom before the vertices out of reach are set to infinity.
-  Eigen::VectorXd surfaceDistances(const SurfacePoint& seed, DistanceMethod method) const;
+  Eigen::VectorXd surfaceDistances(const SurfacePoint& seed, DistanceMethod method,
+    const std::function<void(double)>& progress) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

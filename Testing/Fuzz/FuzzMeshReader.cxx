@@ -17,6 +17,7 @@
 
 #include "densecorr/MeshValidation.h"
 
+#include <vtkLogger.h>
 #include <vtkOutputWindow.h>
 #include <vtkPolyData.h>
 
@@ -43,6 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     // VTK's readers print every complaint; they still reach the observers
     // that turn them into densecorr::Error, only the printing goes.
     vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+    // Some complaints go straight to VTK's logger.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     return true;
   }();
   (void)quiet;

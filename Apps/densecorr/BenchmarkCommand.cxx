@@ -287,18 +287,10 @@ std::string csvTable(const std::vector<CaseResult>& results)
   return out.str();
 }
 
-void writeTable(const std::string& file, const std::vector<CaseResult>& results)
+void writeTable(StagedOutput& output, const std::vector<CaseResult>& results)
 {
-  const std::filesystem::path path(file);
-  const std::string extension = path.extension().string();
-  StagedOutput output(path, StagedOutput::Kind::File);
-  std::ofstream out(output.staging(), std::ios::binary);
-  out << (extension == ".csv" ? csvTable(results) : markdownTable(results));
-  if (!out.flush())
-  {
-    throw Error(file + ": could not be written");
-  }
-  out.close();
+  const std::string extension = output.destination().extension().string();
+  output.writeText("", extension == ".csv" ? csvTable(results) : markdownTable(results));
   output.commit();
 }
 
@@ -380,6 +372,9 @@ int runBenchmark(const std::vector<std::string>& args)
     throw UsageError{"--table must name a .md or a .csv file, not '" + table + "'"};
   }
   const SuiteSize size = suiteSize(line);
+  // Both destinations are checked before the suite runs, not after.
+  const auto tableOutput =
+    table.empty() ? nullptr : std::make_unique<StagedOutput>(table, StagedOutput::Kind::File);
   BenchmarkDirectory directory(line);
   std::cerr << "generating the suite (" << line.value("size", "small") << ")" << std::endl;
   const auto suite = generateSuite(size);
@@ -399,9 +394,9 @@ int runBenchmark(const std::vector<std::string>& args)
               << std::endl;
   }
   directory.keep();
-  if (!table.empty())
+  if (tableOutput)
   {
-    writeTable(table, results);
+    writeTable(*tableOutput, results);
   }
   std::cout << markdownTable(results);
   const auto failed = std::count_if(

@@ -8,6 +8,7 @@ add_executable(densecorr
   FlattenCommand.cxx
   MapCommand.cxx
   MapPictures.cxx
+  Messages.cxx
   Output.cxx
   Pictures.cxx
   Progress.cxx

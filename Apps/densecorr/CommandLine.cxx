@@ -18,22 +18,30 @@ CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<st
       continue;
     }
     const std::string name = arg.substr(2);
-    if (flags.count(name))
-    {
-      values_[name] = "1";
-    }
-    else if (options.count(name))
-    {
-      if (i + 1 >= args.size())
-      {
-        throw UsageError{"option " + arg + " needs a value"};
-      }
-      values_[name] = args[++i];
-    }
-    else
+    if (!flags.count(name) && !options.count(name))
     {
       throw UsageError{"unknown option " + arg};
     }
+    if (values_.count(name))
+    {
+      throw UsageError{"option " + arg + " is given twice"};
+    }
+    if (flags.count(name))
+    {
+      values_[name] = "1";
+      continue;
+    }
+    if (i + 1 >= args.size())
+    {
+      throw UsageError{"option " + arg + " needs a value"};
+    }
+    const std::string& value = args[++i];
+    if (value.compare(0, 2, "--") == 0)
+    {
+      // `--output --pictures` would otherwise make a directory named --pictures.
+      throw UsageError{"option " + arg + " needs a value, not the option " + value};
+    }
+    values_[name] = value;
   }
 }
 

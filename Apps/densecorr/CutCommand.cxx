@@ -117,6 +117,13 @@ int cutOne(const CommandLine& line, Progress& progress)
   const std::string landmarks = line.required("landmarks");
   line.required("side");
   const std::string side = line.choice("side", {"source", "target"}, "source");
+  std::vector<std::pair<std::string, std::string>> outputs = {
+    {"--output", line.required("output")}};
+  if (line.has("paths"))
+  {
+    outputs.emplace_back("--paths", line.value("paths", ""));
+  }
+  requireDistinctFiles({{"MESH", line.positional()[0]}, {"--landmarks", landmarks}}, outputs);
   StagedOutput output(line.required("output"), StagedOutput::Kind::File);
   std::unique_ptr<StagedOutput> paths;
   if (line.has("paths"))
@@ -125,10 +132,10 @@ int cutOne(const CommandLine& line, Progress& progress)
   }
   const CutSide cut = cutMesh(line.positional()[0], landmarks,
     side == "source" ? vtkDCPathCutter::SOURCE : vtkDCPathCutter::TARGET, line, progress);
-  densecorr::vtk::writePolyData(cut.segmented, output.staging().string());
+  densecorr::vtk::writePolyData(cut.segmented, output.staging().string(), output.shownName());
   if (paths)
   {
-    densecorr::vtk::writePolyData(cut.paths, paths->staging().string());
+    densecorr::vtk::writePolyData(cut.paths, paths->staging().string(), paths->shownName());
     paths->commit();
   }
   output.commit();
@@ -143,6 +150,9 @@ int cutPair(const CommandLine& line, Progress& progress)
   {
     throw UsageError{"--side and --paths are for cutting one mesh; with two, both are cut"};
   }
+  requireDistinctFiles({{"SOURCE", line.positional()[0]}, {"TARGET", line.positional()[1]},
+                         {"--landmarks", landmarks}},
+    {{"--output", line.required("output")}});
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
   const CutSide source =
     cutMesh(line.positional()[0], landmarks, vtkDCPathCutter::SOURCE, line, progress);
@@ -152,10 +162,13 @@ int cutPair(const CommandLine& line, Progress& progress)
   const auto pairing =
     densecorr::pairParts(densecorr::vtk::partLandmarkSets(source.segmented, "source"),
       densecorr::vtk::partLandmarkSets(target.segmented, "target"), names);
-  densecorr::vtk::writePolyData(source.segmented, output.file("source_cut.vtp").string());
-  densecorr::vtk::writePolyData(target.segmented, output.file("target_cut.vtp").string());
-  densecorr::vtk::writePolyData(source.paths, output.file("source_paths.vtp").string());
-  densecorr::vtk::writePolyData(target.paths, output.file("target_paths.vtp").string());
+  const std::pair<vtkPolyData*, const char*> files[] = {{source.segmented, "source_cut.vtp"},
+    {target.segmented, "target_cut.vtp"}, {source.paths, "source_paths.vtp"},
+    {target.paths, "target_paths.vtp"}};
+  for (const auto& [mesh, name] : files)
+  {
+    densecorr::vtk::writePolyData(mesh, output.file(name).string(), output.shownName(name));
+  }
   output.commit();
   printSummary("source", source);
   printSummary("target", target);

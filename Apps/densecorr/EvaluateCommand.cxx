@@ -100,16 +100,6 @@ vtkSmartPointer<vtkPolyData> atTargetPositions(vtkPolyData* deformed)
   return target;
 }
 
-void writeText(const std::filesystem::path& file, const std::string& text)
-{
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  if (!out.flush())
-  {
-    throw Error(file.string() + ": could not be written");
-  }
-}
-
 /// The statistics as a JSON object; `within` adds the fractions within
 /// Kim et al.'s thresholds (meaningful for errors over sqrt(area)).
 std::string statisticsJson(const ErrorStatistics& s, const char* indent, bool within)
@@ -216,6 +206,15 @@ int runEvaluate(const std::vector<std::string>& args)
   {
     requireDisplay();
   }
+  std::vector<std::pair<std::string, std::string>> inputs = {{"--mapping", mapping.string()}};
+  for (const char* option : {"landmarks", "ground-truth"})
+  {
+    if (line.has(option))
+    {
+      inputs.emplace_back(std::string("--") + option, line.value(option, ""));
+    }
+  }
+  requireDistinctFiles(inputs, {{"--output", line.required("output")}});
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
   Progress progress;
   evaluator->SetInputData(0, densecorr::vtk::readMesh((mapping / "source_to_target.vtp").string()));
@@ -230,12 +229,13 @@ int runEvaluate(const std::vector<std::string>& args)
 
   vtkPolyData* sourcePoints = evaluator->GetOutput(0);
   vtkPolyData* deformedSource = evaluator->GetOutput(3);
-  densecorr::vtk::writePolyData(sourcePoints, output.file("source_isopoints.vtp").string());
-  densecorr::vtk::writePolyData(
-    evaluator->GetOutput(1), output.file("target_isopoints.vtp").string());
-  densecorr::vtk::writePolyData(
-    evaluator->GetOutput(2), output.file("deformed_target.vtp").string());
-  densecorr::vtk::writePolyData(deformedSource, output.file("deformed_source.vtp").string());
+  const std::pair<vtkPolyData*, const char*> meshes[] = {{sourcePoints, "source_isopoints.vtp"},
+    {evaluator->GetOutput(1), "target_isopoints.vtp"},
+    {evaluator->GetOutput(2), "deformed_target.vtp"}, {deformedSource, "deformed_source.vtp"}};
+  for (const auto& [mesh, name] : meshes)
+  {
+    densecorr::vtk::writePolyData(mesh, output.file(name).string(), output.shownName(name));
+  }
 
   const ErrorStatistics isopoints = summarizeErrors(pointValues(sourcePoints, "IsopointError"));
   const bool hasTruth = line.has("ground-truth");
@@ -255,7 +255,7 @@ int runEvaluate(const std::vector<std::string>& args)
     json << ",\n  \"ground_truth_error\": " << statisticsJson(truth, "  ", true);
   }
   json << "\n}\n";
-  writeText(output.file("summary.json"), json.str());
+  output.writeText("summary.json", json.str());
 
   std::ostringstream sorted;
   sorted << "rank,isopoint_error\n" << std::setprecision(std::numeric_limits<double>::max_digits10);
@@ -263,10 +263,10 @@ int runEvaluate(const std::vector<std::string>& args)
   {
     sorted << i << "," << isopoints.sorted[i] << "\n";
   }
-  writeText(output.file("isopoint_errors.csv"), sorted.str());
+  output.writeText("isopoint_errors.csv", sorted.str());
   if (hasTruth)
   {
-    writeText(output.file("ground_truth_cumulative.csv"), cumulativeCsv(truth));
+    output.writeText("ground_truth_cumulative.csv", cumulativeCsv(truth));
   }
 
   if (line.has("pictures"))

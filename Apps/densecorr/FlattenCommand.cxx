@@ -69,6 +69,7 @@ int runFlatten(const std::vector<std::string>& args)
   {
     throw UsageError{"expected one mesh"};
   }
+  requireDistinctFiles({{"MESH", line.positional()[0]}}, {{"--output", line.required("output")}});
   StagedOutput output(line.required("output"), StagedOutput::Kind::File);
   Progress progress;
   auto mesh = densecorr::vtk::readMesh(line.positional()[0]);
@@ -82,7 +83,8 @@ int runFlatten(const std::vector<std::string>& args)
   {
     throw Error(line.positional()[0] + ": " + flattener->GetLastError());
   }
-  densecorr::vtk::writePolyData(flattener->GetOutput(), output.staging().string());
+  densecorr::vtk::writePolyData(
+    flattener->GetOutput(), output.staging().string(), output.shownName());
   output.commit();
   printMetrics(flattener->GetOutput());
   return 0;

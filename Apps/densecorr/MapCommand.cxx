@@ -24,7 +24,6 @@
 
 #include <array>
 #include <chrono>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <utility>
@@ -211,6 +210,9 @@ int runMap(const std::vector<std::string>& args)
     throw UsageError{"expected two meshes: SOURCE and TARGET"};
   }
   const std::string landmarks = line.required("landmarks");
+  requireDistinctFiles({{"SOURCE", line.positional()[0]}, {"TARGET", line.positional()[1]},
+                         {"--landmarks", landmarks}},
+    {{"--output", line.required("output")}});
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
   const auto start = std::chrono::steady_clock::now();
   // The two meshes are read, and the two maps written, side by side: each
@@ -234,10 +236,14 @@ int runMap(const std::vector<std::string>& args)
     throw Error(job->GetLastError());
   }
   const std::array<std::pair<vtkPolyData*, std::string>, 2> maps{
-    {{job->GetSourceOutput(), output.file("source_to_target.vtp").string()},
-      {job->GetTargetOutput(), output.file("target_to_source.vtp").string()}}};
-  densecorr::parallelFor(
-    2, [&](int side) { densecorr::vtk::writePolyData(maps[side].first, maps[side].second); });
+    {{job->GetSourceOutput(), "source_to_target.vtp"},
+      {job->GetTargetOutput(), "target_to_source.vtp"}}};
+  densecorr::parallelFor(2,
+    [&](int side)
+    {
+      const auto& [mesh, name] = maps[side];
+      densecorr::vtk::writePolyData(mesh, output.file(name).string(), output.shownName(name));
+    });
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   json summary = report(job, line, seconds);
@@ -245,7 +251,7 @@ int runMap(const std::vector<std::string>& args)
   {
     summary["pictures"] = drawPictures(job, output.staging());
   }
-  std::ofstream(output.file("report.json")) << summary.dump(2) << "\n";
+  output.writeText("report.json", summary.dump(2) + "\n");
   output.commit();
   printSummary(job, summary);
   return 0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "MapPictures.h"
 
+#include "Pictures.h"
+
 #include "vtkDCDenseCorrespondence.h"
 
 #include "densecorr/Mesh.h"
@@ -10,7 +12,6 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -20,7 +21,6 @@
 #include <vtkSphereSource.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -122,18 +122,6 @@ struct Checkerboard
   double size;
 };
 
-void writePNG(vtkRenderWindow* window, const std::filesystem::path& file)
-{
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->Update();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(file.string().c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
-}
-
 /// Renders source and target side by side, each from the same direction.
 void sideBySide(vtkPolyData* source, vtkPolyData* target, const std::filesystem::path& file,
   const std::vector<vtkSmartPointer<vtkPolyData>>& sourceExtras = {},
@@ -163,7 +151,7 @@ void sideBySide(vtkPolyData* source, vtkPolyData* target, const std::filesystem:
     renderer->GetActiveCamera()->Zoom(1.25);
     window->AddRenderer(renderer);
   }
-  writePNG(window, file);
+  writeWindowPNG(window, file.string());
 }
 
 vtkSmartPointer<vtkPolyData> partColoured(vtkPolyData* segmented)
@@ -248,7 +236,7 @@ void overlaidFlattenings(
   }
   renderer->ResetCamera();
   window->AddRenderer(renderer);
-  writePNG(window, file);
+  writeWindowPNG(window, file.string());
 }
 } // namespace
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Pictures.h"
 
+#include "densecorr/FileWriting.h"
 #include "densecorr/Mesh.h"
 
 #include <vtkActor.h>
@@ -64,18 +65,7 @@ void render(vtkRenderer* renderer, const std::string& fileName)
   window->SetOffScreenRendering(1);
   window->SetSize(width, height);
   window->AddRenderer(renderer);
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> image;
-  image->SetInput(window);
-  image->ReadFrontBufferOff();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(fileName.c_str());
-  writer->SetInputConnection(image->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
-  {
-    throw Error(fileName + ": could not be written");
-  }
+  writeWindowPNG(window, fileName);
 }
 
 /// A 2-D polyline in normalized viewport coordinates; blue for the data
@@ -114,6 +104,27 @@ void requireDisplay()
     throw Error("--pictures renders with VTK, which needs an X display here: run the command "
                 "under `xvfb-run -a`, or leave out --pictures");
   }
+}
+
+void writeWindowPNG(vtkRenderWindow* window, const std::string& fileName)
+{
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> image;
+  image->SetInput(window);
+  image->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->WriteToMemoryOn();
+  writer->SetInputConnection(image->GetOutputPort());
+  writer->Write();
+  vtkUnsignedCharArray* encoded = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !encoded)
+  {
+    throw Error(fileName + ": the picture could not be encoded");
+  }
+  writeWholeFile(fileName,
+    std::string(reinterpret_cast<const char*>(encoded->GetPointer(0)),
+      static_cast<std::size_t>(encoded->GetNumberOfValues())),
+    fileName);
 }
 
 void writePlot(const std::string& fileName, const Eigen::VectorXd& x, const Eigen::VectorXd& y,

@@ -10,12 +10,17 @@
 #include <string>
 
 class vtkPolyData;
+class vtkRenderWindow;
 
 namespace densecorr::app
 {
 
 /// Throws densecorr::Error saying how to get one when there is no display.
 void requireDisplay();
+
+/// Renders `window` and writes what it shows as a PNG file, encoded in
+/// memory and written checked (a full disk is an error, not a short file).
+void writeWindowPNG(vtkRenderWindow* window, const std::string& fileName);
 
 /// A line plot of y over x (increasing x), with the ranges on the axes.
 void writePlot(const std::string& fileName, const Eigen::VectorXd& x, const Eigen::VectorXd& y,

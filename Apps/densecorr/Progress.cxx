@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Progress.h"
 
+#include "Messages.h"
+
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -47,10 +49,8 @@ void Progress::onEvent(vtkObject* caller, unsigned long event, void* self, void*
   else if (event == vtkCommand::WarningEvent && data)
   {
     progress->finish();
-    std::string text = static_cast<const char*>(data);
-    const auto start = text.find("): ");
-    std::cerr << "densecorr: warning: "
-              << (start == std::string::npos ? text : text.substr(start + 3)) << std::endl;
+    std::cerr << "densecorr: warning: " << vtkMessageText(static_cast<const char*>(data))
+              << std::endl;
   }
 }
 

@@ -3,11 +3,14 @@
 // command line. `densecorr help` lists the subcommands.
 #include "CommandLine.h"
 #include "Commands.h"
+#include "Messages.h"
+#include "Output.h"
 
 #include "densecorr/Mesh.h"
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 
@@ -88,6 +91,14 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::vector<std::string> args(argv + 2, argv + argc);
+  if (std::find_if(args.begin(), args.end(),
+        [](const std::string& arg) { return arg == "--help" || arg == "-h"; }) != args.end())
+  {
+    std::cout << command->usage;
+    return 0;
+  }
+  densecorr::app::removeStagedOutputsOnSignals();
+  densecorr::app::routeVTKMessages();
   try
   {
     return command->run(args);
@@ -102,9 +113,18 @@ int main(int argc, char* argv[])
     std::cerr << "densecorr " << command->name << ": error: " << error.what() << std::endl;
     return 1;
   }
+  catch (const std::bad_alloc&)
+  {
+    std::cerr << "densecorr " << command->name
+              << ": error: out of memory (the inputs are too large for this machine's memory)"
+              << std::endl;
+    return 1;
+  }
   catch (const std::exception& error)
   {
-    std::cerr << "densecorr " << command->name << ": internal error: " << error.what() << std::endl;
+    const std::string vtkError = densecorr::app::lastVTKError();
+    std::cerr << "densecorr " << command->name << ": internal error: " << error.what()
+              << (vtkError.empty() ? "" : " (VTK: " + vtkError + ")") << std::endl;
     return 1;
   }
 }

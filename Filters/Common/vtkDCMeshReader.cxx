@@ -29,6 +29,7 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <mutex>
 #include <new>
 #include <sstream>
 #include <stdexcept>
@@ -158,7 +159,7 @@ public:
 vtkStandardNewMacro(vtkDCCapturingOutputWindow);
 
 /// Installs a capturing output window for its lifetime (the output window is
-/// process-wide: reads are expected on one thread at a time).
+/// process-wide: one capture at a time).
 class OutputCapture
 {
 public:
@@ -549,6 +550,10 @@ vtkSmartPointer<vtkPolyData> readWithVTK(const std::string& fileName, const std:
   auto reader = vtkReaderFor(extension, fileName.c_str());
   ErrorCollector errors(reader);
   {
+    // The output window is process-wide: two reads side by side (densecorr
+    // map reads its meshes so) would restore each other's capture.
+    static std::mutex captureMutex;
+    const std::lock_guard<std::mutex> lock(captureMutex);
     OutputCapture capture([&errors](const char* text) { errors.add(text); });
     reader->Update();
   }

@@ -8,6 +8,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <iomanip>
+#include <sstream>
+
 namespace densecorr::vtk
 {
 
@@ -18,11 +21,17 @@ std::vector<std::vector<int>> trianglesOfParts(vtkPolyData* mesh)
   const vtkIdType cells = mesh->GetNumberOfCells();
   for (vtkIdType f = 0; f < cells; ++f)
   {
-    const int part = partIds ? static_cast<int>(partIds->GetComponent(f, 0)) : 0;
-    if (part < 0)
+    const double id = partIds ? partIds->GetComponent(f, 0) : 0.0;
+    // Every part has a triangle, so no id reaches the cell count: checked
+    // before the id sizes anything (a huge one grew the list past 17 GB).
+    if (!(id >= 0.0 && id < static_cast<double>(cells)))
     {
-      throw Error("cell " + std::to_string(f) + " has the negative PartId " + std::to_string(part));
+      std::ostringstream value;
+      value << std::setprecision(17) << id;
+      throw Error("cell " + std::to_string(f) + " has the PartId " + value.str() +
+        ", outside 0 to " + std::to_string(cells - 1) + " (one part at least per triangle)");
     }
+    const int part = static_cast<int>(id);
     if (part >= static_cast<int>(parts.size()))
     {
       parts.resize(part + 1);

@@ -3,12 +3,16 @@
 
 #include "vtkDCMeshReader.h"
 
+#include "densecorr/FileWriting.h"
+
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -17,6 +21,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <limits>
 
 namespace densecorr::vtk
 {
@@ -35,11 +42,21 @@ TriangleMesh toTriangleMesh(vtkPolyData* polyData, const std::string& what)
   }
   TriangleMesh mesh;
   const vtkIdType pointCount = polyData->GetNumberOfPoints();
+  if (pointCount > std::numeric_limits<int>::max())
+  {
+    throw Error(
+      what + ": " + std::to_string(pointCount) + " points are more than densecorr handles");
+  }
   mesh.points.resize(pointCount, 3);
   for (vtkIdType i = 0; i < pointCount; ++i)
   {
     double x[3];
     polyData->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      throw Error(what + ": point " + std::to_string(i) + " has a non-finite coordinate (" +
+        std::to_string(x[0]) + ", " + std::to_string(x[1]) + ", " + std::to_string(x[2]) + ")");
+    }
     mesh.points.row(i) << x[0], x[1], x[2];
   }
   vtkCellArray* polys = polyData->GetPolys();
@@ -53,6 +70,14 @@ TriangleMesh toTriangleMesh(vtkPolyData* polyData, const std::string& what)
     {
       throw Error(what + ": cell " + std::to_string(cell) + " has " + std::to_string(size) +
         " corners; triangulate the mesh first");
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= pointCount)
+      {
+        throw Error(what + ": cell " + std::to_string(cell) + " refers to point " +
+          std::to_string(ids[k]) + ", but there are " + std::to_string(pointCount) + " points");
+      }
     }
     mesh.triangles.row(cell) << static_cast<int>(ids[0]), static_cast<int>(ids[1]),
       static_cast<int>(ids[2]);
@@ -154,10 +179,13 @@ vtkSmartPointer<vtkPolyData> triangulateInOrder(vtkPolyData* input)
   return output;
 }
 
-void writePolyData(vtkPolyData* polyData, const std::string& fileName)
+void writePolyData(vtkPolyData* polyData, const std::string& fileName, const std::string& shownName)
 {
+  const std::string& name = shownName.empty() ? fileName : shownName;
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(fileName.c_str());
+  // Encoded in memory and written by densecorr: VTK's own file writing
+  // crashed on a full disk instead of failing.
+  writer->WriteToOutputStringOn();
   writer->SetInputData(polyData);
   writer->SetDataModeToBinary();
   // zlib's fastest level: the map's outputs are written in a third of the
@@ -165,22 +193,61 @@ void writePolyData(vtkPolyData* polyData, const std::string& fileName)
   writer->SetCompressionLevel(1);
   if (writer->Write() != 1 || writer->GetErrorCode() != 0)
   {
-    throw Error(fileName + ": could not be written");
+    throw Error(name + ": could not be encoded");
+  }
+  writeWholeFile(fileName, writer->GetOutputString(), name);
+}
+
+namespace
+{
+/// Throws naming the array and the first tuple with a NaN or infinity.
+void requireFiniteArrays(vtkFieldData* data, const std::string& fileName, const char* kind)
+{
+  for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = data->GetArray(a);
+    if (!array || (array->GetDataType() != VTK_DOUBLE && array->GetDataType() != VTK_FLOAT))
+    {
+      continue;
+    }
+    const int components = array->GetNumberOfComponents();
+    for (vtkIdType t = 0; t < array->GetNumberOfTuples(); ++t)
+    {
+      for (int c = 0; c < components; ++c)
+      {
+        const double value = array->GetComponent(t, c);
+        if (!std::isfinite(value))
+        {
+          throw Error(fileName + ": " + kind + " array " +
+            (array->GetName() ? array->GetName() : "(unnamed)") + " has the non-finite value " +
+            std::to_string(value) + " at index " + std::to_string(t) +
+            (components > 1 ? ", component " + std::to_string(c) : std::string()));
+        }
+      }
+    }
   }
 }
+} // namespace
 
 vtkSmartPointer<vtkPolyData> readMesh(const std::string& fileName)
 {
   vtkNew<vtkDCMeshReader> reader;
   reader->SetFileName(fileName.c_str());
-  // Errors reach the caller as an exception, not as VTK's console output.
-  reader->AddObserver(vtkCommand::ErrorEvent, vtkNew<vtkCallbackCommand>().Get());
+  // Errors reach the caller as an exception, not as VTK's console output:
+  // the reader's own, and the executive's dump of the failed request.
+  vtkNew<vtkCallbackCommand> silence;
+  reader->AddObserver(vtkCommand::ErrorEvent, silence);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, silence);
   reader->Update();
   if (*reader->GetLastError())
   {
     throw Error(reader->GetLastError());
   }
-  return reader->GetOutput();
+  vtkPolyData* mesh = reader->GetOutput();
+  requireFiniteArrays(mesh->GetPointData(), fileName, "point");
+  requireFiniteArrays(mesh->GetCellData(), fileName, "cell");
+  requireFiniteArrays(mesh->GetFieldData(), fileName, "field");
+  return mesh;
 }
 
 Indices toIndices(vtkDataArray* array)

@@ -38,8 +38,11 @@ DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> toPolyData(
 DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> triangulateInOrder(vtkPolyData* polyData);
 
 /// Writes `polyData` as XML .vtp in binary inline mode (appended mode cannot
-/// be read back by ParaView 5.11's VTK on Debian 12). Throws on failure.
-DENSECORRCOMMON_EXPORT void writePolyData(vtkPolyData* polyData, const std::string& fileName);
+/// be read back by ParaView 5.11's VTK on Debian 12). Throws on failure,
+/// naming `shownName` (the name a user knows, where fileName is a
+/// temporary; fileName when empty) and the system's reason.
+DENSECORRCOMMON_EXPORT void writePolyData(
+  vtkPolyData* polyData, const std::string& fileName, const std::string& shownName = "");
 
 /// Reads any mesh format densecorr supports, triangulated in order; throws
 /// densecorr::Error naming the file on failure.

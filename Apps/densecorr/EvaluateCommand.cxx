@@ -102,16 +102,29 @@ vtkSmartPointer<vtkPolyData> atTargetPositions(vtkPolyData* deformed)
 
 /// The statistics as a JSON object; `within` adds the fractions within
 /// Kim et al.'s thresholds (meaningful for errors over sqrt(area)).
+/// A number as JSON: JSON has no NaN or infinity (a statistic of no values
+/// is not a number), so those are null.
+std::string jsonNumber(double value)
+{
+  if (!std::isfinite(value))
+  {
+    return "null";
+  }
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
+  return out.str();
+}
+
 std::string statisticsJson(const ErrorStatistics& s, const char* indent, bool within)
 {
   std::ostringstream out;
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   out << "{\n"
       << indent << "  \"count\": " << s.count << ",\n"
-      << indent << "  \"mean\": " << s.mean << ",\n"
-      << indent << "  \"median\": " << s.median << ",\n"
-      << indent << "  \"p90\": " << s.p90 << ",\n"
-      << indent << "  \"max\": " << s.max;
+      << indent << "  \"mean\": " << jsonNumber(s.mean) << ",\n"
+      << indent << "  \"median\": " << jsonNumber(s.median) << ",\n"
+      << indent << "  \"p90\": " << jsonNumber(s.p90) << ",\n"
+      << indent << "  \"max\": " << jsonNumber(s.max);
   if (within)
   {
     out << ",\n" << indent << "  \"within\": {";
@@ -120,7 +133,7 @@ std::string statisticsJson(const ErrorStatistics& s, const char* indent, bool wi
     {
       std::ostringstream key;
       key << t;
-      out << separator << "\"" << key.str() << "\": " << s.fractionWithin(t);
+      out << separator << "\"" << key.str() << "\": " << jsonNumber(s.fractionWithin(t));
       separator = ", ";
     }
     out << "}";
@@ -246,9 +259,10 @@ int runEvaluate(const std::vector<std::string>& args)
   json << std::setprecision(std::numeric_limits<double>::max_digits10) << "{\n"
        << "  \"format\": \"densecorr-evaluation\",\n  \"version\": 1,\n"
        << "  \"isocurves\": " << evaluator->GetNumberOfIsocurves() << ",\n"
-       << "  \"seed_point\": [" << field(sourcePoints, "SeedPoint", 0) << ", "
-       << field(sourcePoints, "SeedPoint", 1) << ", " << field(sourcePoints, "SeedPoint", 2)
-       << "],\n  \"source_area\": " << area << ",\n"
+       << "  \"seed_point\": [" << jsonNumber(field(sourcePoints, "SeedPoint", 0)) << ", "
+       << jsonNumber(field(sourcePoints, "SeedPoint", 1)) << ", "
+       << jsonNumber(field(sourcePoints, "SeedPoint", 2))
+       << "],\n  \"source_area\": " << jsonNumber(area) << ",\n"
        << "  \"isopoint_error\": " << statisticsJson(isopoints, "  ", false);
   if (hasTruth)
   {

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -819,6 +820,11 @@ LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName
 
 LandmarkFile readLandmarks(const std::string& fileName)
 {
+  std::error_code error;
+  if (std::filesystem::is_directory(fileName, error))
+  {
+    throw Error(fileName + ": is a directory, not a landmark file");
+  }
   std::ifstream in(fileName, std::ios::binary);
   if (!in)
   {

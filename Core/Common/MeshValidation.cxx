@@ -412,6 +412,12 @@ std::string MeshReport::errors() const
   {
     out << "no triangles\n";
   }
+  else if (degenerateTriangles == triangles)
+  {
+    // A few flat triangles are a warning; a mesh of nothing else has no
+    // surface to flatten (its solves were singular).
+    out << "every triangle has zero area (its points are collinear or coincide)\n";
+  }
   const char* none = "";
   problemLine(
     out, "points with non-finite coordinates", nonFinitePoints, examples.nonFinitePoints, none);

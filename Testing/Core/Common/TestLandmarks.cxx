@@ -422,6 +422,17 @@ TEST(Landmarks, ReadingAMissingFileNamesIt)
   {
     EXPECT_EQ(std::string(error.what()), "/nonexistent/pair.landmarks.json: cannot open file");
   }
+  try
+  {
+    densecorr::readLandmarks(densecorr::testing::outputPath(""));
+    FAIL();
+  }
+  catch (const densecorr::Error& error)
+  {
+    EXPECT_NE(
+      std::string(error.what()).find(": is a directory, not a landmark file"), std::string::npos)
+      << error.what();
+  }
 }
 
 TEST(ClosestPointOnTriangle, EachVoronoiRegionGivesExactWeights)

@@ -272,6 +272,13 @@ TEST(MeshValidation, DegenerateTriangles)
   const TriangleMesh flat =
     makeMesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 2, 0}}, {{0, 1, 2}, {0, 2, 3}});
   EXPECT_TRUE(densecorr::validateMesh(flat).usable());
+
+  // A mesh of nothing but flat triangles has no surface: an error.
+  const TriangleMesh line =
+    makeMesh({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}}, {{0, 1, 2}, {1, 3, 2}});
+  const MeshReport lineReport = densecorr::validateMesh(line);
+  EXPECT_FALSE(lineReport.usable());
+  EXPECT_TRUE(contains(lineReport.errors(), "every triangle has zero area")) << lineReport.errors();
 }
 
 TEST(MeshValidation, DuplicateTriangles)

@@ -73,9 +73,9 @@ class MapTest(unittest.TestCase):
 
     def test_failure_leaves_the_output_untouched(self):
         output = os.path.join(self.scratch, "kept")
-        os.mkdir(output)
-        with open(os.path.join(output, "earlier.txt"), "w") as f:
-            f.write("an earlier run")
+        self.assertEqual(run_map(output).returncode, 0)
+        earlier = {name: open(os.path.join(output, name), "rb").read()
+                   for name in os.listdir(output)}
         bad = os.path.join(self.scratch, "bad.landmarks.json")
         with open(bad, "w") as f:
             f.write('{"format": "densecorr-landmarks", "version": 1, "landmarks": ['
@@ -83,7 +83,8 @@ class MapTest(unittest.TestCase):
         result = run_map(output, bad)
         self.assertEqual(result.returncode, 1)
         self.assertIn("tip", result.stderr)
-        self.assertEqual(os.listdir(output), ["earlier.txt"])
+        self.assertEqual({name: open(os.path.join(output, name), "rb").read()
+                          for name in os.listdir(output)}, earlier)
         self.assertEqual([name for name in os.listdir(self.scratch) if name.startswith(".")], [])
 
     def test_usage_errors_exit_2(self):

@@ -215,22 +215,13 @@ private:
 
 TriangleMesh readOBJ(std::istream& in, const std::string& name)
 {
-  return detail::guardMemory(name,
-    [&]
-    {
-      const std::string data = detail::readAll(in);
-      return OBJParser(data, name).parse();
-    });
+  return detail::guardMemory(name, [&] { return OBJParser(detail::readAll(in), name).parse(); });
 }
 
 TriangleMesh readOBJ(const std::string& fileName)
 {
-  return detail::guardMemory(fileName,
-    [&]
-    {
-      const std::string data = detail::readFile(fileName);
-      return OBJParser(data, fileName).parse();
-    });
+  return detail::guardMemory(
+    fileName, [&] { return OBJParser(detail::readFile(fileName), fileName).parse(); });
 }
 
 } // namespace densecorr

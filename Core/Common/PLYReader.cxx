@@ -705,22 +705,13 @@ private:
 
 TriangleMesh readPLY(std::istream& in, const std::string& name)
 {
-  return detail::guardMemory(name,
-    [&]
-    {
-      const std::string data = detail::readAll(in);
-      return PLYParser(data, name).parse();
-    });
+  return detail::guardMemory(name, [&] { return PLYParser(detail::readAll(in), name).parse(); });
 }
 
 TriangleMesh readPLY(const std::string& fileName)
 {
-  return detail::guardMemory(fileName,
-    [&]
-    {
-      const std::string data = detail::readFile(fileName);
-      return PLYParser(data, fileName).parse();
-    });
+  return detail::guardMemory(
+    fileName, [&] { return PLYParser(detail::readFile(fileName), fileName).parse(); });
 }
 
 } // namespace densecorr

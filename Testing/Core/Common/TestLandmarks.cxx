@@ -690,9 +690,10 @@ TEST(Landmarks, DeepNestingIsRejectedBeforeItIsBuilt)
 
 TEST(Landmarks, ManyLandmarksAreCheckedInOnePass)
 {
-  // 100k landmarks and a path through all of them: the name checks used to
-  // compare every pair (27 s to reject such a file).
-  const int count = 100000;
+  // 20k landmarks and a path through all of them: the name checks used to
+  // compare every pair (27 s to reject 100k; bin/BenchmarkLandmarks gives
+  // the figures now).
+  const int count = 20000;
   std::string list, path;
   for (int i = 0; i < count; ++i)
   {
@@ -708,10 +709,10 @@ TEST(Landmarks, ManyLandmarksAreCheckedInOnePass)
   EXPECT_EQ(file.closedPaths[0][count - 1], count - 1);
   EXPECT_EQ(errorOf(document(list + R"(,{"name": "l5", "source": {"vertex": 0},
                                        "target": {"vertex": 0}})")),
-    "pair.landmarks.json: landmark \"l5\": duplicate \"name\": landmarks 5 and 100000 are both "
+    "pair.landmarks.json: landmark \"l5\": duplicate \"name\": landmarks 5 and 20000 are both "
     "called \"l5\"");
   EXPECT_EQ(errorOf(document(list, R"(, "closed_paths": [[)" + path + R"(, "l7"]])")),
-    "pair.landmarks.json: closed path 0: landmark \"l7\" appears twice (entries 7 and 100000); a "
+    "pair.landmarks.json: closed path 0: landmark \"l7\" appears twice (entries 7 and 20000); a "
     "landmark may appear at most once within a path");
 }
 

@@ -97,6 +97,22 @@ class OutputTest(ScratchTest):
         self.assertIn(os.path.join(out, ""), result.stderr)
         self.assertFalse(os.path.exists(out))
 
+    def test_a_really_full_disk_is_an_error_and_commits_nothing(self):
+        disk = self.path("disk")
+        os.mkdir(disk)
+        mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", disk],
+                                 capture_output=True)
+        if mounted.returncode != 0:
+            self.skipTest("no 1 MB file system could be mounted here (needs root): the "
+                          "RLIMIT_FSIZE test stands for it")
+        try:
+            out = os.path.join(disk, "out")
+            result = run("map", *HEADS[:2], "--landmarks", HEADS[2], "--output", out)
+            self.assertFailsCleanly(result, "could not be written (No space left on device)")
+            self.assertEqual(os.listdir(disk), [])
+        finally:
+            subprocess.run(["umount", disk], check=True)
+
     def test_an_unwritable_directory_is_named(self):
         locked = self.path("locked")
         os.mkdir(locked, 0o555)

@@ -40,6 +40,7 @@ if(DENSECORR_CORE_ONLY)
   set(DENSECORR_USE_PARAVIEW OFF)
   set(DENSECORR_WRAP_PYTHON OFF)
   add_subdirectory(Core)
+  densecorr_sanitizer_exceptions()
   if(DENSECORR_BUILD_TESTING)
     enable_testing()
     add_subdirectory(Testing)
@@ -69,6 +70,7 @@ if(DENSECORR_WRAP_PYTHON)
 endif()
 
 add_subdirectory(Core)
+densecorr_sanitizer_exceptions()
 
 # The VTK modules: one per area of the pipeline, each a thin adapter over Core.
 vtk_module_find_modules(densecorr_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")

@@ -39,6 +39,9 @@ if(DENSECORR_FUZZ)
 endif()
 
 if(densecorr_sanitize)
+  if(CMAKE_VERSION VERSION_LESS 3.18)
+    message(FATAL_ERROR "sanitizer builds need CMake >= 3.18 (densecorr_sanitizer_exceptions)")
+  endif()
   add_compile_options(-fsanitize=${densecorr_sanitize} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${densecorr_sanitize})
   if(densecorr_sanitize MATCHES "undefined")
@@ -101,3 +104,22 @@ if(densecorr_sanitize)
     "ASAN_OPTIONS=${densecorr_asan_options}:detect_leaks=0"
     "UBSAN_OPTIONS=${densecorr_ubsan_options}")
 endif()
+
+# densecorr_sanitizer_exceptions(): called once DenseCorrCore exists. Checks
+# turned off for single files, each for a bug of a third-party header that
+# the file instantiates (not a bug of ours), with the reason:
+# - GeodesicDistance.cxx, UBSan "bool": CGAL 5.5.1's Eigen_sparse_matrix
+#   default constructor leaves m_is_symmetric uninitialised and its swap()
+#   (CGAL/Eigen_sparse_matrix.h:107) copies it, which the heat method
+#   (Heat_method_3/Surface_mesh_geodesic_distances_3.h:522, :590) does on
+#   every build: "load of value 102, which is not a valid value for type
+#   'bool'". A runtime suppression cannot catch it (the report is an abort
+#   and the innermost frame is std::swap<bool>). Every other check stays on.
+function(densecorr_sanitizer_exceptions)
+  if(DENSECORR_SANITIZERS MATCHES "undefined")
+    set_source_files_properties(
+      "${PROJECT_SOURCE_DIR}/Core/Evaluation/GeodesicDistance.cxx"
+      TARGET_DIRECTORY DenseCorrCore
+      PROPERTIES COMPILE_OPTIONS "-fno-sanitize=bool")
+  endif()
+endfunction()

@@ -26,7 +26,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -240,6 +243,159 @@ unsigned long long legacyTypeSize(const std::string& type)
 /// Checks what a legacy .vtk file's text declares before VTK allocates from
 /// it: a polydata dataset, and every count (points, cells, attributes, field
 /// arrays) within what the file's size can hold.
+/// Reads the integers of a legacy cell section from `data` at `position`:
+/// ascii tokens, or big-endian binary values of `bytes` each (4 or 8).
+class LegacyIntegers
+{
+public:
+  LegacyIntegers(const std::string& data, std::size_t position, bool binary)
+    : Data(data)
+    , Position(position)
+    , Binary(binary)
+  {
+  }
+
+  /// The next value; false at the end of the data or on a non-integer.
+  bool Next(int bytes, long long& value)
+  {
+    if (this->Binary)
+    {
+      if (this->Position + bytes > this->Data.size())
+      {
+        return false;
+      }
+      unsigned long long bits = 0;
+      for (int b = 0; b < bytes; ++b)
+      {
+        bits = (bits << 8) | static_cast<unsigned char>(this->Data[this->Position++]);
+      }
+      value = bytes == 4 ? static_cast<long long>(static_cast<std::int32_t>(bits))
+                         : static_cast<long long>(bits);
+      return true;
+    }
+    this->SkipSpace();
+    const char* begin = this->Data.c_str() + this->Position;
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtoll(begin, &end, 10);
+    if (end == begin || errno == ERANGE)
+    {
+      return false;
+    }
+    this->Position += static_cast<std::size_t>(end - begin);
+    return true;
+  }
+
+  /// The next word (an ascii keyword between binary blocks), or "".
+  std::string Word()
+  {
+    this->SkipSpace();
+    const std::size_t begin = this->Position;
+    while (this->Position < this->Data.size() &&
+      !std::isspace(static_cast<unsigned char>(this->Data[this->Position])))
+    {
+      ++this->Position;
+    }
+    return this->Data.substr(begin, this->Position - begin);
+  }
+
+  /// Past the end of the current line (binary blocks start on the next).
+  void SkipLine()
+  {
+    const std::size_t newline = this->Data.find('\n', this->Position);
+    this->Position = newline == std::string::npos ? this->Data.size() : newline + 1;
+  }
+
+  std::size_t Position;
+
+private:
+  void SkipSpace()
+  {
+    while (this->Position < this->Data.size() &&
+      std::isspace(static_cast<unsigned char>(this->Data[this->Position])))
+    {
+      ++this->Position;
+    }
+  }
+  const std::string& Data;
+  bool Binary;
+};
+
+/// Checks a legacy cell section (VERTICES, POLYGONS, ...) before VTK reads
+/// it: VTK trusts each cell's point count and read far past the section on
+/// a damaged one (a SIGSEGV found by fuzzing). Handles the classic layout
+/// (count, ids, count, ids ...: `size` values in all) and the 5.1 one
+/// (OFFSETS then CONNECTIVITY arrays). Returns where the section ends.
+std::size_t checkLegacyCells(const std::string& data, std::size_t start, bool binary,
+  long long count, long long size, const std::function<void(const std::string&)>& fail)
+{
+  LegacyIntegers values(data, start, binary);
+  const std::size_t keywordAt = values.Position;
+  if (upper(values.Word()) == "OFFSETS")
+  {
+    // 5.1: `count` offsets, the last of which is `size`, the connectivity's length.
+    const int bytes = upper(values.Word()) == "VTKTYPEINT32" ? 4 : 8;
+    values.SkipLine();
+    long long previous = 0;
+    for (long long k = 0; k < count; ++k)
+    {
+      long long offset = 0;
+      if (!values.Next(bytes, offset) || offset < previous || (k == 0 && offset != 0))
+      {
+        fail("has damaged cell offsets (offset " + std::to_string(k) + ")");
+      }
+      previous = offset;
+    }
+    if (count > 0 && previous != size)
+    {
+      fail("has offsets that end at " + std::to_string(previous) + ", not at the " +
+        std::to_string(size) + " connectivity entries it declares");
+    }
+    if (upper(values.Word()) != "CONNECTIVITY")
+    {
+      fail("has no CONNECTIVITY array after its offsets");
+    }
+    const int connectivityBytes = upper(values.Word()) == "VTKTYPEINT32" ? 4 : 8;
+    values.SkipLine();
+    long long id = 0;
+    for (long long k = 0; k < size; ++k)
+    {
+      if (!values.Next(connectivityBytes, id))
+      {
+        fail("ends before its " + std::to_string(size) + " connectivity entries");
+      }
+    }
+    return values.Position;
+  }
+  values.Position = keywordAt;
+  long long used = 0;
+  for (long long cell = 0; cell < count; ++cell)
+  {
+    long long corners = 0;
+    if (!values.Next(4, corners) || corners < 0 || corners >= size - used)
+    {
+      fail("has a damaged cell " + std::to_string(cell) + " (a point count of " +
+        std::to_string(corners) + " where " + std::to_string(size - used - 1) +
+        " entries are left)");
+    }
+    for (long long k = 0; k < corners; ++k)
+    {
+      long long id = 0;
+      if (!values.Next(4, id))
+      {
+        fail("ends inside cell " + std::to_string(cell));
+      }
+    }
+    used += corners + 1;
+  }
+  if (used != size)
+  {
+    fail(
+      "declares " + std::to_string(size) + " entries but its cells hold " + std::to_string(used));
+  }
+  return values.Position;
+}
+
 void checkLegacyHeader(const std::string& fileName, const std::string& data)
 {
   std::istringstream lines(data);
@@ -332,6 +488,11 @@ void checkLegacyHeader(const std::string& fileName, const std::string& data)
       {
         tooLarge();
       }
+      // At the end of the text (no line after this one) tellg() is -1.
+      const std::streamoff here = lines.tellg();
+      const auto end = checkLegacyCells(
+        data, here < 0 ? data.size() : static_cast<std::size_t>(here), binary, first, second, fail);
+      lines.seekg(static_cast<std::streamoff>(end));
     }
     else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && words.size() >= 2)
     {

@@ -125,6 +125,50 @@ TEST(vtkDCMeshReaderHostileInput, LegacyHeadersWithHugeCountsFailAtOnce)
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
 }
 
+TEST(vtkDCMeshReaderHostileInput, LegacyCellCountsAreCheckedBeforeVTKReadsThem)
+{
+  // VTK trusts each cell's point count: a damaged one (found by fuzzing) made
+  // it read far past the section, a SIGSEGV.
+  const std::string header = "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+                             "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::string ascii = outputPath("bad_cell.vtk");
+  writeFile(ascii, header + "POLYGONS 2 8\n3 0 1 2\n9 0 1 2\n");
+  EXPECT_EQ(readError(ascii),
+    ascii +
+      ":7: damaged legacy VTK file: 'POLYGONS 2 8' has a damaged cell 1 (a point count of 9 "
+      "where 3 entries are left)");
+  std::string binary = "# vtk DataFile Version 3.0\nx\nBINARY\nDATASET POLYDATA\n"
+                       "POINTS 3 float\n" +
+    std::string(36, '\0') + "\nPOLYGONS 1 4\n";
+  for (const unsigned char count : {3, 0x30})
+  {
+    std::string cells =
+      binary + std::string(3, '\0') + static_cast<char>(count) + std::string(12, '\0') + "\n";
+    const std::string file = outputPath("bad_binary_cell.vtk");
+    writeFile(file, cells);
+    const std::string message = readError(file);
+    if (count == 3)
+    {
+      EXPECT_EQ(message.find("damaged"), std::string::npos) << message;
+    }
+    else
+    {
+      EXPECT_EQ(message,
+        file +
+          ":7: damaged legacy VTK file: 'POLYGONS 1 4' has a damaged cell 0 (a point count of "
+          "48 where 3 entries are left)");
+    }
+  }
+  const std::string offsets = outputPath("bad_offsets.vtk");
+  writeFile(offsets,
+    "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\nPOINTS 3 float\n0 0 0 1 0 0 0 1 0\n"
+    "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 5\nCONNECTIVITY vtktypeint64\n0 1 2\n");
+  EXPECT_EQ(readError(offsets),
+    offsets +
+      ":7: damaged legacy VTK file: 'POLYGONS 2 3' has offsets that end at 5, not at the 3 "
+      "connectivity entries it declares");
+}
+
 TEST(vtkDCMeshReaderHostileInput, LegacyFilesOfOtherDatasetsOrOutOfRangeIdsAreRejected)
 {
   const std::string grid = outputPath("grid.vtk");

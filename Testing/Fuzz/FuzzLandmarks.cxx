@@ -56,8 +56,8 @@ void checkResolved(const std::vector<densecorr::SurfacePoint>& points,
     const auto& p = points[i];
     if (p.triangle < 0 || p.triangle >= mesh.triangleCount())
     {
-      finding("landmark " + std::to_string(i) + " resolved to triangle " +
-        std::to_string(p.triangle));
+      finding(
+        "landmark " + std::to_string(i) + " resolved to triangle " + std::to_string(p.triangle));
     }
     if (p.vertex >= mesh.vertexCount() ||
       (p.vertex >= 0 && (mesh.triangles.row(p.triangle).array() != p.vertex).all()))
@@ -82,8 +82,8 @@ void checkResolved(const std::vector<densecorr::SurfacePoint>& points,
     }
     if (std::isnan(snapDistances[i]) || snapDistances[i] < 0.0)
     {
-      finding("landmark " + std::to_string(i) + " has snap distance " +
-        std::to_string(snapDistances[i]));
+      finding(
+        "landmark " + std::to_string(i) + " has snap distance " + std::to_string(snapDistances[i]));
     }
   }
 }
@@ -115,8 +115,8 @@ void checkRoundTrip(const LandmarkFile& file)
   }
   catch (const densecorr::Error& error)
   {
-    finding(std::string("writeLandmarks refused a file that parseLandmarks accepted: ") +
-      error.what());
+    finding(
+      std::string("writeLandmarks refused a file that parseLandmarks accepted: ") + error.what());
   }
   LandmarkFile back;
   try
@@ -135,8 +135,7 @@ void checkRoundTrip(const LandmarkFile& file)
   {
     const auto& a = file.landmarks[i];
     const auto& b = back.landmarks[i];
-    if (a.name != b.name || !sameLocation(a.source, b.source) ||
-      !sameLocation(a.target, b.target))
+    if (a.name != b.name || !sameLocation(a.source, b.source) || !sameLocation(a.target, b.target))
     {
       finding("the round trip changed landmark " + std::to_string(i) + " ('" + a.name + "')");
     }
@@ -170,8 +169,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     {
       if (index < 0 || index >= count)
       {
-        finding("a closed path names landmark " + std::to_string(index) + " of " +
-          std::to_string(count));
+        finding(
+          "a closed path names landmark " + std::to_string(index) + " of " + std::to_string(count));
       }
     }
   }

@@ -28,7 +28,7 @@
 
 namespace
 {
-const char* const extensions[] = { ".off", ".ply", ".stl", ".obj", ".vtk", ".vtp" };
+const char* const extensions[] = {".off", ".ply", ".stl", ".obj", ".vtk", ".vtp"};
 constexpr std::size_t extensionCount = sizeof(extensions) / sizeof(extensions[0]);
 
 bool startsWith(const std::string& text, const char* prefix)
@@ -79,8 +79,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   catch (const densecorr::Error& error)
   {
-    std::fprintf(stderr, "FuzzMeshReader: readMesh returned an unusable %s mesh: %s\n",
-      extension, error.what());
+    std::fprintf(stderr, "FuzzMeshReader: readMesh returned an unusable %s mesh: %s\n", extension,
+      error.what());
     std::abort();
   }
   return 0;

@@ -49,8 +49,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
   if (!report.usable())
   {
-    std::fprintf(stderr, "requireUsableMesh accepted an unusable mesh:\n%s\n",
-      report.errors().c_str());
+    std::fprintf(
+      stderr, "requireUsableMesh accepted an unusable mesh:\n%s\n", report.errors().c_str());
     std::abort();
   }
   (void)report.summary();

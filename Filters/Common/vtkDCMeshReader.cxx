@@ -396,6 +396,272 @@ std::size_t checkLegacyCells(const std::string& data, std::size_t start, bool bi
   return values.Position;
 }
 
+/// Walks a legacy VTK file's sections as vtkPolyDataReader reads them,
+/// token by token, binary blocks skipped by their exact size, and accepts
+/// only what it understands: VTK trusts the file (a damaged cell count or
+/// field block made it read past its data or dereference null: SIGSEGVs
+/// found by fuzzing), so nothing it would misread reaches it.
+class LegacyWalker
+{
+public:
+  LegacyWalker(const std::string& fileName, const std::string& data, bool binary)
+    : FileName(fileName)
+    , Data(data)
+    , Binary(binary)
+  {
+  }
+
+  void Walk(std::size_t position)
+  {
+    this->Position = position;
+    long long attributeCount = 0;
+    for (std::string keyword = this->Section(); !keyword.empty(); keyword = this->Section())
+    {
+      keyword = upper(keyword);
+      if (keyword == "POINTS")
+      {
+        const long long count = this->Count();
+        this->Values(3, count, this->Type());
+      }
+      else if (keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
+        keyword == "TRIANGLE_STRIPS")
+      {
+        const long long count = this->Count();
+        const long long size = this->Count();
+        if (this->Binary)
+        {
+          this->SkipLine();
+        }
+        this->Position = checkLegacyCells(this->Data, this->Position, this->Binary, count, size,
+          [this](const std::string& why) { this->Fail(why); });
+      }
+      else if (keyword == "POINT_DATA" || keyword == "CELL_DATA")
+      {
+        attributeCount = this->Count();
+      }
+      else if (keyword == "FIELD")
+      {
+        this->Token(); // the field's name
+        this->Field(this->Count());
+      }
+      else
+      {
+        this->Attribute(keyword, attributeCount);
+      }
+    }
+  }
+
+private:
+  /// One attribute of POINT_DATA or CELL_DATA (`count` tuples).
+  void Attribute(const std::string& keyword, long long count)
+  {
+    if (keyword == "SCALARS")
+    {
+      this->Token();
+      const std::string type = this->Type();
+      // An optional component count, then LOOKUP_TABLE name.
+      std::string next = this->Token();
+      long long components = 1;
+      if (upper(next) != "LOOKUP_TABLE")
+      {
+        if (!parseCount(next, components) || components < 1 || components > 4)
+        {
+          this->Fail("has SCALARS with " + next.substr(0, 20) + " components (1 to 4)");
+        }
+        next = this->Token();
+      }
+      if (upper(next) != "LOOKUP_TABLE")
+      {
+        this->Fail("has SCALARS without a LOOKUP_TABLE line");
+      }
+      this->Token();
+      this->Values(components, count, type);
+    }
+    else if (keyword == "COLOR_SCALARS")
+    {
+      this->Token();
+      const long long components = this->Count();
+      this->Values(components, count, this->Binary ? "unsigned_char" : "float");
+    }
+    else if (keyword == "LOOKUP_TABLE")
+    {
+      this->Token();
+      this->Values(4, this->Count(), this->Binary ? "unsigned_char" : "float");
+    }
+    else if (keyword == "VECTORS" || keyword == "NORMALS" || keyword == "TENSORS" ||
+      keyword == "TENSORS6" || keyword == "GLOBAL_IDS" || keyword == "PEDIGREE_IDS")
+    {
+      const bool ids = keyword == "GLOBAL_IDS" || keyword == "PEDIGREE_IDS";
+      const long long components = keyword == "TENSORS" ? 9
+        : keyword == "TENSORS6"                         ? 6
+        : ids                                           ? 1
+                                                        : 3;
+      this->Token();
+      this->Values(components, count, this->Type());
+    }
+    else if (keyword == "TEXTURE_COORDINATES")
+    {
+      this->Token();
+      const long long dimension = this->Count();
+      this->Values(dimension, count, this->Type());
+    }
+    else
+    {
+      this->Fail("holds '" + keyword.substr(0, 40) +
+        "', which is not a section of a legacy POLYDATA file densecorr reads (POINTS, "
+        "VERTICES, LINES, POLYGONS, TRIANGLE_STRIPS, POINT_DATA, CELL_DATA, FIELD and the "
+        "attributes SCALARS, COLOR_SCALARS, LOOKUP_TABLE, VECTORS, NORMALS, TENSORS, "
+        "TEXTURE_COORDINATES, GLOBAL_IDS, PEDIGREE_IDS)");
+    }
+  }
+
+  void Field(long long arrays)
+  {
+    for (long long a = 0; a < arrays; ++a)
+    {
+      this->Section(); // the array's name
+      const long long components = this->Count();
+      const long long tuples = this->Count();
+      this->Values(components, tuples, this->Type());
+    }
+  }
+
+  /// `components` x `tuples` values of `type`, and the METADATA block that
+  /// VTK 9 may write after them.
+  void Values(long long components, long long tuples, const std::string& type)
+  {
+    const unsigned long long size = legacyTypeSize(type);
+    if (size == 0)
+    {
+      this->Fail("has values of type '" + type.substr(0, 20) +
+        "', which densecorr does not read (numbers only)");
+    }
+    if (components < 0 || tuples < 0 ||
+      (components > 0 && !fits(tuples, 1, this->Data.size() / components)))
+    {
+      this->Fail("promises more values than the file can hold");
+    }
+    const long long count = components * tuples;
+    if (this->Binary)
+    {
+      this->SkipLine();
+      const unsigned long long bytes = upper(type) == "BIT"
+        ? (static_cast<unsigned long long>(count) + 7) / 8
+        : static_cast<unsigned long long>(count) * size;
+      if (bytes > this->Data.size() - this->Position)
+      {
+        this->Fail("ends inside its binary data");
+      }
+      this->Position += bytes;
+    }
+    else
+    {
+      for (long long k = 0; k < count; ++k)
+      {
+        const std::string value = this->Token();
+        char* end = nullptr;
+        std::strtod(value.c_str(), &end);
+        if (value.empty() || *end != '\0')
+        {
+          this->Fail(value.empty() ? "ends inside its data"
+                                   : "has '" + value.substr(0, 20) + "' where a number belongs");
+        }
+      }
+    }
+    const std::size_t before = this->Position;
+    if (upper(this->Token()) == "METADATA")
+    {
+      // Lines up to a blank one (INFORMATION entries, COMPONENT_NAMES).
+      this->SkipLine();
+      while (this->Position < this->Data.size())
+      {
+        const std::size_t newline = this->Data.find('\n', this->Position);
+        const std::size_t lineEnd = newline == std::string::npos ? this->Data.size() : newline;
+        const bool blank = this->Data.find_first_not_of(" \t\r", this->Position) >= lineEnd;
+        this->Position = newline == std::string::npos ? this->Data.size() : newline + 1;
+        if (blank)
+        {
+          break;
+        }
+      }
+    }
+    else
+    {
+      this->Position = before;
+    }
+  }
+
+  std::string Token()
+  {
+    while (this->Position < this->Data.size() &&
+      std::isspace(static_cast<unsigned char>(this->Data[this->Position])))
+    {
+      ++this->Position;
+    }
+    const std::size_t begin = this->Position;
+    while (this->Position < this->Data.size() &&
+      !std::isspace(static_cast<unsigned char>(this->Data[this->Position])))
+    {
+      ++this->Position;
+    }
+    return this->Data.substr(begin, this->Position - begin);
+  }
+
+  long long Count()
+  {
+    const std::string token = this->Token();
+    long long value = 0;
+    if (!parseCount(token, value) || value < 0)
+    {
+      this->Fail("has '" + token.substr(0, 20) + "' where a count belongs");
+    }
+    if (!fits(value, 1, this->Data.size()))
+    {
+      this->Fail("promises more than the " + std::to_string(this->Data.size()) +
+        " bytes of the file can hold");
+    }
+    return value;
+  }
+
+  std::string Type() { return this->Token(); }
+
+  void SkipLine()
+  {
+    const std::size_t newline = this->Data.find('\n', this->Position);
+    this->Position = newline == std::string::npos ? this->Data.size() : newline + 1;
+  }
+
+  /// The next token, which starts a section (or a field array): messages
+  /// quote its line.
+  std::string Section()
+  {
+    const std::string token = this->Token();
+    this->SectionStart = this->Position - token.size();
+    return token;
+  }
+
+  [[noreturn]] void Fail(const std::string& why) const
+  {
+    const auto start = this->Data.begin() + static_cast<std::ptrdiff_t>(this->SectionStart);
+    const std::size_t line = 1 + std::count(this->Data.begin(), start, '\n');
+    const std::size_t end = std::min(this->Data.find('\n', this->SectionStart),
+      std::min(this->Data.size(), this->SectionStart + 80));
+    std::string text = this->Data.substr(this->SectionStart, end - this->SectionStart);
+    while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back())))
+    {
+      text.pop_back();
+    }
+    throw densecorr::Error(this->FileName + ":" + std::to_string(line) +
+      ": damaged legacy VTK file: '" + text + "' " + why);
+  }
+
+  const std::string& FileName;
+  const std::string& Data;
+  bool Binary;
+  std::size_t Position = 0;
+  std::size_t SectionStart = 0;
+};
+
 void checkLegacyHeader(const std::string& fileName, const std::string& data)
 {
   std::istringstream lines(data);
@@ -417,138 +683,27 @@ void checkLegacyHeader(const std::string& fileName, const std::string& data)
       ": the third line of a legacy VTK file must say ASCII or BINARY, not '" + line.substr(0, 80) +
       "'");
   }
-  const bool binary = mode == "BINARY";
-  const unsigned long long size = data.size();
-  // An ascii value takes at least 2 bytes (a digit and a separator).
-  const auto valueBytes = [&](unsigned long long binaryBytes)
-  { return binary ? binaryBytes : 2ull; };
-  bool sawDataset = false;
-  long long attributeCount = -1;
-  int number = 3;
-  while (std::getline(lines, line))
+  std::string dataset;
+  while (dataset.find_first_not_of(" \t\r") == std::string::npos && std::getline(lines, dataset))
   {
-    ++number;
-    std::istringstream tokens(line);
-    std::vector<std::string> words;
-    for (std::string word; words.size() < 5 && tokens >> word;)
-    {
-      words.push_back(word);
-    }
-    if (words.empty())
-    {
-      continue;
-    }
-    const std::string keyword = upper(words[0]);
-    const auto fail = [&](const std::string& why)
-    {
-      throw densecorr::Error(fileName + ":" + std::to_string(number) +
-        ": damaged legacy VTK file: '" + line.substr(0, 80) + "' " + why);
-    };
-    const auto tooLarge = [&]()
-    { fail("promises more than the " + std::to_string(size) + " bytes of the file can hold"); };
-    long long first = 0;
-    long long second = 0;
-    if (!sawDataset)
-    {
-      if (keyword != "DATASET")
-      {
-        throw densecorr::Error(fileName + ":" + std::to_string(number) +
-          ": expected 'DATASET POLYDATA' in the legacy VTK header, found '" + line.substr(0, 80) +
-          "'");
-      }
-      if (words.size() < 2 || upper(words[1]) != "POLYDATA")
-      {
-        throw densecorr::Error(fileName + ": holds a legacy VTK DATASET " +
-          (words.size() < 2 ? std::string("(none)") : words[1]) +
-          "; densecorr reads only POLYDATA meshes");
-      }
-      sawDataset = true;
-    }
-    else if (keyword == "POINTS" && words.size() >= 3)
-    {
-      const unsigned long long typeSize = legacyTypeSize(words[2]);
-      if (!parseCount(words[1], first) || typeSize == 0)
-      {
-        fail("is not 'POINTS count type'");
-      }
-      if (!fits(first, 3 * valueBytes(typeSize), size))
-      {
-        tooLarge();
-      }
-    }
-    else if ((keyword == "VERTICES" || keyword == "LINES" || keyword == "POLYGONS" ||
-               keyword == "TRIANGLE_STRIPS") &&
-      words.size() >= 3)
-    {
-      if (!parseCount(words[1], first) || !parseCount(words[2], second))
-      {
-        fail("is not '" + keyword + " count size'");
-      }
-      if (!fits(first, valueBytes(4), size) || !fits(second, valueBytes(4), size))
-      {
-        tooLarge();
-      }
-      // At the end of the text (no line after this one) tellg() is -1.
-      const std::streamoff here = lines.tellg();
-      const auto end = checkLegacyCells(
-        data, here < 0 ? data.size() : static_cast<std::size_t>(here), binary, first, second, fail);
-      lines.seekg(static_cast<std::streamoff>(end));
-    }
-    else if ((keyword == "POINT_DATA" || keyword == "CELL_DATA") && words.size() >= 2)
-    {
-      if (!parseCount(words[1], attributeCount))
-      {
-        fail("is not '" + keyword + " count'");
-      }
-      if (!fits(attributeCount, valueBytes(1), size))
-      {
-        tooLarge();
-      }
-    }
-    else if ((keyword == "SCALARS" || keyword == "COLOR_SCALARS" ||
-               keyword == "TEXTURE_COORDINATES") &&
-      words.size() >= 3)
-    {
-      // SCALARS name type [components], COLOR_SCALARS name components,
-      // TEXTURE_COORDINATES name dimension type.
-      const std::string& count =
-        keyword == "SCALARS" ? (words.size() >= 4 ? words[3] : std::string("1")) : words[2];
-      if (parseCount(count, first) &&
-        (first < 0 || (attributeCount > 0 && !fits(first, valueBytes(1), size / attributeCount))))
-      {
-        tooLarge();
-      }
-    }
-    else if (keyword == "LOOKUP_TABLE" && words.size() >= 3 && parseCount(words[2], first))
-    {
-      if (!fits(first, valueBytes(4), size))
-      {
-        tooLarge();
-      }
-    }
-    else if ((keyword == "FIELD" && words.size() >= 3) ||
-      (keyword == "INFORMATION" && words.size() >= 2))
-    {
-      if (!parseCount(words[keyword == "FIELD" ? 2 : 1], first) || !fits(first, 2, size))
-      {
-        tooLarge();
-      }
-    }
-    else if (words.size() == 4 && legacyTypeSize(words[3]) > 0 && parseCount(words[1], first) &&
-      parseCount(words[2], second))
-    {
-      // A field array: name components tuples type.
-      if (!fits(first, 1, size) || !fits(second, 1, size) ||
-        (first > 0 && !fits(second, valueBytes(legacyTypeSize(words[3])), size / first)))
-      {
-        tooLarge();
-      }
-    }
   }
-  if (!sawDataset)
+  std::istringstream words(dataset);
+  std::string keyword, type;
+  words >> keyword >> type;
+  if (upper(keyword) != "DATASET")
   {
-    throw densecorr::Error(fileName + ": the legacy VTK header has no DATASET line");
+    throw densecorr::Error(fileName +
+      ":4: expected 'DATASET POLYDATA' in the legacy VTK header, found '" + dataset.substr(0, 80) +
+      "'");
   }
+  if (upper(type) != "POLYDATA")
+  {
+    throw densecorr::Error(fileName + ": holds a legacy VTK DATASET " +
+      (type.empty() ? std::string("(none)") : type) + "; densecorr reads only POLYDATA meshes");
+  }
+  const std::streamoff body = lines.tellg();
+  LegacyWalker(fileName, data, mode == "BINARY")
+    .Walk(body < 0 ? data.size() : static_cast<std::size_t>(body));
 }
 
 /// The sum of every XML attribute `name="N"` in `data`; -1 if one is not a

@@ -233,14 +233,23 @@ TEST(vtkDCMeshReaderHostileInput, XMLFilesWithHugeCountsFailAtOnce)
 
 TEST(vtkDCMeshReaderHostileInput, VTKsOwnMessagesGoIntoTheErrorNotTheConsole)
 {
-  const std::string legacy = outputPath("short_points.vtk");
+  // A value VTK cannot read as a float (densecorr's own walk of the file
+  // takes it as a number, and stops short files before VTK sees them).
+  const std::string legacy = outputPath("overflowing_points.vtk");
   writeFile(legacy,
     "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
-    "POINTS 3 float\n0 0 0 1 0\n");
+    "POINTS 3 float\n0 0 0 1 0 1e999 0 1 0\n");
   std::string console;
   std::string message = readError(legacy, true, &console);
   EXPECT_EQ(message.rfind(legacy + ": could not be read (", 0), 0u) << message;
   EXPECT_NE(message.find("Error reading ascii data"), std::string::npos) << message;
+  EXPECT_EQ(console, "");
+  const std::string shortPoints = outputPath("short_points.vtk");
+  writeFile(shortPoints,
+    "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\n"
+    "POINTS 3 float\n0 0 0 1 0\n");
+  EXPECT_EQ(readError(shortPoints, true, &console),
+    shortPoints + ":5: damaged legacy VTK file: 'POINTS 3 float' ends inside its data");
   EXPECT_EQ(console, "");
   const std::string xml = outputPath("broken.vtp");
   writeFile(xml,

@@ -117,9 +117,13 @@ class OutputTest(ScratchTest):
         locked = self.path("locked")
         os.mkdir(locked, 0o555)
         os.chmod(self.scratch, 0o755)
-        # Root may write anywhere: the run is made as nobody then.
+        # Root may write anywhere: the run is made as nobody then, where nobody
+        # can reach the app (not when the tree lies in a directory of root's alone).
         as_user = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"] \
             if os.geteuid() == 0 else []
+        if as_user and subprocess.run(as_user + [APP, "map", "--help"],
+                                      capture_output=True).returncode != 0:
+            self.skipTest("user nobody cannot run " + APP + " from this directory")
         result = subprocess.run(as_user + [APP, "map", *HEADS[:2], "--landmarks", HEADS[2],
                                            "--output", os.path.join(locked, "out")],
                                 capture_output=True, text=True, timeout=60)

@@ -49,6 +49,8 @@ cmake --build "$build" -j"$jobs" --target "${targets[@]}"
 
 # Symbolized reports; leaks are findings (libFuzzer checks them per input).
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1}
+# The third-party leaks CMake/lsan.supp names (each with its reason) are not findings.
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$source_dir/CMake/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 # Scratch files of FuzzMeshReader: memory-backed where possible.
 if [ -z "${TMPDIR:-}" ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi

@@ -571,23 +571,89 @@ private:
     const std::size_t before = this->Position;
     if (upper(this->Token()) == "METADATA")
     {
-      // Lines up to a blank one (INFORMATION entries, COMPONENT_NAMES).
-      this->SkipLine();
-      while (this->Position < this->Data.size())
-      {
-        const std::size_t newline = this->Data.find('\n', this->Position);
-        const std::size_t lineEnd = newline == std::string::npos ? this->Data.size() : newline;
-        const bool blank = this->Data.find_first_not_of(" \t\r", this->Position) >= lineEnd;
-        this->Position = newline == std::string::npos ? this->Data.size() : newline + 1;
-        if (blank)
-        {
-          break;
-        }
-      }
+      this->MetaData(components);
     }
     else
     {
       this->Position = before;
+    }
+  }
+
+  /// A METADATA block, read line by line exactly as vtkDataReader reads it
+  /// (COMPONENT_NAMES: a line per component; INFORMATION n: a NAME and a
+  /// DATA line per key; a blank line ends it): a block read otherwise would
+  /// leave VTK elsewhere in the file than this walk.
+  void MetaData(long long components)
+  {
+    if (!this->Line().empty())
+    {
+      this->Fail("has more after METADATA on its line");
+    }
+    for (std::string line = this->Line(); !line.empty(); line = this->Line())
+    {
+      std::istringstream words(line);
+      std::string keyword;
+      long long count = 0;
+      words >> keyword >> count;
+      if (keyword == "COMPONENT_NAMES")
+      {
+        // A name per component; VTK writes none for unnamed ones, and a blank
+        // line ends the names and the block.
+        for (long long k = 0; k < components; ++k)
+        {
+          if (this->Line().empty())
+          {
+            return;
+          }
+        }
+      }
+      else if (keyword == "INFORMATION" && count >= 0 && fits(count, 2, this->Data.size()))
+      {
+        for (long long k = 0; k < count; ++k)
+        {
+          this->NonEmptyLines(1, "NAME");
+          this->NonEmptyLines(1, "DATA");
+        }
+      }
+      else
+      {
+        this->Fail("has '" + line.substr(0, 40) + "' in a METADATA block");
+      }
+    }
+  }
+
+  /// The next line, trimmed; only text of up to 255 characters, as
+  /// vtkDataReader's line buffer holds.
+  std::string Line()
+  {
+    if (this->Position >= this->Data.size())
+    {
+      this->Fail("ends inside a METADATA block");
+    }
+    const std::size_t newline = this->Data.find('\n', this->Position);
+    const std::size_t end = newline == std::string::npos ? this->Data.size() : newline;
+    std::string line = this->Data.substr(this->Position, end - this->Position);
+    this->Position = newline == std::string::npos ? this->Data.size() : newline + 1;
+    const bool text = std::all_of(line.begin(), line.end(),
+      [](char c) { return static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\r'; });
+    if (line.size() > 255 || !text)
+    {
+      this->Fail("has a METADATA line that is not a short text line");
+    }
+    const auto first = line.find_first_not_of(" \t\r");
+    const auto last = line.find_last_not_of(" \t\r");
+    return first == std::string::npos ? std::string() : line.substr(first, last - first + 1);
+  }
+
+  void NonEmptyLines(long long count, const std::string& keyword)
+  {
+    for (long long k = 0; k < count; ++k)
+    {
+      const std::string line = this->Line();
+      if (line.empty() || line.compare(0, keyword.size(), keyword) != 0)
+      {
+        this->Fail("has a damaged METADATA block (expected " + keyword + ")");
+      }
     }
   }
 

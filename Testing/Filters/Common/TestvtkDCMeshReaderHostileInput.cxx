@@ -169,6 +169,26 @@ TEST(vtkDCMeshReaderHostileInput, LegacyCellCountsAreCheckedBeforeVTKReadsThem)
       "connectivity entries it declares");
 }
 
+TEST(vtkDCMeshReaderHostileInput, LegacyMetadataIsReadAsVTKReadsIt)
+{
+  // VTK 9 writes METADATA blocks after arrays; one read otherwise than VTK
+  // reads it left VTK elsewhere in the file (a SIGSEGV found by fuzzing).
+  const std::string points = "# vtk DataFile Version 5.1\nx\nASCII\nDATASET POLYDATA\n"
+                             "POINTS 3 float\n0 0 0 1 0 0 0 1 0\n";
+  const std::string cells = "POLYGONS 2 3\nOFFSETS vtktypeint64\n0 3\n"
+                            "CONNECTIVITY vtktypeint64\n0 1 2\n";
+  const std::string good = outputPath("metadata.vtk");
+  writeFile(good,
+    points + "METADATA\nINFORMATION 1\nNAME L2_NORM_RANGE LOCATION vtkDataArray\nDATA 2 0 1\n\n" +
+      cells + "POINT_DATA 3\nSCALARS height float 1\nLOOKUP_TABLE default\n0 1 2\n" +
+      "METADATA\nCOMPONENT_NAMES\nh\n\n");
+  EXPECT_EQ(readError(good), "");
+  const std::string bad = outputPath("bad_metadata.vtk");
+  writeFile(bad, points + "METADATA 4 16\n\n" + cells);
+  EXPECT_EQ(readError(bad),
+    bad + ":5: damaged legacy VTK file: 'POINTS 3 float' has more after METADATA on its line");
+}
+
 TEST(vtkDCMeshReaderHostileInput, LegacyFilesOfOtherDatasetsOrOutOfRangeIdsAreRejected)
 {
   const std::string grid = outputPath("grid.vtk");

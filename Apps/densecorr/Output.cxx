@@ -280,11 +280,18 @@ void StagedOutput::commit()
 void requireDistinctFiles(const std::vector<std::pair<std::string, std::string>>& inputs,
   const std::vector<std::pair<std::string, std::string>>& outputs)
 {
-  const auto same = [](const std::string& a, const std::string& b)
+  // A path that cannot be resolved (a directory it cannot read) is compared
+  // as it is spelled, never as an empty path equal to every other.
+  const auto resolved = [](const std::string& path)
   {
     std::error_code error;
-    return fs::equivalent(a, b, error) ||
-      fs::weakly_canonical(fs::absolute(a), error) == fs::weakly_canonical(fs::absolute(b), error);
+    const fs::path canonical = fs::weakly_canonical(fs::absolute(path), error);
+    return error ? fs::absolute(path).lexically_normal() : canonical;
+  };
+  const auto same = [&](const std::string& a, const std::string& b)
+  {
+    std::error_code error;
+    return fs::equivalent(a, b, error) || resolved(a) == resolved(b);
   };
   for (std::size_t o = 0; o < outputs.size(); ++o)
   {

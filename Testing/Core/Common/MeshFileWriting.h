@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 
 namespace densecorr::testing
@@ -270,6 +271,23 @@ inline TriangleMesh asFirstAppearance(const TriangleMesh& mesh)
 inline void writeFile(const std::string& fileName, const std::string& text)
 {
   std::ofstream(fileName, std::ios::binary) << text;
+}
+
+/// The message of the densecorr::Error that `read(stream)` throws on a
+/// stream of `text`; empty when it reads without one.
+template <typename Read>
+std::string readError(const std::string& text, Read&& read)
+{
+  std::istringstream in(text);
+  try
+  {
+    read(in);
+  }
+  catch (const densecorr::Error& error)
+  {
+    return error.what();
+  }
+  return "";
 }
 
 } // namespace densecorr::testing

@@ -11,16 +11,8 @@ namespace
 {
 std::string objError(const std::string& text)
 {
-  std::istringstream in(text);
-  try
-  {
-    densecorr::readOBJ(in, "bad.obj");
-  }
-  catch (const densecorr::Error& error)
-  {
-    return error.what();
-  }
-  return "";
+  return densecorr::testing::readError(
+    text, [](std::istream& in) { densecorr::readOBJ(in, "bad.obj"); });
 }
 
 const char* const squarePoints = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";

@@ -49,16 +49,8 @@ namespace
 /// The message readOFF throws for `text`, or "" if it reads.
 std::string offError(const std::string& text)
 {
-  std::istringstream in(text);
-  try
-  {
-    densecorr::readOFF(in, "bad.off");
-  }
-  catch (const densecorr::Error& error)
-  {
-    return error.what();
-  }
-  return "";
+  return densecorr::testing::readError(
+    text, [](std::istream& in) { densecorr::readOFF(in, "bad.off"); });
 }
 
 const char* const square = "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n";

@@ -17,16 +17,8 @@ using densecorr::testing::PLYFormat;
 /// The message readPLY throws for `text`, or "" if it reads.
 std::string plyError(const std::string& text, const std::string& name = "bad.ply")
 {
-  std::istringstream in(text);
-  try
-  {
-    densecorr::readPLY(in, name);
-  }
-  catch (const densecorr::Error& error)
-  {
-    return error.what();
-  }
-  return "";
+  return densecorr::testing::readError(
+    text, [&](std::istream& in) { densecorr::readPLY(in, name); });
 }
 
 const char* const cubeHeader = "ply\nformat ascii 1.0\nelement vertex 4\n"

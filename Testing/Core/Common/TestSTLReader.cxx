@@ -13,16 +13,8 @@ namespace
 {
 std::string stlError(const std::string& text)
 {
-  std::istringstream in(text);
-  try
-  {
-    densecorr::readSTL(in, "bad.stl");
-  }
-  catch (const densecorr::Error& error)
-  {
-    return error.what();
-  }
-  return "";
+  return densecorr::testing::readError(
+    text, [](std::istream& in) { densecorr::readSTL(in, "bad.stl"); });
 }
 
 /// The bull with coordinates a binary STL holds exactly (float).

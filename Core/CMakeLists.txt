@@ -24,7 +24,8 @@ target_compile_definitions(DenseCorrCore PRIVATE CGAL_EIGEN3_ENABLED)
 target_compile_options(DenseCorrCore PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
 
 # Each area adds its sources and its public headers (include/densecorr/).
-foreach(area IN ITEMS Common Segmentation Parameterization Correspondence Evaluation)
+foreach(area IN ITEMS Common Segmentation Parameterization Alignment Correspondence Evaluation
+    Pipeline)
   add_subdirectory(${area})
   target_include_directories(DenseCorrCore PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${area}/include>

@@ -8,7 +8,7 @@
 
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
-#include "vtkDCSegmentedMesh.h"
+#include "vtkDCSchema.h"
 
 #include "densecorr/PartPairing.h"
 
@@ -87,28 +87,34 @@ CutSide cutMesh(const std::string& meshFile, const std::string& landmarks, int s
 
 void printSummary(const std::string& label, const CutSide& cut)
 {
+  namespace schema = densecorr::vtk::schema;
   vtkFieldData* field = cut.segmented->GetFieldData();
-  auto* partLandmarks = vtkStringArray::SafeDownCast(field->GetAbstractArray("PartLandmarks"));
-  vtkDataArray* euler = field->GetArray("PartEulerCharacteristic");
-  vtkDataArray* loops = field->GetArray("PartBoundaryLoops");
+  const auto partLandmarks = schema::readPartLandmarks(field);
+  vtkDataArray* euler = field->GetArray(schema::PartEulerCharacteristic);
+  vtkDataArray* loops = field->GetArray(schema::PartBoundaryLoops);
   std::cout << label << ": " << cut.segmented->GetNumberOfPoints() << " points, "
-            << cut.segmented->GetNumberOfCells() << " triangles, "
-            << partLandmarks->GetNumberOfValues() << " parts, cut in " << std::fixed
-            << std::setprecision(3) << cut.seconds << " s\n";
-  for (vtkIdType p = 0; p < partLandmarks->GetNumberOfValues(); ++p)
+            << cut.segmented->GetNumberOfCells() << " triangles, " << partLandmarks.size()
+            << " parts, cut in " << std::fixed << std::setprecision(3) << cut.seconds << " s\n";
+  for (std::size_t p = 0; p < partLandmarks.size(); ++p)
   {
-    std::cout << "  part " << p << ": landmarks {" << partLandmarks->GetValue(p)
-              << "}, Euler characteristic " << static_cast<int>(euler->GetComponent(p, 0)) << ", "
+    std::cout << "  part " << p << ": landmarks {";
+    for (std::size_t i = 0; i < partLandmarks[p].size(); ++i)
+    {
+      std::cout << (i ? "," : "") << partLandmarks[p][i];
+    }
+    std::cout << "}, Euler characteristic " << static_cast<int>(euler->GetComponent(p, 0)) << ", "
               << static_cast<int>(loops->GetComponent(p, 0)) << " boundary loop(s)\n";
   }
-  const auto names = densecorr::vtk::landmarkNames(cut.segmented, label);
+  const auto names = schema::readSegmentedMesh(cut.segmented, label, false).landmarkNames;
   vtkCellData* segments = cut.paths->GetCellData();
   for (vtkIdType s = 0; s < cut.paths->GetNumberOfCells(); ++s)
   {
-    const auto from = static_cast<int>(segments->GetArray("FromLandmark")->GetComponent(s, 0));
-    const auto to = static_cast<int>(segments->GetArray("ToLandmark")->GetComponent(s, 0));
+    const auto from =
+      static_cast<int>(segments->GetArray(schema::FromLandmark)->GetComponent(s, 0));
+    const auto to = static_cast<int>(segments->GetArray(schema::ToLandmark)->GetComponent(s, 0));
     std::cout << "  segment " << names[from] << " - " << names[to] << ": length "
-              << std::setprecision(6) << segments->GetArray("Length")->GetComponent(s, 0) << "\n";
+              << std::setprecision(6) << segments->GetArray(schema::Length)->GetComponent(s, 0)
+              << "\n";
   }
 }
 
@@ -158,10 +164,12 @@ int cutPair(const CommandLine& line, Progress& progress)
     cutMesh(line.positional()[0], landmarks, vtkDCPathCutter::SOURCE, line, progress);
   const CutSide target =
     cutMesh(line.positional()[1], landmarks, vtkDCPathCutter::TARGET, line, progress);
-  const auto names = densecorr::vtk::landmarkNames(source.segmented, "source");
-  const auto pairing =
-    densecorr::pairParts(densecorr::vtk::partLandmarkSets(source.segmented, "source"),
-      densecorr::vtk::partLandmarkSets(target.segmented, "target"), names);
+  const auto sourceMesh =
+    densecorr::vtk::schema::readSegmentedMesh(source.segmented, "source", false);
+  const auto pairing = densecorr::pairParts(densecorr::partLandmarkSets(sourceMesh),
+    densecorr::partLandmarkSets(
+      densecorr::vtk::schema::readSegmentedMesh(target.segmented, "target", false)),
+    sourceMesh.landmarkNames);
   const std::pair<vtkPolyData*, const char*> files[] = {{source.segmented, "source_cut.vtp"},
     {target.segmented, "target_cut.vtp"}, {source.paths, "source_paths.vtp"},
     {target.paths, "target_paths.vtp"}};

@@ -7,6 +7,7 @@
 
 #include "vtkDCABFFlattener.h"
 #include "vtkDCPolyDataConversion.h"
+#include "vtkDCSchema.h"
 
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -34,8 +35,10 @@ namespace
 void printMetrics(vtkPolyData* flat)
 {
   vtkFieldData* field = flat->GetFieldData();
-  auto* method = vtkStringArray::SafeDownCast(field->GetAbstractArray("PartMethod"));
-  auto* note = vtkStringArray::SafeDownCast(field->GetAbstractArray("PartNote"));
+  auto* method =
+    vtkStringArray::SafeDownCast(field->GetAbstractArray(densecorr::vtk::schema::PartMethod));
+  auto* note =
+    vtkStringArray::SafeDownCast(field->GetAbstractArray(densecorr::vtk::schema::PartNote));
   auto value = [&](const char* name, vtkIdType p)
   { return field->GetArray(name)->GetComponent(p, 0); };
   auto count = [&](const char* name, vtkIdType p) { return std::lround(value(name, p)); };
@@ -46,15 +49,17 @@ void printMetrics(vtkPolyData* flat)
   for (vtkIdType p = 0; p < method->GetNumberOfValues(); ++p)
   {
     std::cout << std::setw(4) << p << "  " << std::setw(6) << method->GetValue(p) << "  "
-              << std::setw(10) << count("PartIterations", p) << "  " << std::fixed
-              << std::setprecision(4) << std::setw(10) << value("PartStretchL2", p) << "  "
-              << std::setw(12) << value("PartStretchLinf", p) << "  " << std::setprecision(3)
-              << std::setw(12) << value("PartAngleErrorMean", p) * 180.0 / M_PI << ", "
-              << std::setw(8) << value("PartAngleErrorMax", p) * 180.0 / M_PI << "        "
-              << std::setw(7) << count("PartFlipped", p) << "  " << std::setw(10)
-              << count("PartDegenerate", p) << "  " << std::setw(8) << value("PartSeconds", p)
-              << "\n";
-    if (count("PartConverged", p) == 0)
+              << std::setw(10) << count(densecorr::vtk::schema::PartIterations, p) << "  "
+              << std::fixed << std::setprecision(4) << std::setw(10)
+              << value(densecorr::vtk::schema::PartStretchL2, p) << "  " << std::setw(12)
+              << value(densecorr::vtk::schema::PartStretchLinf, p) << "  " << std::setprecision(3)
+              << std::setw(12)
+              << value(densecorr::vtk::schema::PartAngleErrorMean, p) * 180.0 / M_PI << ", "
+              << std::setw(8) << value(densecorr::vtk::schema::PartAngleErrorMax, p) * 180.0 / M_PI
+              << "        " << std::setw(7) << count(densecorr::vtk::schema::PartFlipped, p) << "  "
+              << std::setw(10) << count(densecorr::vtk::schema::PartDegenerate, p) << "  "
+              << std::setw(8) << value(densecorr::vtk::schema::PartSeconds, p) << "\n";
+    if (count(densecorr::vtk::schema::PartConverged, p) == 0)
     {
       std::cout << "      " << note->GetValue(p) << "\n";
     }

@@ -7,8 +7,8 @@
 #include "Progress.h"
 
 #include "vtkDCDenseCorrespondence.h"
-#include "vtkDCParts.h"
 #include "vtkDCPolyDataConversion.h"
+#include "vtkDCSchema.h"
 
 #include "densecorr/BoundaryTransfer.h"
 #include "densecorr/Parallel.h"
@@ -44,6 +44,7 @@ const char* const mapUsage =
 namespace
 {
 using json = nlohmann::json;
+namespace schema = densecorr::vtk::schema;
 
 /// The per-part field arrays of `mesh` named here, as JSON values for part p.
 json partFigures(
@@ -82,49 +83,44 @@ int flippedTriangles(vtkPolyData* planar)
 json partsReport(vtkDCDenseCorrespondence* job)
 {
   vtkPolyData* segmented = job->GetSegmentedSource();
-  auto* landmarks =
-    vtkStringArray::SafeDownCast(segmented->GetFieldData()->GetAbstractArray("PartLandmarks"));
+  const auto landmarks = schema::readPartLandmarks(segmented->GetFieldData());
   vtkPolyData* aligned = job->GetAlignedSource();
   vtkPolyData* alignedTarget = job->GetAlignedTarget();
-  const std::vector<std::pair<const char*, const char*>> flattening = {{"PartMethod", "method"},
-    {"PartIterations", "iterations"}, {"PartConverged", "converged"},
-    {"PartStretchL2", "stretch_l2"}, {"PartStretchLinf", "stretch_linf"},
-    {"PartAngleErrorMean", "angle_error_mean"}, {"PartAngleErrorMax", "angle_error_max"},
-    {"PartFlipped", "flipped"}, {"PartSeconds", "seconds"}, {"PartNote", "note"}};
+  const std::vector<std::pair<const char*, const char*>> flattening = {
+    {schema::PartMethod, "method"}, {schema::PartIterations, "iterations"},
+    {schema::PartConverged, "converged"}, {schema::PartStretchL2, "stretch_l2"},
+    {schema::PartStretchLinf, "stretch_linf"}, {schema::PartAngleErrorMean, "angle_error_mean"},
+    {schema::PartAngleErrorMax, "angle_error_max"}, {schema::PartFlipped, "flipped"},
+    {schema::PartSeconds, "seconds"}, {schema::PartNote, "note"}};
   json parts = json::array();
-  for (vtkIdType p = 0; p < landmarks->GetNumberOfValues(); ++p)
+  for (std::size_t p = 0; p < landmarks.size(); ++p)
   {
     const int q =
-      static_cast<int>(aligned->GetFieldData()->GetArray("PartPartner")->GetComponent(p, 0));
+      static_cast<int>(aligned->GetFieldData()->GetArray(schema::PartPartner)->GetComponent(p, 0));
     json part;
     part["source_part"] = p;
     part["target_part"] = q;
-    std::vector<std::string> names;
-    std::string list = landmarks->GetValue(p);
-    for (std::size_t start = 0; start < list.size();)
-    {
-      const std::size_t comma = std::min(list.find(',', start), list.size());
-      names.push_back(list.substr(start, comma - start));
-      start = comma + 1;
-    }
-    part["landmarks"] = names;
+    part["landmarks"] = landmarks[p];
     part["source_flattening"] = partFigures(job->GetFlatSource(), static_cast<int>(p), flattening);
     part["target_flattening"] = partFigures(job->GetFlatTarget(), q, flattening);
     const bool sourceGave =
-      aligned->GetFieldData()->GetArray("PartGaveBoundary")->GetComponent(p, 0) > 0;
+      aligned->GetFieldData()->GetArray(schema::PartGaveBoundary)->GetComponent(p, 0) > 0;
     part["boundary_from"] = sourceGave ? "source" : "target";
     part["boundary_transfer"] =
       partFigures(sourceGave ? alignedTarget : aligned, sourceGave ? q : static_cast<int>(p),
-        {{"PartTransferFlipped", "flipped"}, {"PartTransferRepaired", "repaired_vertices"},
-          {"PartTransferLiftedEars", "lifted_ears"}, {"PartTransferCommonDisk", "common_disk"}});
+        {{schema::PartTransferFlipped, "flipped"},
+          {schema::PartTransferRepaired, "repaired_vertices"},
+          {schema::PartTransferLiftedEars, "lifted_ears"},
+          {schema::PartTransferCommonDisk, "common_disk"}});
     part["cage"] = partFigures(aligned, static_cast<int>(p),
-      {{"PartInteriorLandmarks", "interior_landmarks"}, {"PartCageVertices", "cage_vertices"},
-        {"PartCageTriangles", "cage_triangles"}, {"PartCageSteinerVertices", "steiner_vertices"},
-        {"PartCageSplitTriangles", "split_triangles"}, {"PartCageSplitPoints", "split_points"},
-        {"PartCageSteps", "steps"}, {"PartCageFlipped", "flipped"},
-        {"PartCageConverged", "converged"},
-        {"PartLandmarkResidualBefore", "landmark_residual_before"},
-        {"PartLandmarkResidualAfter", "landmark_residual_after"}});
+      {{schema::PartInteriorLandmarks, "interior_landmarks"},
+        {schema::PartCageVertices, "cage_vertices"}, {schema::PartCageTriangles, "cage_triangles"},
+        {schema::PartCageSteinerVertices, "steiner_vertices"},
+        {schema::PartCageSplitTriangles, "split_triangles"},
+        {schema::PartCageSplitPoints, "split_points"}, {schema::PartCageSteps, "steps"},
+        {schema::PartCageFlipped, "flipped"}, {schema::PartCageConverged, "converged"},
+        {schema::PartLandmarkResidualBefore, "landmark_residual_before"},
+        {schema::PartLandmarkResidualAfter, "landmark_residual_after"}});
     parts.push_back(part);
   }
   return parts;

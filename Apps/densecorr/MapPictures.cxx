@@ -4,6 +4,7 @@
 #include "Pictures.h"
 
 #include "vtkDCDenseCorrespondence.h"
+#include "vtkDCSchema.h"
 
 #include "densecorr/Mesh.h"
 
@@ -156,7 +157,7 @@ void sideBySide(vtkPolyData* source, vtkPolyData* target, const std::filesystem:
 
 vtkSmartPointer<vtkPolyData> partColoured(vtkPolyData* segmented)
 {
-  vtkDataArray* parts = segmented->GetCellData()->GetArray("PartId");
+  vtkDataArray* parts = segmented->GetCellData()->GetArray(densecorr::vtk::schema::PartId);
   auto copy = vtkSmartPointer<vtkPolyData>::New();
   copy->CopyStructure(segmented);
   vtkNew<vtkUnsignedCharArray> rgb;
@@ -189,7 +190,7 @@ vtkSmartPointer<vtkPolyData> tubes(vtkPolyData* paths, double radius)
 std::vector<vtkSmartPointer<vtkPolyData>> landmarkBalls(vtkPolyData* segmented, double radius)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> balls;
-  vtkDataArray* landmarks = segmented->GetPointData()->GetArray("LandmarkId");
+  vtkDataArray* landmarks = segmented->GetPointData()->GetArray(densecorr::vtk::schema::LandmarkId);
   std::vector<bool> drawn(1024, false);
   for (vtkIdType i = 0; i < segmented->GetNumberOfPoints(); ++i)
   {

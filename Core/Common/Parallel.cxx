@@ -316,4 +316,46 @@ void parallelFor(int count, const std::function<void(int)>& task,
   }
 }
 
+void parallelForParts(int count,
+  const std::function<void(int, const std::function<void(double)>&)>& task,
+  const std::function<void(double)>& progress)
+{
+  std::vector<std::atomic<double>> fractions(std::max(count, 0));
+  for (auto& fraction : fractions)
+  {
+    fraction = 0.0;
+  }
+  int ended = 0;
+  const auto report = [&]
+  {
+    if (!progress)
+    {
+      return;
+    }
+    double sum = 0.0;
+    for (const auto& fraction : fractions)
+    {
+      sum += fraction.load(std::memory_order_relaxed);
+    }
+    progress(count > 0 ? std::max(sum, static_cast<double>(ended)) / count : 1.0);
+  };
+  parallelFor(
+    count,
+    [&](int p)
+    {
+      task(p,
+        [&fractions, p](double fraction)
+        {
+          fractions[p].store(fraction, std::memory_order_relaxed);
+          parallelCheckpoint();
+        });
+    },
+    [&](int done)
+    {
+      ended = done;
+      report();
+    },
+    0, report);
+}
+
 } // namespace densecorr

@@ -51,7 +51,7 @@ bool allIn(const Eigen::DenseBase<Derived>& values, int end)
   return values.size() == 0 || (values.minCoeff() >= 0 && values.maxCoeff() < end);
 }
 
-void validate(const AlignedMesh& mesh, const Naming& naming)
+void validate(const SegmentedMesh& mesh, const Naming& naming)
 {
   const auto points = mesh.planar.rows();
   const auto triangles = mesh.triangles.rows();
@@ -175,7 +175,7 @@ BoundaryPoint pointOnArc(const Part& part, const Arc& arc, double ratio)
   return {position, std::clamp(t, 0.0, 1.0)};
 }
 
-Part makePart(const AlignedMesh& mesh, std::vector<int> triangles, int partIndex,
+Part makePart(const SegmentedMesh& mesh, std::vector<int> triangles, int partIndex,
   const Naming& naming, std::vector<int>& local)
 {
   Part part;
@@ -243,7 +243,7 @@ Part makePart(const AlignedMesh& mesh, std::vector<int> triangles, int partIndex
   return part;
 }
 
-std::vector<Part> splitParts(const AlignedMesh& mesh, const Naming& naming)
+std::vector<Part> splitParts(const SegmentedMesh& mesh, const Naming& naming)
 {
   std::vector<std::vector<int>> trianglesOfPart(mesh.partOfTriangle.maxCoeff() + 1);
   std::vector<int> partOfPoint(mesh.planar.rows(), -1);
@@ -275,7 +275,7 @@ std::vector<Part> splitParts(const AlignedMesh& mesh, const Naming& naming)
 }
 
 /// The weights of an image in the input triangle holding its cut triangle.
-Eigen::Vector3d inputWeights(const AlignedMesh& mesh, int cutTriangle,
+Eigen::Vector3d inputWeights(const SegmentedMesh& mesh, int cutTriangle,
   const Eigen::Vector3d& weights, const Eigen::Vector3d& image)
 {
   Eigen::Vector3i cornerTriangles;
@@ -291,7 +291,7 @@ Eigen::Vector3d inputWeights(const AlignedMesh& mesh, int cutTriangle,
 }
 
 /// Stores the image with weights `weights` in cut triangle `cutTriangle` of `to`.
-void record(const AlignedMesh& to, int point, int cutTriangle, const Eigen::Vector3d& weights,
+void record(const SegmentedMesh& to, int point, int cutTriangle, const Eigen::Vector3d& weights,
   MappingRule rule, PointMap& map)
 {
   Eigen::Vector3d image = Eigen::Vector3d::Zero();
@@ -337,10 +337,10 @@ std::vector<int> partnerArcs(const Part& part, int partIndex, const Part& partne
 
 struct Direction
 {
-  const AlignedMesh& from;
+  const SegmentedMesh& from;
   const std::vector<Part>& fromParts;
   const Naming& fromNaming;
-  const AlignedMesh& to;
+  const SegmentedMesh& to;
   const std::vector<Part>& toParts;
   const Naming& toNaming;
   const std::vector<int>& partnerOf;
@@ -520,7 +520,7 @@ namespace
 {
 /// Images on a hole patch of `to` moved to the closest point of the input's
 /// own triangles round the patches: the map is of the input surfaces.
-void keepOffPatches(const AlignedMesh& to, PointMap& map)
+void keepOffPatches(const SegmentedMesh& to, PointMap& map)
 {
   const auto inputCount = static_cast<int>(to.inputTriangles.rows());
   const bool anyOnPatch = to.patchStart >= 0 && (map.inputTriangle.array() >= to.patchStart).any();
@@ -572,9 +572,26 @@ void keepOffPatches(const AlignedMesh& to, PointMap& map)
     ++map.offPatchCount;
   }
 }
+std::vector<std::string> outsideWarnings(const Correspondence& map)
+{
+  std::vector<std::string> warnings;
+  for (const auto& [side, points] :
+    {std::pair{"source", &map.sourceToTarget}, std::pair{"target", &map.targetToSource}})
+  {
+    if (points->maxOutsideDistance > 1e-6)
+    {
+      std::ostringstream text;
+      text << points->closestCount << " " << side
+           << " points fell outside their partner parts, up to " << points->maxOutsideDistance
+           << " of a part's size, and map to the closest triangle";
+      warnings.push_back(text.str());
+    }
+  }
+  return warnings;
+}
 } // namespace
 
-Correspondence extractCorrespondence(const AlignedMesh& source, const AlignedMesh& target,
+Correspondence extractCorrespondence(const SegmentedMesh& source, const SegmentedMesh& target,
   const PartPairing& pairing, const CorrespondenceOptions& options)
 {
   const Naming sourceNames{"source", options.landmarkNames};
@@ -604,6 +621,7 @@ Correspondence extractCorrespondence(const AlignedMesh& source, const AlignedMes
     options, partDone);
   keepOffPatches(target, result.sourceToTarget);
   keepOffPatches(source, result.targetToSource);
+  result.warnings = outsideWarnings(result);
   return result;
 }
 

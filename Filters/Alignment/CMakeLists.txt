@@ -1,5 +1,3 @@
 vtk_module_add_module(DenseCorr::Alignment
-  CLASSES vtkDCBoundaryTransfer vtkDCCageDeformer
-  PRIVATE_HEADERS vtkDCFlatPair.h
-  SOURCES vtkDCFlatPair.cxx)
+  CLASSES vtkDCBoundaryTransfer vtkDCCageDeformer)
 vtk_module_link(DenseCorr::Alignment PRIVATE DenseCorr::Core)

@@ -2,7 +2,6 @@
 #include "vtkDCAlgorithm.h"
 
 #include "densecorr/Mesh.h"
-#include "densecorr/Parallel.h"
 
 #include <vtkDataObject.h>
 #include <vtkInformation.h>
@@ -22,6 +21,7 @@ int vtkDCAlgorithm::RequestData(
 {
   this->LastError.clear();
   this->LastUpdateCancelled = false;
+  this->Warnings.clear();
   try
   {
     this->UpdateProgress(0.0);
@@ -66,6 +66,22 @@ int vtkDCAlgorithm::RequestData(
   return this->LastUpdateCancelled ? 1 : 0;
 }
 
+int vtkDCAlgorithm::GetNumberOfWarnings() const
+{
+  return static_cast<int>(this->Warnings.size());
+}
+
+const char* vtkDCAlgorithm::GetWarning(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfWarnings() ? this->Warnings[i].c_str() : "";
+}
+
+void vtkDCAlgorithm::Warn(const std::string& text)
+{
+  this->Warnings.push_back(text);
+  vtkWarningMacro(<< text);
+}
+
 std::function<void(double)> vtkDCAlgorithm::ProgressRange(double start, double end)
 {
   return [this, start, end](double fraction)
@@ -81,53 +97,4 @@ void vtkDCAlgorithm::CheckAbortOrThrow()
   {
     throw densecorr::Cancelled();
   }
-}
-
-vtkDCAlgorithm::PartProgress::PartProgress(
-  vtkDCAlgorithm* filter, int parts, double start, double end)
-  : Filter(filter)
-  , Start(start)
-  , End(end)
-  , Fractions(std::max(parts, 0))
-{
-  for (auto& fraction : this->Fractions)
-  {
-    fraction = 0.0;
-  }
-}
-
-std::function<void(double)> vtkDCAlgorithm::PartProgress::Part(int p)
-{
-  return [this, p](double fraction)
-  {
-    this->Fractions[p].store(fraction, std::memory_order_relaxed);
-    densecorr::parallelCheckpoint();
-  };
-}
-
-std::function<void()> vtkDCAlgorithm::PartProgress::Poll()
-{
-  return [this] { this->Report(); };
-}
-
-std::function<void(int)> vtkDCAlgorithm::PartProgress::Finished()
-{
-  return [this](int ended)
-  {
-    this->Ended = ended;
-    this->Report();
-  };
-}
-
-void vtkDCAlgorithm::PartProgress::Report()
-{
-  double sum = 0.0;
-  for (const auto& fraction : this->Fractions)
-  {
-    sum += fraction.load(std::memory_order_relaxed);
-  }
-  const double parts = static_cast<double>(this->Fractions.size());
-  const double done = parts > 0 ? std::max(sum, static_cast<double>(this->Ended)) / parts : 1.0;
-  this->Filter->UpdateProgress(this->Start + (this->End - this->Start) * done);
-  this->Filter->CheckAbortOrThrow();
 }

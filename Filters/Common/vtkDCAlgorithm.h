@@ -26,7 +26,6 @@
 
 #include <vtkPolyDataAlgorithm.h>
 
-#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,6 +41,15 @@ public:
 
   /// Whether the last update stopped because it was cancelled (AbortExecuteOn()).
   bool GetLastUpdateCancelled() const { return this->LastUpdateCancelled; }
+
+  ///@{
+  /// The warnings of the last update, in order: what the user should know
+  /// that did not stop it, as plain text (each also went to vtkWarningMacro,
+  /// whose text carries VTK's prefix). GetWarning() of an index out of range
+  /// is "".
+  int GetNumberOfWarnings() const;
+  const char* GetWarning(int i) const;
+  ///@}
 
   vtkDCAlgorithm(const vtkDCAlgorithm&) = delete;
   void operator=(const vtkDCAlgorithm&) = delete;
@@ -66,32 +74,12 @@ protected:
   /// call it between a filter's steps.
   void CheckAbortOrThrow();
 
-  /// For densecorr::parallelFor over parts: progress of the parts as they
-  /// run, reported on the thread that runs the update. Each task reports its
-  /// part's fraction done with Part(p) (a Core progress callback, safe on any
-  /// thread: it throws densecorr::Cancelled once the loop is stopping); Poll()
-  /// and Finished() are parallelFor's `poll` and `finished`, which report
-  /// [start, end] of this filter's progress and throw densecorr::Cancelled
-  /// once the update was aborted.
-  class PartProgress
-  {
-  public:
-    PartProgress(vtkDCAlgorithm* filter, int parts, double start = 0.0, double end = 1.0);
-    std::function<void(double)> Part(int p);
-    std::function<void()> Poll();
-    std::function<void(int)> Finished();
-
-  private:
-    void Report();
-    vtkDCAlgorithm* Filter;
-    double Start;
-    double End;
-    std::vector<std::atomic<double>> Fractions;
-    int Ended = 0;
-  };
+  /// Records a warning of this update and reports it through vtkWarningMacro.
+  void Warn(const std::string& text);
 
 private:
   std::string LastError;
+  std::vector<std::string> Warnings;
   bool LastUpdateCancelled = false;
 };
 

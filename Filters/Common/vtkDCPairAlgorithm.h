@@ -4,7 +4,7 @@
  * @brief   base of densecorr's two-mesh filters: source and target in and out
  *
  * The source goes on input port 0 and the target on port 1; the source comes
- * out on output 0 and the target on output 1 (ARCHITECTURE.md).
+ * out on output 0 and the target on output 1 (docs/ARCHITECTURE.md).
  */
 #ifndef vtkDCPairAlgorithm_h
 #define vtkDCPairAlgorithm_h

@@ -250,6 +250,30 @@ vtkSmartPointer<vtkPolyData> readMesh(const std::string& fileName)
   return mesh;
 }
 
+Points2 planarPoints(vtkPolyData* mesh)
+{
+  Points2 uv(mesh->GetNumberOfPoints(), 2);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    mesh->GetPoint(i, x);
+    uv.row(i) << x[0], x[1];
+  }
+  return uv;
+}
+
+void setPlanarPoints(vtkPolyData* mesh, const Points2& uv)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(uv.rows());
+  for (Eigen::Index i = 0; i < uv.rows(); ++i)
+  {
+    points->SetPoint(i, uv(i, 0), uv(i, 1), 0.0);
+  }
+  mesh->SetPoints(points);
+}
+
 Indices toIndices(vtkDataArray* array)
 {
   Indices values(array->GetNumberOfTuples());

@@ -48,6 +48,12 @@ DENSECORRCOMMON_EXPORT void writePolyData(
 /// densecorr::Error naming the file on failure.
 DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> readMesh(const std::string& fileName);
 
+/// The planar positions of a flattened mesh: x and y of its points.
+DENSECORRCOMMON_EXPORT Points2 planarPoints(vtkPolyData* mesh);
+
+/// Sets the points of `mesh` to `uv` at z = 0.
+DENSECORRCOMMON_EXPORT void setPlanarPoints(vtkPolyData* mesh, const Points2& uv);
+
 /// The values of a one-component integer array as a vector.
 DENSECORRCOMMON_EXPORT Indices toIndices(vtkDataArray* array);
 

@@ -3,7 +3,7 @@
  * @class   vtkDCCorrespondenceExtractor
  * @brief   the dense correspondence of two aligned meshes, both ways, on the input meshes
  *
- * Stage 5 of densecorr (METHOD.md step 4). Input 0 is the aligned source,
+ * Stage 5 of densecorr (docs/METHOD.md). Input 0 is the aligned source,
  * input 1 the aligned target: each a mesh cut into parts by vtkDCPathCutter,
  * flattened by vtkDCABFFlattener and aligned by vtkDCBoundaryTransfer and
  * vtkDCCageDeformer, so that every pair of partner parts lies in one plane

@@ -187,6 +187,114 @@ densecorr::SurfacePoint vtkDCIsopointEvaluator::Seed(const TriangleMesh& source)
     file, densecorr::Side::Source, source, "source_to_target")[index];
 }
 
+namespace
+{
+void fillSourceIsopoints(const TriangleMesh& source, const densecorr::SurfacePoint& seed,
+  const densecorr::IsopointEvaluation& result, vtkPolyData* sourcePoints)
+{
+  std::vector<Eigen::Vector3d> positions;
+  for (const auto& p : result.sourceIsopoints)
+  {
+    positions.push_back(p.position);
+  }
+  sourcePoints->ShallowCopy(pointCloud(positions));
+  addIsopointArrays(sourcePoints, result);
+  vtkFieldData* summary = sourcePoints->GetFieldData();
+  const auto statistics = densecorr::summarizeErrors(result.errors);
+  summary->AddArray(densecorr::vtk::doubleArray("IsocurveLevels", result.levels));
+  addValue(summary, "IsopointErrorMean", statistics.mean);
+  addValue(summary, "IsopointErrorMedian", statistics.median);
+  addValue(summary, "IsopointErrorMax", statistics.max);
+  addValue(summary, "SourceArea", densecorr::surfaceArea(source));
+  summary->AddArray(
+    densecorr::vtk::doubleArray("SeedPoint", densecorr::position(source, seed).transpose()));
+}
+
+void fillTargetIsopoints(const densecorr::IsopointEvaluation& result, vtkPolyData* targetPoints)
+{
+  targetPoints->ShallowCopy(pointCloud(result.targetPositions));
+  addIsopointArrays(targetPoints, result);
+  const auto count = static_cast<Eigen::Index>(result.targetIsopoints.size());
+  densecorr::Indices triangle(count);
+  densecorr::Points barycentric(count, 3);
+  for (Eigen::Index i = 0; i < count; ++i)
+  {
+    triangle[i] = result.targetIsopoints[i].triangle;
+    barycentric.row(i) = result.targetIsopoints[i].barycentric.transpose();
+  }
+  targetPoints->GetPointData()->AddArray(densecorr::vtk::idArray("TargetCellId", triangle));
+  targetPoints->GetPointData()->AddArray(
+    densecorr::vtk::doubleArray("TargetBarycentric", barycentric));
+}
+
+/// The target moved onto the source, coloured by the source positions it maps to.
+void fillDeformedTarget(const TriangleMesh& source, const TriangleMesh& target,
+  const MeshMap& targetToSource, const densecorr::IsopointEvaluation& result, vtkPolyData* deformed)
+{
+  const Eigen::MatrixXd sourceColours = positionColours(source);
+  deformed->ShallowCopy(densecorr::vtk::toPolyData(result.deformed));
+  deformed->GetPointData()->AddArray(densecorr::vtk::doubleArray("TargetPosition", target.points));
+  Eigen::MatrixXd carriedColours = Eigen::MatrixXd::Zero(target.vertexCount(), 3);
+  for (int v = 0; v < target.vertexCount(); ++v)
+  {
+    for (int k = 0; k < 3 && targetToSource.triangle[v] >= 0; ++k)
+    {
+      carriedColours.row(v) += targetToSource.barycentric(v, k) *
+        sourceColours.row(source.triangles(targetToSource.triangle[v], k));
+    }
+  }
+  deformed->GetPointData()->AddArray(colourArray(carriedColours));
+}
+
+/// The source moved onto its images on the target (unmapped points stay).
+void fillDeformedSource(const TriangleMesh& source, const MeshMap& sourceToTarget,
+  const Eigen::VectorXd& distance, vtkPolyData* deformedSource)
+{
+  TriangleMesh movedSource = source;
+  for (int v = 0; v < source.vertexCount(); ++v)
+  {
+    if (sourceToTarget.triangle[v] >= 0)
+    {
+      movedSource.points.row(v) = sourceToTarget.point.row(v);
+    }
+  }
+  deformedSource->ShallowCopy(densecorr::vtk::toPolyData(movedSource));
+  deformedSource->GetPointData()->AddArray(colourArray(positionColours(source)));
+  deformedSource->GetPointData()->AddArray(densecorr::vtk::doubleArray("SeedDistance", distance));
+}
+
+void addGroundTruth(const char* fileName, int sampleSize, const TriangleMesh& source,
+  const TriangleMesh& target, const MeshMap& sourceToTarget, vtkPolyData* deformedSource,
+  vtkFieldData* summary)
+{
+  const auto truth = densecorr::readGroundTruth(fileName, source.vertexCount(), target);
+  densecorr::GroundTruthOptions truthOptions;
+  truthOptions.sampleSize = sampleSize;
+  const auto measured =
+    densecorr::evaluateGroundTruth(target, imagesOf(sourceToTarget), truth, truthOptions);
+  Eigen::VectorXd perVertex =
+    Eigen::VectorXd::Constant(source.vertexCount(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t i = 0; i < measured.sample.size(); ++i)
+  {
+    perVertex[measured.sample[i]] = measured.errors[static_cast<Eigen::Index>(i)];
+  }
+  deformedSource->GetPointData()->AddArray(
+    densecorr::vtk::doubleArray("GroundTruthError", perVertex));
+  const auto& s = measured.statistics;
+  addValue(summary, "GroundTruthErrorMean", s.mean);
+  addValue(summary, "GroundTruthErrorMedian", s.median);
+  addValue(summary, "GroundTruthErrorP90", s.p90);
+  addValue(summary, "GroundTruthErrorMax", s.max);
+  addValue(summary, "GroundTruthSampleCount", s.count);
+  Eigen::VectorXd within(3);
+  for (int k = 0; k < 3; ++k)
+  {
+    within[k] = s.fractionWithin(densecorr::groundTruthThresholds[k]);
+  }
+  summary->AddArray(densecorr::vtk::doubleArray("GroundTruthWithin", within));
+}
+} // namespace
+
 void vtkDCIsopointEvaluator::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -217,98 +325,15 @@ void vtkDCIsopointEvaluator::ExecuteData(
   this->CheckAbortOrThrow();
 
   vtkPolyData* sourcePoints = vtkPolyData::GetData(outputVector, 0);
-  std::vector<Eigen::Vector3d> positions;
-  for (const auto& p : result.sourceIsopoints)
-  {
-    positions.push_back(p.position);
-  }
-  sourcePoints->ShallowCopy(pointCloud(positions));
-  addIsopointArrays(sourcePoints, result);
-  vtkFieldData* summary = sourcePoints->GetFieldData();
-  const auto statistics = densecorr::summarizeErrors(result.errors);
-  summary->AddArray(densecorr::vtk::doubleArray("IsocurveLevels", result.levels));
-  addValue(summary, "IsopointErrorMean", statistics.mean);
-  addValue(summary, "IsopointErrorMedian", statistics.median);
-  addValue(summary, "IsopointErrorMax", statistics.max);
-  addValue(summary, "SourceArea", densecorr::surfaceArea(source));
-  summary->AddArray(
-    densecorr::vtk::doubleArray("SeedPoint", densecorr::position(source, seed).transpose()));
-
-  vtkPolyData* targetPoints = vtkPolyData::GetData(outputVector, 1);
-  targetPoints->ShallowCopy(pointCloud(result.targetPositions));
-  addIsopointArrays(targetPoints, result);
-  const MeshMap carried = [&]
-  {
-    MeshMap map;
-    map.triangle.resize(result.targetIsopoints.size());
-    map.barycentric.resize(result.targetIsopoints.size(), 3);
-    for (std::size_t i = 0; i < result.targetIsopoints.size(); ++i)
-    {
-      map.triangle[i] = result.targetIsopoints[i].triangle;
-      map.barycentric.row(i) = result.targetIsopoints[i].barycentric.transpose();
-    }
-    return map;
-  }();
-  targetPoints->GetPointData()->AddArray(densecorr::vtk::idArray("TargetCellId", carried.triangle));
-  targetPoints->GetPointData()->AddArray(
-    densecorr::vtk::doubleArray("TargetBarycentric", carried.barycentric));
-
-  const Eigen::MatrixXd sourceColours = positionColours(source);
-  vtkPolyData* deformed = vtkPolyData::GetData(outputVector, 2);
-  deformed->ShallowCopy(densecorr::vtk::toPolyData(result.deformed));
-  deformed->GetPointData()->AddArray(densecorr::vtk::doubleArray("TargetPosition", target.points));
-  Eigen::MatrixXd carriedColours = Eigen::MatrixXd::Zero(target.vertexCount(), 3);
-  for (int v = 0; v < target.vertexCount(); ++v)
-  {
-    for (int k = 0; k < 3 && targetToSource.triangle[v] >= 0; ++k)
-    {
-      carriedColours.row(v) += targetToSource.barycentric(v, k) *
-        sourceColours.row(source.triangles(targetToSource.triangle[v], k));
-    }
-  }
-  deformed->GetPointData()->AddArray(colourArray(carriedColours));
-
-  TriangleMesh movedSource = source;
-  for (int v = 0; v < source.vertexCount(); ++v)
-  {
-    if (sourceToTarget.triangle[v] >= 0)
-    {
-      movedSource.points.row(v) = sourceToTarget.point.row(v);
-    }
-  }
+  fillSourceIsopoints(source, seed, result, sourcePoints);
+  fillTargetIsopoints(result, vtkPolyData::GetData(outputVector, 1));
+  fillDeformedTarget(source, target, targetToSource, result, vtkPolyData::GetData(outputVector, 2));
   vtkPolyData* deformedSource = vtkPolyData::GetData(outputVector, 3);
-  deformedSource->ShallowCopy(densecorr::vtk::toPolyData(movedSource));
-  deformedSource->GetPointData()->AddArray(colourArray(sourceColours));
-  deformedSource->GetPointData()->AddArray(densecorr::vtk::doubleArray("SeedDistance", distance));
-
+  fillDeformedSource(source, sourceToTarget, distance, deformedSource);
   if (this->GroundTruthFileName && *this->GroundTruthFileName)
   {
-    const auto truth =
-      densecorr::readGroundTruth(this->GroundTruthFileName, source.vertexCount(), target);
-    densecorr::GroundTruthOptions truthOptions;
-    truthOptions.sampleSize = this->GroundTruthSampleSize;
-    const auto measured =
-      densecorr::evaluateGroundTruth(target, imagesOf(sourceToTarget), truth, truthOptions);
-    Eigen::VectorXd perVertex =
-      Eigen::VectorXd::Constant(source.vertexCount(), std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t i = 0; i < measured.sample.size(); ++i)
-    {
-      perVertex[measured.sample[i]] = measured.errors[static_cast<Eigen::Index>(i)];
-    }
-    deformedSource->GetPointData()->AddArray(
-      densecorr::vtk::doubleArray("GroundTruthError", perVertex));
-    const auto& s = measured.statistics;
-    addValue(summary, "GroundTruthErrorMean", s.mean);
-    addValue(summary, "GroundTruthErrorMedian", s.median);
-    addValue(summary, "GroundTruthErrorP90", s.p90);
-    addValue(summary, "GroundTruthErrorMax", s.max);
-    addValue(summary, "GroundTruthSampleCount", s.count);
-    Eigen::VectorXd within(3);
-    for (int k = 0; k < 3; ++k)
-    {
-      within[k] = s.fractionWithin(densecorr::groundTruthThresholds[k]);
-    }
-    summary->AddArray(densecorr::vtk::doubleArray("GroundTruthWithin", within));
+    addGroundTruth(this->GroundTruthFileName, this->GroundTruthSampleSize, source, target,
+      sourceToTarget, deformedSource, sourcePoints->GetFieldData());
   }
 }
 

@@ -3,7 +3,7 @@
  * @class   vtkDCIsopointEvaluator
  * @brief   isopoint error of a dense correspondence, and its error against ground truth
  *
- * Stage 6 of densecorr (METHOD.md step 5). Input 0 is `source_to_target`,
+ * Stage 6 of densecorr (docs/METHOD.md). Input 0 is `source_to_target`,
  * input 1 `target_to_source`, as `densecorr map` writes them (FORMATS.md):
  * each mesh with the point arrays TargetCellId / TargetBarycentric /
  * TargetPoint (source) and SourceCellId / SourceBarycentric / SourcePoint

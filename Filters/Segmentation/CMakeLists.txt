@@ -1,5 +1,3 @@
 vtk_module_add_module(DenseCorr::Segmentation
-  CLASSES vtkDCPathCutter
-  SOURCES vtkDCSegmentedMesh.cxx
-  NOWRAP_HEADERS vtkDCSegmentedMesh.h)
+  CLASSES vtkDCPathCutter)
 vtk_module_link(DenseCorr::Segmentation PRIVATE DenseCorr::Core)

@@ -1,3 +1,4 @@
-foreach(area IN ITEMS Common Segmentation Parameterization Correspondence Evaluation)
+foreach(area IN ITEMS Common Segmentation Parameterization Alignment Correspondence Evaluation
+    Pipeline)
   add_subdirectory(${area})
 endforeach()

@@ -34,12 +34,12 @@ Eigen::Vector3d embed(const Eigen::Vector2d& uv)
 /// The unit square as one aligned part: an n by n grid with interior points
 /// moved at random by up to 0.15 grid steps, its own input mesh, landmarks
 /// 0..3 at those of the corners (0,0), (1,0), (1,1), (0,1) listed in `corners`.
-AlignedMesh alignedSquare(int n, unsigned seed, const std::vector<int>& corners)
+SegmentedMesh alignedSquare(int n, unsigned seed, const std::vector<int>& corners)
 {
   const TriangleMesh grid = dt::grid(n, n, 1.0 / n);
   std::mt19937 random(seed);
   std::uniform_real_distribution<double> shift(-0.15 / n, 0.15 / n);
-  AlignedMesh mesh;
+  SegmentedMesh mesh;
   mesh.planar = grid.points.leftCols<2>();
   for (int j = 1; j < n; ++j)
   {
@@ -96,7 +96,7 @@ double diagonal(const Points& points)
 
 /// What every image must satisfy: convex weights in both triangles, and the
 /// point they give is the image.
-void expectConsistentMap(const AlignedMesh& to, const PointMap& map)
+void expectConsistentMap(const SegmentedMesh& to, const PointMap& map)
 {
   const double tolerance = 1e-12 * diagonal(to.position);
   for (Eigen::Index v = 0; v < map.point.rows(); ++v)
@@ -199,9 +199,9 @@ PartMesh extractPart(const CutResult& cut, int p)
 /// Each part of the cut flattened on its own by ABF++; with the same cut on
 /// both sides this is an aligned pair, otherwise only the boundary rule is
 /// meaningful until stages 3 and 4 align the parts.
-AlignedMesh flattenedCut(const TriangleMesh& input, const CutResult& cut)
+SegmentedMesh flattenedCut(const TriangleMesh& input, const CutResult& cut)
 {
-  AlignedMesh mesh;
+  SegmentedMesh mesh;
   mesh.position = cut.mesh.points;
   mesh.triangles = cut.mesh.triangles;
   mesh.partOfTriangle = cut.partOfTriangle;
@@ -223,7 +223,7 @@ struct CutSide
 {
   TriangleMesh input;
   CutResult cut;
-  AlignedMesh aligned;
+  SegmentedMesh aligned;
 };
 
 CutSide cutAndFlatten(
@@ -359,7 +359,7 @@ int expectSameImageForCopies(const CutResult& cut, const PointMap& map, double s
   return seamPoints;
 }
 
-std::string errorOf(const AlignedMesh& source, const AlignedMesh& target,
+std::string errorOf(const SegmentedMesh& source, const SegmentedMesh& target,
   const PartPairing& pairing, const CorrespondenceOptions& options = {})
 {
   try
@@ -377,8 +377,8 @@ std::string errorOf(const AlignedMesh& source, const AlignedMesh& target,
 TEST(CorrespondenceMap, DifferentTriangulationsOfOneRegionMapByTheIdentity)
 {
   // Different resolutions and jitter: only the region and its landmarks agree.
-  const AlignedMesh source = alignedSquare(10, 1, {0, 1, 2, 3});
-  const AlignedMesh target = alignedSquare(7, 2, {0, 1, 2, 3});
+  const SegmentedMesh source = alignedSquare(10, 1, {0, 1, 2, 3});
+  const SegmentedMesh target = alignedSquare(7, 2, {0, 1, 2, 3});
   const Correspondence map = extractCorrespondence(source, target, pairOneToOne(1));
   const double scale = diagonal(source.position);
   for (const auto& [from, forward] :
@@ -402,8 +402,8 @@ TEST(CorrespondenceMap, DifferentTriangulationsOfOneRegionMapByTheIdentity)
 
 TEST(CorrespondenceMap, SingleBoundaryLandmarkMakesTheWholeLoopOneArc)
 {
-  const AlignedMesh source = alignedSquare(9, 3, {2});
-  const AlignedMesh target = alignedSquare(12, 4, {2});
+  const SegmentedMesh source = alignedSquare(9, 3, {2});
+  const SegmentedMesh target = alignedSquare(12, 4, {2});
   const Correspondence map = extractCorrespondence(source, target, pairOneToOne(1));
   const double scale = diagonal(source.position);
   for (Eigen::Index v = 0; v < source.position.rows(); ++v)
@@ -419,8 +419,8 @@ TEST(CorrespondenceMap, SingleBoundaryLandmarkMakesTheWholeLoopOneArc)
 
 TEST(CorrespondenceMap, PointsNoTriangleUsesHaveNoImage)
 {
-  AlignedMesh source = alignedSquare(4, 13, {0, 1, 2, 3});
-  const AlignedMesh target = alignedSquare(5, 14, {0, 1, 2, 3});
+  SegmentedMesh source = alignedSquare(4, 13, {0, 1, 2, 3});
+  const SegmentedMesh target = alignedSquare(5, 14, {0, 1, 2, 3});
   // A stray point, as an input mesh may have: in no triangle, no part.
   const Eigen::Index stray = source.planar.rows();
   source.planar.conservativeResize(stray + 1, Eigen::NoChange);
@@ -444,8 +444,8 @@ TEST(CorrespondenceMap, PointsNoTriangleUsesHaveNoImage)
 
 TEST(CorrespondenceMap, PointsOutsideByRoundOffGoToTheClosestTriangle)
 {
-  AlignedMesh source = alignedSquare(8, 5, {0, 1, 2, 3});
-  const AlignedMesh target = alignedSquare(8, 6, {0, 1, 2, 3});
+  SegmentedMesh source = alignedSquare(8, 5, {0, 1, 2, 3});
+  const SegmentedMesh target = alignedSquare(8, 6, {0, 1, 2, 3});
   // An interior point pushed just across the boundary y = 0.
   const int point = 9 + 3;
   source.planar.row(point) << 0.4, -1e-9;
@@ -467,8 +467,8 @@ TEST(CorrespondenceMap, PointsOutsideByRoundOffGoToTheClosestTriangle)
 
 TEST(CorrespondenceMap, CornerLocatedInAnUnrelatedInputTriangleIsProjected)
 {
-  const AlignedMesh source = alignedSquare(6, 7, {0, 1, 2, 3});
-  AlignedMesh target = alignedSquare(6, 8, {0, 1, 2, 3});
+  const SegmentedMesh source = alignedSquare(6, 7, {0, 1, 2, 3});
+  SegmentedMesh target = alignedSquare(6, 8, {0, 1, 2, 3});
   // Point 8 said to lie at the centre of a triangle that does not hold it:
   // weights cannot be carried by point id, so the image is projected.
   target.inputTriangleOfPoint[8] = 40;
@@ -587,7 +587,7 @@ TEST(CorrespondenceMap, SameCutOnBothSidesIsTheIdentity)
 
 TEST(CorrespondenceMap, ErrorsNameThePartAndTheProblem)
 {
-  const AlignedMesh square = alignedSquare(6, 9, {0, 1, 2, 3});
+  const SegmentedMesh square = alignedSquare(6, 9, {0, 1, 2, 3});
   const auto expectError = [](const std::string& message, const std::string& part)
   { EXPECT_NE(message.find(part), std::string::npos) << message; };
 
@@ -595,13 +595,13 @@ TEST(CorrespondenceMap, ErrorsNameThePartAndTheProblem)
   expectError(errorOf(square, square, wrong), "pairing does not match");
 
   // Target moved away in the plane: nothing is aligned.
-  AlignedMesh shifted = square;
+  SegmentedMesh shifted = square;
   shifted.planar.col(0).array() += 5.0;
   expectError(errorOf(square, shifted, pairOneToOne(1)), "source part 0: point");
 
   // Landmarks in another order: the arcs have no partners.
-  const AlignedMesh ordered = alignedSquare(6, 10, {0, 1, 2});
-  AlignedMesh reordered = alignedSquare(6, 11, {0, 1, 2});
+  const SegmentedMesh ordered = alignedSquare(6, 10, {0, 1, 2});
+  SegmentedMesh reordered = alignedSquare(6, 11, {0, 1, 2});
   std::swap(reordered.landmarkOfPoint[6], reordered.landmarkOfPoint[6 * 7 + 6]);
   CorrespondenceOptions named;
   named.landmarkNames = {"a", "b", "c"};
@@ -611,7 +611,7 @@ TEST(CorrespondenceMap, ErrorsNameThePartAndTheProblem)
   expectError(message, " 'a'->'c'");
 
   // An annulus is no disk.
-  AlignedMesh annulus = square;
+  SegmentedMesh annulus = square;
   std::vector<int> kept;
   for (int f = 0; f < annulus.triangles.rows(); ++f)
   {
@@ -628,15 +628,15 @@ TEST(CorrespondenceMap, ErrorsNameThePartAndTheProblem)
   expectError(errorOf(square, annulus, pairOneToOne(1)), "target part 0:");
 
   // Two parts that share points were never cut apart.
-  AlignedMesh uncut = square;
+  SegmentedMesh uncut = square;
   uncut.partOfTriangle.tail(10).setOnes();
   expectError(errorOf(uncut, uncut, pairOneToOne(2)), "share point");
 
   // No landmark on the boundary: nothing ties it to its partner.
-  const AlignedMesh unmarked = alignedSquare(6, 12, {});
+  const SegmentedMesh unmarked = alignedSquare(6, 12, {});
   expectError(errorOf(unmarked, unmarked, pairOneToOne(1)), "source part 0: no landmark");
 
-  AlignedMesh short_ = square;
+  SegmentedMesh short_ = square;
   short_.landmarkOfPoint.conservativeResize(3);
   expectError(errorOf(short_, square, pairOneToOne(1)), "source mesh: the point arrays");
 }

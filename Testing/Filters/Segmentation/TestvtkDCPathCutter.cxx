@@ -3,7 +3,7 @@
 #include "vtkDCMeshReader.h"
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
-#include "vtkDCSegmentedMesh.h"
+#include "vtkDCSchema.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
@@ -51,9 +51,11 @@ TEST(vtkDCPathCutter, SegmentsTheSphereWithAllArrays)
     ASSERT_EQ(a[0], b[0]);
     ASSERT_EQ(out->GetPointData()->GetArray("OriginalPointId")->GetComponent(i, 0), i);
   }
-  const auto sets = densecorr::vtk::partLandmarkSets(out, "sphere");
+  const auto sets =
+    densecorr::partLandmarkSets(densecorr::vtk::schema::readSegmentedMesh(out, "sphere", false));
   ASSERT_EQ(sets.size(), 2u);
-  EXPECT_EQ(densecorr::vtk::landmarkNames(out, "sphere").size(), 7u);
+  EXPECT_EQ(
+    densecorr::vtk::schema::readSegmentedMesh(out, "sphere", false).landmarkNames.size(), 7u);
   EXPECT_EQ(cutter->GetPaths()->GetNumberOfCells(), 5);
 
   // What is written is what is read back (binary inline .vtp).
@@ -63,7 +65,9 @@ TEST(vtkDCPathCutter, SegmentsTheSphereWithAllArrays)
   reader->SetFileName(file.c_str());
   reader->Update();
   EXPECT_EQ(reader->GetOutput()->GetNumberOfCells(), out->GetNumberOfCells());
-  EXPECT_EQ(densecorr::vtk::partLandmarkSets(reader->GetOutput(), "read back"), sets);
+  EXPECT_EQ(densecorr::partLandmarkSets(
+              densecorr::vtk::schema::readSegmentedMesh(reader->GetOutput(), "read back", false)),
+    sets);
 
   std::ostringstream print;
   cutter->Print(print);
@@ -103,6 +107,9 @@ TEST(vtkDCPathCutter, RoutesTouchingGeodesicsApartAndWarns)
   cutter->Update();
   ASSERT_STREQ(cutter->GetLastError(), "");
   EXPECT_GE(warnings, 1);
-  EXPECT_EQ(densecorr::vtk::partLandmarkSets(cutter->GetOutput(0), "bull").size(), 2u);
+  EXPECT_EQ(densecorr::partLandmarkSets(
+              densecorr::vtk::schema::readSegmentedMesh(cutter->GetOutput(0), "bull", false))
+              .size(),
+    2u);
   EXPECT_EQ(cutter->GetPaths()->GetNumberOfCells(), 4);
 }

@@ -2,7 +2,9 @@
 #ifndef densecorr_Parallel_h
 #define densecorr_Parallel_h
 
+#include <atomic>
 #include <functional>
+#include <vector>
 
 /// Progress and cancelling (for every Core algorithm that takes a progress
 /// callback in its options, `std::function<void(double)> progress`):
@@ -56,6 +58,16 @@ constexpr double pollSeconds = 0.05;
 /// most every pollSeconds), whose exception it passes on. Outside a task it
 /// does nothing. Costs an atomic load and a clock read.
 void parallelCheckpoint();
+
+/// parallelFor over the parts of a mesh with one progress callback for the
+/// whole loop: task(p, partProgress) gets a Core progress callback for its
+/// own part (safe on any thread; it throws densecorr::Cancelled once the
+/// loop is stopping), and `progress` (for the calling thread only) is called
+/// with the mean fraction done, about every pollSeconds and as each part
+/// ends; its exception (a cancel) stops the loop.
+void parallelForParts(int count,
+  const std::function<void(int, const std::function<void(double)>&)>& task,
+  const std::function<void(double)>& progress);
 
 } // namespace densecorr
 

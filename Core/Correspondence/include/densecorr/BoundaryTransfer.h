@@ -42,7 +42,7 @@ struct BoundaryTransferResult
 };
 
 /// Places the boundary of `moving` on the planar boundary of `reference`
-/// (METHOD.md step 2): each boundary landmark on its partner, every boundary
+/// (docs/METHOD.md, stage 3): each boundary landmark on its partner, every boundary
 /// vertex between two landmarks at the point of the reference's arc between
 /// the same landmarks with the same fraction of 3-D arc length. The interior
 /// is solved with the boundary pinned, keeping the moving part's own

@@ -56,7 +56,7 @@ struct CageResult
 };
 
 /// Moves a flattened part so that its interior landmarks land exactly on
-/// their targets (METHOD.md step 3), with a fold-over-free cage.
+/// their targets (docs/METHOD.md, stage 4), with a fold-over-free cage.
 ///
 /// The cage is a constrained Delaunay triangulation of the part's boundary
 /// polygon (every boundary vertex, kept fixed) and of its interior landmarks,

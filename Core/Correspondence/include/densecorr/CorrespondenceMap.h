@@ -4,6 +4,7 @@
 
 #include "densecorr/Mesh.h"
 #include "densecorr/PartPairing.h"
+#include "densecorr/SegmentedMesh.h"
 
 #include <functional>
 #include <string>
@@ -11,37 +12,6 @@
 
 namespace densecorr
 {
-
-/// One side of a pair of aligned segmented meshes, as stages 1-4 leave it:
-/// the cut mesh (vtkDCPathCutter), flattened part by part and moved so that
-/// each part lies in the plane frame of its partner on the other side, with
-/// the same boundary curve and coinciding interior landmarks.
-///
-/// Points 0 .. #inputPoints - 1 of the cut mesh are the input mesh's points.
-struct AlignedMesh
-{
-  /// #V by 2 planar positions.
-  Points2 planar;
-  /// #V by 3 positions on the 3-D surface.
-  Points position;
-  /// #F by 3 counter-clockwise triangles of the cut mesh.
-  Triangles triangles;
-  /// #F part of each triangle (0, 1, 2, ...).
-  Indices partOfTriangle;
-  /// #F triangle of the input mesh that contains each triangle.
-  Indices inputTriangleOfTriangle;
-  /// #V input triangle each point lies in, and #V by 3 its weights there.
-  Indices inputTriangleOfPoint;
-  Points inputBarycentric;
-  /// #V landmark at each point, -1 elsewhere.
-  Indices landmarkOfPoint;
-  /// #T by 3 triangles of the input mesh.
-  Triangles inputTriangles;
-  /// The first of inputTriangles that closes a hole (HoleFilling.h); those
-  /// from it on are patches that no image may stay on. -1, or the count of
-  /// inputTriangles: no patches.
-  int patchStart = -1;
-};
 
 /// How a point found its image.
 enum class MappingRule
@@ -103,6 +73,9 @@ struct Correspondence
 {
   PointMap sourceToTarget;
   PointMap targetToSource;
+  /// Points that fell outside their partner parts farther than round-off (a
+  /// fold the alignment left and reported), in words.
+  std::vector<std::string> warnings;
 };
 
 struct CorrespondenceOptions
@@ -118,7 +91,7 @@ struct CorrespondenceOptions
   std::function<void(double)> progress;
 };
 
-/// The dense correspondence of two aligned meshes (METHOD.md step 4), for
+/// The dense correspondence of two aligned meshes (docs/METHOD.md, stage 5), for
 /// every point of every part, both ways.
 ///
 /// Interior points of a part are located in the partner part's planar
@@ -144,7 +117,7 @@ struct CorrespondenceOptions
 /// size or range, the pairing does not match the parts, a part is not a disk
 /// or has no landmark on its boundary, an arc has no partner, or a point lies
 /// farther than options.outsideTolerance outside its partner part.
-Correspondence extractCorrespondence(const AlignedMesh& source, const AlignedMesh& target,
+Correspondence extractCorrespondence(const SegmentedMesh& source, const SegmentedMesh& target,
   const PartPairing& pairing, const CorrespondenceOptions& options = {});
 
 } // namespace densecorr

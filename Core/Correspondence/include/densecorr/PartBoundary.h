@@ -12,7 +12,7 @@ namespace densecorr
 /// Source and target parts are matched along their boundaries arc by arc: the
 /// arc from landmark a to landmark b on one side corresponds to the arc from a
 /// to b on the other, and points on them correspond by the fraction of 3-D arc
-/// length (METHOD.md step 2). In a loop each directed arc is unique: the two
+/// length (docs/METHOD.md, stage 3). In a loop each directed arc is unique: the two
 /// sides of a cut are traversed in opposite directions.
 struct PartBoundary
 {

@@ -55,7 +55,7 @@ Eigen::VectorXd isocurveLevels(const Eigen::VectorXd& distance, int count);
 std::vector<Isopoint> extractIsopoints(
   const TriangleMesh& mesh, const Eigen::VectorXd& distance, const Eigen::VectorXd& levels);
 
-/// Carries source isopoints to the target (METHOD.md step 5): a vertex
+/// Carries source isopoints to the target (docs/METHOD.md, stage 6): a vertex
 /// through the map; an edge point interpolates the images of the edge's two
 /// vertices at the same ratio and is projected onto the closest point of the
 /// target. Throws densecorr::Error naming the first isopoint whose vertex has

@@ -101,7 +101,7 @@ struct CutResult
 };
 
 /// Cuts `mesh` along geodesics joining consecutive landmarks of each closed
-/// path into parts that are topological disks (FORMATS.md, METHOD.md step 1).
+/// path into parts that are topological disks (docs/FORMATS.md; docs/METHOD.md, stage 1).
 /// Segments whose geodesics meet no other are kept. Those that touch others
 /// (the two out to a fingertip and back, running up the same side of the
 /// finger) or pass through a landmark are routed round the segments placed

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/TransferBoundaries.h"
+
+#include "densecorr/BoundaryTransfer.h"
+#include "densecorr/Parallel.h"
+
+namespace densecorr
+{
+
+BoundaryTransferTable::BoundaryTransferTable(int parts)
+  : gaveBoundary(Indices::Zero(parts))
+  , flipped(Indices::Zero(parts))
+  , repaired(Indices::Zero(parts))
+  , liftedEars(Indices::Zero(parts))
+  , commonDisk(Indices::Zero(parts))
+  , partner(Indices::Zero(parts))
+{
+}
+
+namespace
+{
+/// One side's parts, for the pairs to read from and write to.
+struct Side
+{
+  SegmentedMesh& mesh;
+  std::vector<PartIndex> parts;
+  const char* name;
+};
+
+void requireStretch(const Side& side)
+{
+  if (side.mesh.partStretchL2.size() != static_cast<Eigen::Index>(side.parts.size()) ||
+    side.mesh.partStretchLinf.size() != static_cast<Eigen::Index>(side.parts.size()))
+  {
+    throw Error(std::string(side.name) + ": has no stretch for each of its " +
+      std::to_string(side.parts.size()) + " parts; flatten it first (stage 2)");
+  }
+}
+
+bool targetIsReference(ReferenceRule rule, const Side& source, int p, const Side& target, int q)
+{
+  if (rule != ReferenceRule::LowerDistortion)
+  {
+    return rule == ReferenceRule::Target;
+  }
+  const double sourceL2 = source.mesh.partStretchL2[p];
+  const double targetL2 = target.mesh.partStretchL2[q];
+  if (sourceL2 != targetL2)
+  {
+    return targetL2 < sourceL2;
+  }
+  return target.mesh.partStretchLinf[q] < source.mesh.partStretchLinf[p];
+}
+
+/// One part's points, gathered from its side, for a densecorr::FlatPart.
+struct GatheredPart
+{
+  GatheredPart(const Side& side, int part)
+    : positions(side.parts[part].gather(side.mesh.position))
+    , uv(side.parts[part].gather(side.mesh.planar))
+    , landmark(side.parts[part].gather(side.mesh.landmarkOfPoint))
+    , triangles(side.parts[part].triangles)
+  {
+  }
+  FlatPart view() const { return {positions, uv, triangles, landmark}; }
+
+  const Points positions;
+  const Points2 uv;
+  const Indices landmark;
+  const Triangles& triangles;
+};
+
+/// Writes pair p's result into both sides and their tables.
+void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result, Side& source,
+  Side& target, TransferBoundariesResult& tables)
+{
+  Side& moving = fromTarget ? source : target;
+  Side& reference = fromTarget ? target : source;
+  const int movingIndex = fromTarget ? p : q;
+  const int referenceIndex = fromTarget ? q : p;
+  moving.parts[movingIndex].scatter(result.uv, moving.mesh.planar);
+  const bool onDisk = result.referenceUV.rows() > 0;
+  if (onDisk)
+  {
+    reference.parts[referenceIndex].scatter(result.referenceUV, reference.mesh.planar);
+  }
+  auto& movingTable = fromTarget ? tables.source : tables.target;
+  auto& referenceTable = fromTarget ? tables.target : tables.source;
+  referenceTable.gaveBoundary[referenceIndex] = 1;
+  movingTable.flipped[movingIndex] = result.flipped;
+  movingTable.repaired[movingIndex] = result.repairedVertices;
+  movingTable.liftedEars[movingIndex] = result.liftedEars;
+  movingTable.commonDisk[movingIndex] = onDisk ? 1 : 0;
+  referenceTable.commonDisk[referenceIndex] = onDisk ? 1 : 0;
+  tables.source.partner[p] = q;
+  tables.target.partner[q] = p;
+  if (result.flipped > 0)
+  {
+    tables.warnings.push_back("source part " + std::to_string(p) + " and target part " +
+      std::to_string(q) + ": " + std::to_string(result.flipped) +
+      " triangles stay folded after the boundary transfer");
+  }
+}
+} // namespace
+
+TransferBoundariesResult transferBoundaries(SegmentedMesh& source, SegmentedMesh& target,
+  const PartPairing& pairing, ReferenceRule rule, const std::function<void(double)>& progress)
+{
+  Side sourceSide{source, indexParts(source, "source"), "source"};
+  Side targetSide{target, indexParts(target, "target"), "target"};
+  requireStretch(sourceSide);
+  requireStretch(targetSide);
+  const int parts = static_cast<int>(sourceSide.parts.size());
+  std::vector<BoundaryTransferResult> results(parts);
+  std::vector<char> fromTarget(parts);
+  // transferBoundary has no progress of its own: the loop reports the pairs
+  // done, and a cancel starts no further pair.
+  parallelForParts(
+    parts,
+    [&](int p, const std::function<void(double)>&)
+    {
+      const int q = pairing.targetOfSource[p];
+      fromTarget[p] = targetIsReference(rule, sourceSide, p, targetSide, q);
+      const GatheredPart reference(fromTarget[p] ? targetSide : sourceSide, fromTarget[p] ? q : p);
+      const GatheredPart moving(fromTarget[p] ? sourceSide : targetSide, fromTarget[p] ? p : q);
+      try
+      {
+        results[p] = transferBoundary(reference.view(), moving.view(), source.landmarkNames);
+      }
+      catch (const Error& error)
+      {
+        throw Error("source part " + std::to_string(p) + " and target part " + std::to_string(q) +
+          ": " + error.what());
+      }
+    },
+    progress);
+  TransferBoundariesResult tables{BoundaryTransferTable(parts),
+    BoundaryTransferTable(static_cast<int>(targetSide.parts.size())), {}};
+  for (int p = 0; p < parts; ++p)
+  {
+    record(p, pairing.targetOfSource[p], fromTarget[p], results[p], sourceSide, targetSide, tables);
+  }
+  return tables;
+}
+
+} // namespace densecorr

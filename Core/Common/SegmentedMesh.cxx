@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/SegmentedMesh.h"
+
+#include <algorithm>
+
+namespace densecorr
+{
+
+std::vector<std::vector<int>> trianglesOfParts(
+  const Indices& partOfTriangle, const std::string& what)
+{
+  std::vector<std::vector<int>> parts(1);
+  for (Eigen::Index f = 0; f < partOfTriangle.size(); ++f)
+  {
+    const int part = partOfTriangle[f];
+    // Every part has a triangle, so no id reaches the triangle count:
+    // checked before the id sizes anything.
+    if (part < 0 || part >= partOfTriangle.size())
+    {
+      throw Error(what + ": triangle " + std::to_string(f) + " has the part id " +
+        std::to_string(part) + ", outside 0 to " + std::to_string(partOfTriangle.size() - 1) +
+        " (one part at least per triangle)");
+    }
+    if (part >= static_cast<int>(parts.size()))
+    {
+      parts.resize(part + 1);
+    }
+    parts[part].push_back(static_cast<int>(f));
+  }
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    if (parts[p].empty())
+    {
+      throw Error(
+        what + ": part " + std::to_string(p) + " has no triangles (part ids must be 0, 1, 2, ...)");
+    }
+  }
+  return parts;
+}
+
+PartIndex indexPart(const Triangles& whole, int pointCount, const std::vector<int>& triangles)
+{
+  PartIndex part;
+  std::vector<int> local(pointCount, -1);
+  part.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      int& id = local[whole(triangles[t], k)];
+      if (id < 0)
+      {
+        id = static_cast<int>(part.globalPoint.size());
+        part.globalPoint.push_back(whole(triangles[t], k));
+      }
+      part.triangles(static_cast<Eigen::Index>(t), k) = id;
+    }
+  }
+  return part;
+}
+
+std::vector<PartIndex> indexParts(const SegmentedMesh& mesh, const std::string& what)
+{
+  std::vector<PartIndex> parts;
+  for (const auto& triangles : trianglesOfParts(mesh.partOfTriangle, what))
+  {
+    parts.push_back(indexPart(mesh.triangles, mesh.pointCount(), triangles));
+  }
+  return parts;
+}
+
+std::vector<std::vector<int>> partLandmarkSets(const SegmentedMesh& mesh)
+{
+  std::vector<std::vector<int>> sets;
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    const auto part = static_cast<std::size_t>(mesh.partOfTriangle[f]);
+    if (part >= sets.size())
+    {
+      sets.resize(part + 1);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int landmark = mesh.landmarkOfPoint[mesh.triangles(f, k)];
+      if (landmark >= 0)
+      {
+        sets[part].push_back(landmark);
+      }
+    }
+  }
+  for (auto& set : sets)
+  {
+    std::sort(set.begin(), set.end());
+    set.erase(std::unique(set.begin(), set.end()), set.end());
+  }
+  return sets;
+}
+
+} // namespace densecorr

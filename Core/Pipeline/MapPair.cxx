@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/MapPair.h"
+
+#include <chrono>
+
+namespace densecorr
+{
+
+const char* mapStageName(MapStage stage)
+{
+  static const char* const names[mapStageCount] = {"cut source", "cut target", "flatten source",
+    "flatten target", "boundary transfer", "cage deformation", "correspondence extraction"};
+  return names[static_cast<int>(stage)];
+}
+
+namespace
+{
+/// The share of the whole job each stage takes, roughly, for progress.
+constexpr std::array<double, mapStageCount> stageWeight = {0.08, 0.08, 0.3, 0.3, 0.08, 0.08, 0.08};
+
+/// Runs the stages one after the other: times them, reports their progress
+/// as the job's, names them in their errors and collects their warnings.
+class StageRunner
+{
+public:
+  StageRunner(const std::function<void(double)>& progress, MapResult& result)
+    : Progress(progress)
+    , Result(result)
+  {
+  }
+
+  /// Runs `work(progress)` as stage `stage`; returns what it returns.
+  template <typename Work>
+  auto run(MapStage stage, Work&& work)
+  {
+    const int s = static_cast<int>(stage);
+    const auto start = std::chrono::steady_clock::now();
+    const std::function<void(double)> progress = [this, s](double fraction)
+    {
+      if (this->Progress)
+      {
+        this->Progress(this->Done + stageWeight[s] * fraction);
+      }
+    };
+    progress(0.0);
+    try
+    {
+      auto value = work(progress);
+      this->Result.seconds[s] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      this->Done += stageWeight[s];
+      return value;
+    }
+    catch (const Error& error)
+    {
+      throw Error(std::string(mapStageName(stage)) + ": " + error.what());
+    }
+  }
+
+  void warn(MapStage stage, const std::vector<std::string>& texts)
+  {
+    for (const auto& text : texts)
+    {
+      this->Result.warnings.push_back({stage, text});
+    }
+  }
+
+private:
+  const std::function<void(double)>& Progress;
+  MapResult& Result;
+  double Done = 0.0;
+};
+
+Segmentation cut(const TriangleMesh& mesh, const LandmarkFile& landmarks, Side side,
+  SegmentOptions options, const std::function<void(double)>& progress)
+{
+  const std::string meshName = std::string(sideName(side)) + " mesh";
+  options.cut.progress = progress;
+  return segmentMesh(mesh, makeCutInput(landmarks, side, mesh, meshName), options, meshName);
+}
+
+FlattenedParts flatten(
+  SegmentedMesh& mesh, ABFOptions options, const std::function<void(double)>& progress)
+{
+  options.progress = progress;
+  FlattenedParts flat = flattenParts(mesh.position, mesh.triangles, mesh.partOfTriangle, options);
+  mesh.planar = flat.uv;
+  mesh.partStretchL2.resize(static_cast<Eigen::Index>(flat.parts.size()));
+  mesh.partStretchLinf.resize(static_cast<Eigen::Index>(flat.parts.size()));
+  for (std::size_t p = 0; p < flat.parts.size(); ++p)
+  {
+    mesh.partStretchL2[static_cast<Eigen::Index>(p)] = flat.parts[p].distortion.stretchL2;
+    mesh.partStretchLinf[static_cast<Eigen::Index>(p)] = flat.parts[p].distortion.stretchLinf;
+  }
+  return flat;
+}
+} // namespace
+
+MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
+  const LandmarkFile& landmarks, const MapOptions& options)
+{
+  MapResult result;
+  StageRunner stages(options.progress, result);
+  SegmentedMesh& from = result.source.segmentation.mesh;
+  SegmentedMesh& to = result.target.segmentation.mesh;
+  result.source.segmentation = stages.run(MapStage::CutSource,
+    [&](const auto& progress)
+    { return cut(source, landmarks, Side::Source, options.cut, progress); });
+  stages.warn(MapStage::CutSource, result.source.segmentation.warnings);
+  result.target.segmentation = stages.run(MapStage::CutTarget,
+    [&](const auto& progress)
+    { return cut(target, landmarks, Side::Target, options.cut, progress); });
+  stages.warn(MapStage::CutTarget, result.target.segmentation.warnings);
+  result.source.flattening = stages.run(MapStage::FlattenSource,
+    [&](const auto& progress) { return flatten(from, options.flatten, progress); });
+  stages.warn(MapStage::FlattenSource, result.source.flattening.warnings);
+  result.target.flattening = stages.run(MapStage::FlattenTarget,
+    [&](const auto& progress) { return flatten(to, options.flatten, progress); });
+  stages.warn(MapStage::FlattenTarget, result.target.flattening.warnings);
+
+  result.boundaryTransfer = stages.run(MapStage::BoundaryTransfer,
+    [&](const auto& progress)
+    {
+      result.pairing = pairParts(partLandmarkSets(from), partLandmarkSets(to), from.landmarkNames);
+      return transferBoundaries(from, to, result.pairing, options.reference, progress);
+    });
+  stages.warn(MapStage::BoundaryTransfer, result.boundaryTransfer.warnings);
+  result.cages = stages.run(MapStage::CageDeformation,
+    [&](const auto& progress)
+    {
+      CageOptions cage = options.cage;
+      cage.progress = progress;
+      return deformByCages(from, to, result.pairing, cage);
+    });
+  stages.warn(MapStage::CageDeformation, result.cages.warnings);
+  auto correspondence = stages.run(MapStage::CorrespondenceExtraction,
+    [&](const auto& progress)
+    {
+      CorrespondenceOptions extraction;
+      extraction.outsideTolerance = options.outsideTolerance;
+      extraction.landmarkNames = from.landmarkNames;
+      extraction.progress = progress;
+      return extractCorrespondence(from, to, result.pairing, extraction);
+    });
+  stages.warn(MapStage::CorrespondenceExtraction, correspondence.warnings);
+  result.source.map = std::move(correspondence.sourceToTarget);
+  result.target.map = std::move(correspondence.targetToSource);
+  if (options.progress)
+  {
+    options.progress(1.0);
+  }
+  return result;
+}
+
+} // namespace densecorr

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * The contract between the stages: the names of the arrays each stage adds
+ * to its output (docs/FORMATS.md, "Intermediate arrays", lists them with
+ * their meaning), and one reader and one writer per stage output, so that a
+ * name is spelled once and an input is checked once, with a message that
+ * names the stage to run first. Not wrapped: Core types appear here.
+ */
+#ifndef vtkDCSchema_h
+#define vtkDCSchema_h
+
+#include "DenseCorrCommonModule.h"
+
+#include "densecorr/CorrespondenceMap.h"
+#include "densecorr/DeformByCages.h"
+#include "densecorr/FlattenParts.h"
+#include "densecorr/SegmentMesh.h"
+#include "densecorr/TransferBoundaries.h"
+
+#include <string>
+#include <vector>
+
+class vtkFieldData;
+class vtkPolyData;
+
+namespace densecorr::vtk::schema
+{
+
+///@{
+/// Stage 1, the segmented mesh: cell, point and field arrays.
+inline constexpr char PartId[] = "PartId";
+inline constexpr char InputCellId[] = "InputCellId";
+inline constexpr char OriginalPointId[] = "OriginalPointId";
+inline constexpr char InputBarycentric[] = "InputBarycentric";
+inline constexpr char UncutPointId[] = "UncutPointId";
+inline constexpr char LandmarkId[] = "LandmarkId";
+inline constexpr char LandmarkNames[] = "LandmarkNames";
+inline constexpr char PartLandmarks[] = "PartLandmarks";
+inline constexpr char PartLandmarksOffsets[] = "PartLandmarksOffsets";
+inline constexpr char PartEulerCharacteristic[] = "PartEulerCharacteristic";
+inline constexpr char PartBoundaryLoops[] = "PartBoundaryLoops";
+inline constexpr char PartGenus[] = "PartGenus";
+inline constexpr char InputTriangles[] = "InputTriangles";
+inline constexpr char InputPointCount[] = "InputPointCount";
+inline constexpr char HoleFillStart[] = "HoleFillStart";
+inline constexpr char FilledHoleEdges[] = "FilledHoleEdges";
+///@}
+///@{
+/// Stage 1, the paths.
+inline constexpr char FromLandmark[] = "FromLandmark";
+inline constexpr char ToLandmark[] = "ToLandmark";
+inline constexpr char Length[] = "Length";
+inline constexpr char ClosedPaths[] = "ClosedPaths";
+inline constexpr char ClosedPathsOffsets[] = "ClosedPathsOffsets";
+///@}
+///@{
+/// Stage 2, the flattening.
+inline constexpr char Position3D[] = "Position3D";
+inline constexpr char StretchL2[] = "StretchL2";
+inline constexpr char StretchLinf[] = "StretchLinf";
+inline constexpr char Flipped[] = "Flipped";
+inline constexpr char PartStretchL2[] = "PartStretchL2";
+inline constexpr char PartStretchLinf[] = "PartStretchLinf";
+inline constexpr char PartAngleErrorMean[] = "PartAngleErrorMean";
+inline constexpr char PartAngleErrorMax[] = "PartAngleErrorMax";
+inline constexpr char PartSeconds[] = "PartSeconds";
+inline constexpr char PartFlipped[] = "PartFlipped";
+inline constexpr char PartDegenerate[] = "PartDegenerate";
+inline constexpr char PartIterations[] = "PartIterations";
+inline constexpr char PartConverged[] = "PartConverged";
+inline constexpr char PartMethod[] = "PartMethod";
+inline constexpr char PartNote[] = "PartNote";
+///@}
+///@{
+/// Stage 3, the boundary transfer (both sides).
+inline constexpr char PartGaveBoundary[] = "PartGaveBoundary";
+inline constexpr char PartTransferFlipped[] = "PartTransferFlipped";
+inline constexpr char PartTransferRepaired[] = "PartTransferRepaired";
+inline constexpr char PartTransferLiftedEars[] = "PartTransferLiftedEars";
+inline constexpr char PartTransferCommonDisk[] = "PartTransferCommonDisk";
+inline constexpr char PartPartner[] = "PartPartner";
+///@}
+///@{
+/// Stage 4, the cage deformer (source only).
+inline constexpr char PartInteriorLandmarks[] = "PartInteriorLandmarks";
+inline constexpr char PartCageVertices[] = "PartCageVertices";
+inline constexpr char PartCageTriangles[] = "PartCageTriangles";
+inline constexpr char PartCageSteinerVertices[] = "PartCageSteinerVertices";
+inline constexpr char PartCageSplitTriangles[] = "PartCageSplitTriangles";
+inline constexpr char PartCageSplitPoints[] = "PartCageSplitPoints";
+inline constexpr char PartCageSteps[] = "PartCageSteps";
+inline constexpr char PartCageFlipped[] = "PartCageFlipped";
+inline constexpr char PartCageConverged[] = "PartCageConverged";
+inline constexpr char PartLandmarkResidualBefore[] = "PartLandmarkResidualBefore";
+inline constexpr char PartLandmarkResidualAfter[] = "PartLandmarkResidualAfter";
+///@}
+///@{
+/// Stage 5, the public map (docs/FORMATS.md): point arrays named after the
+/// other side ("Target" on the source's output, "Source" on the target's),
+/// and the extraction's counts.
+inline constexpr char CellIdSuffix[] = "CellId";
+inline constexpr char BarycentricSuffix[] = "Barycentric";
+inline constexpr char PointSuffix[] = "Point";
+inline constexpr char LocatedPointCount[] = "LocatedPointCount";
+inline constexpr char LandmarkPointCount[] = "LandmarkPointCount";
+inline constexpr char ClosestPointCount[] = "ClosestPointCount";
+inline constexpr char BoundaryPointCount[] = "BoundaryPointCount";
+inline constexpr char OffPatchPointCount[] = "OffPatchPointCount";
+inline constexpr char MaxOutsideDistance[] = "MaxOutsideDistance";
+///@}
+
+/// Adds stage 1's arrays to `segmented` (which has the segmentation's points
+/// and triangles) and fills `paths` with its geodesics.
+DENSECORRCOMMON_EXPORT void writeSegmentation(
+  const Segmentation& segmentation, vtkPolyData* segmented, vtkPolyData* paths);
+
+/// The part of each triangle of `mesh` (PartId, range-checked before use):
+/// all 0 without a PartId array, so that any mesh is one part.
+DENSECORRCOMMON_EXPORT Indices readPartIds(vtkPolyData* mesh);
+
+/// The segmented mesh on `mesh` (triangulated in order): stage 1's arrays,
+/// and also stage 2's when `flattened` (planar points, Position3D, the parts'
+/// stretch). Throws densecorr::Error naming `what`, the array and the stage
+/// to run first.
+DENSECORRCOMMON_EXPORT SegmentedMesh readSegmentedMesh(
+  vtkPolyData* mesh, const std::string& what, bool flattened);
+
+/// Per part, the names of its landmarks (PartLandmarks).
+DENSECORRCOMMON_EXPORT std::vector<std::vector<std::string>> readPartLandmarks(vtkFieldData* field);
+
+/// Stage 2's arrays on `output`, which has the input's cells: the planar
+/// points, Position3D (`position`), the faces' stretch and flips, the parts' table.
+DENSECORRCOMMON_EXPORT void writeFlattening(
+  const FlattenedParts& flattening, const Points& position, vtkPolyData* output);
+
+/// Stage 3's table on one side.
+DENSECORRCOMMON_EXPORT void writeBoundaryTransfer(
+  const BoundaryTransferTable& table, vtkFieldData* field);
+
+/// Stage 4's table on the source.
+DENSECORRCOMMON_EXPORT void writeCageTable(const CageTable& table, vtkFieldData* field);
+
+/// The planar points of `mesh` on `output`, and, when `withStageArrays`,
+/// every array of stages 1 and 2 that a point or triangle has (for a mesh
+/// whose points and triangles changed: the cage's splits).
+DENSECORRCOMMON_EXPORT void writeSegmentedMesh(
+  const SegmentedMesh& mesh, vtkPolyData* output, bool withStageArrays);
+
+/// Stage 5's field arrays: the counts of a map (PointMap).
+DENSECORRCOMMON_EXPORT void writeMapCounts(const PointMap& map, vtkFieldData* field);
+
+} // namespace densecorr::vtk::schema
+
+#endif

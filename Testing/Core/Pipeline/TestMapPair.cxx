@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The whole job in Core, without VTK: a real pair of CGAL's meshes.
+#include "DenseCorrTestData.h"
+
+#include "densecorr/MapPair.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace
+{
+using namespace densecorr;
+namespace dt = densecorr::testing;
+
+double diagonal(const TriangleMesh& mesh)
+{
+  return (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
+}
+
+/// The point of `map` at cut-mesh point v of the side it maps.
+Eigen::RowVector3d image(const PointMap& map, int v)
+{
+  return map.point.row(v);
+}
+
+struct BearPair
+{
+  TriangleMesh source = dt::cgalMesh("bear");
+  TriangleMesh target = dt::cgalMesh("bear_bis");
+  LandmarkFile landmarks = readLandmarks(dt::testingDataPath("bear_bear_bis.landmarks.json"));
+};
+
+/// One run shared by the tests that only read its result.
+const MapResult& bearMap()
+{
+  static const BearPair pair;
+  static const MapResult result = mapPair(pair.source, pair.target, pair.landmarks);
+  return result;
+}
+
+TEST(MapPair, EveryInputPointOfBothSidesMapsOntoATriangleOfTheOther)
+{
+  const BearPair pair;
+  const MapResult& result = bearMap();
+  for (const auto* side : {&result.source, &result.target})
+  {
+    const SegmentedMesh& mesh = side->segmentation.mesh;
+    const int otherTriangles = (side == &result.source ? pair.target : pair.source).triangleCount();
+    ASSERT_EQ(mesh.ownPoints,
+      side == &result.source ? pair.source.vertexCount() : pair.target.vertexCount());
+    for (int v = 0; v < mesh.ownPoints; ++v)
+    {
+      ASSERT_NE(side->map.rule[v], MappingRule::Unmapped) << "point " << v;
+      ASSERT_GE(side->map.inputTriangle[v], 0);
+      ASSERT_LT(side->map.inputTriangle[v], otherTriangles);
+      ASSERT_GE(side->map.inputBarycentric.row(v).minCoeff(), -1e-12);
+      ASSERT_NEAR(side->map.inputBarycentric.row(v).sum(), 1.0, 1e-9);
+    }
+  }
+}
+
+TEST(MapPair, LandmarksLandOnTheirPartners)
+{
+  const BearPair pair;
+  const MapResult& result = bearMap();
+  const SegmentedMesh& source = result.source.segmentation.mesh;
+  const SegmentedMesh& target = result.target.segmentation.mesh;
+  const double tolerance = 1e-9 * diagonal(pair.target);
+  int checked = 0;
+  for (int v = 0; v < source.pointCount(); ++v)
+  {
+    const int landmark = source.landmarkOfPoint[v];
+    if (landmark < 0)
+    {
+      continue;
+    }
+    const auto partner = std::find(
+      target.landmarkOfPoint.data(), target.landmarkOfPoint.data() + target.pointCount(), landmark);
+    ASSERT_NE(partner, target.landmarkOfPoint.data() + target.pointCount());
+    const auto t = static_cast<int>(partner - target.landmarkOfPoint.data());
+    EXPECT_LT((image(result.source.map, v) - target.position.row(t)).norm(), tolerance)
+      << source.landmarkNames[landmark];
+    ++checked;
+  }
+  EXPECT_GE(checked, static_cast<int>(pair.landmarks.landmarks.size()));
+}
+
+TEST(MapPair, TheMapAndItsInverseComposeToNearlyTheIdentity)
+{
+  const BearPair pair;
+  const MapResult& result = bearMap();
+  const PointMap& forward = result.source.map;
+  const PointMap& backward = result.target.map;
+  const int points = pair.source.vertexCount();
+  std::vector<double> roundTrip;
+  for (int v = 0; v < points; ++v)
+  {
+    const int t = forward.inputTriangle[v];
+    Eigen::RowVector3d back = Eigen::RowVector3d::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+      back += forward.inputBarycentric(v, k) * image(backward, pair.target.triangles(t, k));
+    }
+    roundTrip.push_back((back - pair.source.points.row(v)).norm() / diagonal(pair.source));
+  }
+  std::sort(roundTrip.begin(), roundTrip.end());
+  double mean = 0.0;
+  for (const double d : roundTrip)
+  {
+    mean += d / roundTrip.size();
+  }
+  // The bounds of the Python test of the same pair (0.005 and 0.05 on the
+  // bear's diagonal of 2.25): the two piecewise-linear maps live on
+  // different meshes, and the back's flattening stretches.
+  EXPECT_LT(mean, 2.2e-3);
+  EXPECT_LT(roundTrip[roundTrip.size() * 99 / 100], 2.2e-2);
+}
+
+TEST(MapPair, TheAlignmentLeavesNoFoldAndEveryStageIsTimed)
+{
+  const MapResult& result = bearMap();
+  EXPECT_EQ(
+    result.boundaryTransfer.source.flipped.sum() + result.boundaryTransfer.target.flipped.sum(), 0);
+  EXPECT_EQ(result.cages.table.flipped.sum(), 0);
+  EXPECT_EQ(result.cages.table.interiorLandmarks.sum(), 1);
+  EXPECT_EQ(result.source.map.closestCount, 0);
+  for (int s = 0; s < mapStageCount; ++s)
+  {
+    EXPECT_GT(result.seconds[s], 0.0) << mapStageName(static_cast<MapStage>(s));
+  }
+}
+
+TEST(MapPair, ProgressRisesToOneAndACancelStopsTheJob)
+{
+  const BearPair pair;
+  MapOptions options;
+  std::vector<double> reported;
+  options.progress = [&](double fraction)
+  {
+    reported.push_back(fraction);
+    if (fraction > 0.5)
+    {
+      throw Cancelled();
+    }
+  };
+  EXPECT_THROW(mapPair(pair.source, pair.target, pair.landmarks, options), Cancelled);
+  ASSERT_FALSE(reported.empty());
+  EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
+  EXPECT_GT(reported.back(), 0.5);
+  EXPECT_LT(reported.back(), 0.6);
+}
+
+TEST(MapPair, AnErrorNamesItsStage)
+{
+  const BearPair pair;
+  // The bear's landmarks on a sphere of fewer vertices: the target's cut fails.
+  try
+  {
+    mapPair(pair.source, dt::cgalMesh("sphere"), pair.landmarks);
+    FAIL() << "expected an error";
+  }
+  catch (const Error& error)
+  {
+    EXPECT_EQ(std::string(error.what()).rfind("cut target: ", 0), 0u) << error.what();
+  }
+}
+
+} // namespace

@@ -7,14 +7,10 @@ endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Real meshes for the tests: CGAL's demo meshes, fetched once from Debian's
-# libcgal-demo package into a cache outside the build and the repository.
-set(DENSECORR_TEST_DATA_CACHE "$ENV{HOME}/.cache/densecorr" CACHE PATH
-  "Where the tests keep the meshes they fetch")
-set(densecorr_cgal_meshes "${DENSECORR_TEST_DATA_CACHE}/cgal/data/meshes")
-add_test(NAME FetchCGALMeshes
-  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Data/fetch-cgal-meshes.sh" "${DENSECORR_TEST_DATA_CACHE}/cgal")
-set_tests_properties(FetchCGALMeshes PROPERTIES FIXTURES_SETUP CGALMeshes)
+# Real meshes for the tests: CGAL's demo meshes, in the repository
+# (Testing/Data/cgal, see its LICENSE.md), so that testing needs no network
+# and no package manager.
+set(densecorr_cgal_meshes "${CMAKE_CURRENT_SOURCE_DIR}/Data/cgal")
 
 set(densecorr_test_environment
   "DENSECORR_CGAL_MESHES=${densecorr_cgal_meshes}"
@@ -45,7 +41,6 @@ function(densecorr_add_gtest name)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES
-      FIXTURES_REQUIRED CGALMeshes
       LABELS "cxx")
 endfunction()
 

@@ -13,7 +13,6 @@ foreach(test IN LISTS app_tests)
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
   set_tests_properties(App.${label} PROPERTIES
     ENVIRONMENT "${app_test_environment}"
-    FIXTURES_REQUIRED CGALMeshes
     LABELS "app"
     TIMEOUT 600)
 endforeach()

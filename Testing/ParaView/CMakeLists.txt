@@ -7,6 +7,5 @@ foreach(test IN LISTS plugin_tests)
     COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${test}")
   set_tests_properties(ParaView.${name} PROPERTIES
     ENVIRONMENT "${densecorr_test_environment};DENSECORR_PLUGIN=${DENSECORR_PLUGIN_PATH}"
-    FIXTURES_REQUIRED CGALMeshes
     LABELS "paraview")
 endforeach()

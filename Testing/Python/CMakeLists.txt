@@ -13,6 +13,5 @@ foreach(test IN LISTS python_tests)
     WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
   set_tests_properties(Python.${name} PROPERTIES
     ENVIRONMENT "${python_test_environment}"
-    FIXTURES_REQUIRED CGALMeshes
     LABELS "python")
 endforeach()

@@ -8,7 +8,9 @@
 
 #include "densecorr/Mesh.h"
 
-#include <malloc.h>
+#ifdef __GLIBC__
+#include <malloc.h> // mallopt: glibc's allocator only
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -58,11 +60,15 @@ const Command* findCommand(const std::string& name)
 /// The sparse factorisations allocate and free blocks of up to tens of
 /// megabytes again and again; by default glibc maps each afresh, and the
 /// page faults on the new pages took 15% of the 100k-vertex map's CPU time
-/// (perf). Kept in the heap instead, they are reused.
+/// (perf). Kept in the heap instead, they are reused. Other C libraries
+/// (macOS, the BSDs, musl) have no mallopt, nor these settings: there the
+/// allocator is left as it is.
 void keepLargeBlocksInTheHeap()
 {
+#ifdef __GLIBC__
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
 }
 } // namespace
 

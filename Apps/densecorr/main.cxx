@@ -8,13 +8,14 @@
 
 #include "densecorr/Mesh.h"
 
-#ifdef __GLIBC__
-#include <malloc.h> // mallopt: glibc's allocator only
-#endif
-
 #include <algorithm>
 #include <cstring>
 #include <iostream>
+
+// After a standard header, which defines __GLIBC__ where the C library is glibc.
+#ifdef __GLIBC__
+#include <malloc.h> // mallopt: glibc's allocator only
+#endif
 
 namespace
 {

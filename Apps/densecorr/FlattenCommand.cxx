@@ -75,7 +75,7 @@ int runFlatten(const std::vector<std::string>& args)
   auto mesh = densecorr::vtk::readMesh(line.positional()[0]);
   vtkNew<vtkDCABFFlattener> flattener;
   flattener->SetInputData(mesh);
-  flattener->SetMaxIterations(line.integer("max-iterations", 20, 0, 1000));
+  flattener->SetMaximumIterations(line.integer("max-iterations", 20, 0, 1000));
   progress.watch(flattener, "flattening");
   flattener->Update();
   progress.finish();

@@ -48,6 +48,9 @@ public:
   /// pair (the method's rule, the default), or always the source's or the target's.
   vtkSetClampMacro(Reference, int, LOWER_DISTORTION, TARGET);
   vtkGetMacro(Reference, int);
+  void SetReferenceToLowerDistortion() { this->SetReference(LOWER_DISTORTION); }
+  void SetReferenceToSource() { this->SetReference(SOURCE); }
+  void SetReferenceToTarget() { this->SetReference(TARGET); }
   ///@}
 
   vtkDCBoundaryTransfer(const vtkDCBoundaryTransfer&) = delete;

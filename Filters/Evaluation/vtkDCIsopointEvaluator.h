@@ -86,7 +86,7 @@ public:
   vtkGetMacro(NumberOfIsocurves, int);
   ///@}
 
-  enum DistanceMethods
+  enum DistanceMethodType
   {
     AUTOMATIC = 0, ///< exact up to 20000 triangles, heat beyond
     EXACT = 1,     ///< CGAL's exact polyhedral geodesics
@@ -96,6 +96,9 @@ public:
   /// How the source's distance field is computed (default AUTOMATIC).
   vtkSetClampMacro(DistanceMethod, int, AUTOMATIC, HEAT);
   vtkGetMacro(DistanceMethod, int);
+  void SetDistanceMethodToAutomatic() { this->SetDistanceMethod(AUTOMATIC); }
+  void SetDistanceMethodToExact() { this->SetDistanceMethod(EXACT); }
+  void SetDistanceMethodToHeat() { this->SetDistanceMethod(HEAT); }
   ///@}
 
   ///@{

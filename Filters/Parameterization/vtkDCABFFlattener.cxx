@@ -98,7 +98,7 @@ void vtkDCABFFlattener::ExecuteData(
   const auto parts = densecorr::vtk::trianglesOfParts(input);
 
   densecorr::ABFOptions options;
-  options.maxIterations = this->MaxIterations;
+  options.maxIterations = this->MaximumIterations;
   options.minimumAngle = this->MinimumAngle * M_PI / 180.0;
   options.maximumAngle = this->MaximumAngle * M_PI / 180.0;
 
@@ -176,7 +176,7 @@ void vtkDCABFFlattener::ExecuteData(
 void vtkDCABFFlattener::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
   os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
 }

@@ -35,9 +35,11 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Newton iterations of ABF++ at most (default 20); 0 gives LSCM.
-  vtkSetClampMacro(MaxIterations, int, 0, 1000);
-  vtkGetMacro(MaxIterations, int);
+  /// Newton iterations of ABF++ at most (default 20). With 0 no part
+  /// converges: each is the reconstruction of its initial angles or LSCM's
+  /// flattening, whichever stretches less.
+  vtkSetClampMacro(MaximumIterations, int, 0, 1000);
+  vtkGetMacro(MaximumIterations, int);
   ///@}
 
   ///@{
@@ -59,7 +61,7 @@ protected:
   void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 private:
-  int MaxIterations = 20;
+  int MaximumIterations = 20;
   double MinimumAngle = 1.0;
   double MaximumAngle = 179.0;
 };

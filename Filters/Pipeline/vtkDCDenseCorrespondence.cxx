@@ -180,8 +180,8 @@ void vtkDCDenseCorrespondence::ExecuteData(
   }
   stages.CutSource->SetSideToSource();
   stages.CutTarget->SetSideToTarget();
-  stages.FlattenSource->SetMaxIterations(this->MaxIterations);
-  stages.FlattenTarget->SetMaxIterations(this->MaxIterations);
+  stages.FlattenSource->SetMaximumIterations(this->MaxIterations);
+  stages.FlattenTarget->SetMaximumIterations(this->MaxIterations);
   stages.Seconds.fill(0.0);
   // One stage at a time: the flattener's sparse Cholesky already keeps the
   // cores busy (OpenBLAS), and two side by side were measured slower.

@@ -58,7 +58,7 @@ TEST(vtkDCABFFlattener, FlattensEachPartOfTheCutSphereWithoutFlips)
   EXPECT_EQ(flat->GetCellData()->GetArray("Flipped")->GetRange()[1], 0.0);
   std::ostringstream print;
   flattener->Print(print);
-  EXPECT_NE(print.str().find("MaxIterations: 20"), std::string::npos);
+  EXPECT_NE(print.str().find("MaximumIterations: 20"), std::string::npos);
 }
 
 TEST(vtkDCABFFlattener, CylinderPatchWithoutPartIdFlattensIsometrically)

@@ -22,20 +22,22 @@
         </DataTypeDomain>
         <Documentation>A segmented mesh (from the path cutter) or a mesh that is a topological disk.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="20">
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="20">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>
-          Newton iterations of ABF++ at most. Real parts converge in a handful; 0 flattens by LSCM.
+          Newton iterations of ABF++ at most. Real parts converge in a handful; with 0 each part
+          is the reconstruction of its initial angles or LSCM's flattening, whichever stretches
+          less.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="60"/>
         <Documentation>
           Smallest optimal angle ABF++ aims at, in degrees: needle triangles would otherwise
           dominate its energy.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="MaximumAngle" command="SetMaximumAngle" number_of_elements="1" default_values="179">
+      <DoubleVectorProperty name="MaximumAngle" command="SetMaximumAngle" number_of_elements="1" default_values="179" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="60" max="180"/>
         <Documentation>Largest optimal angle ABF++ aims at, in degrees.</Documentation>
       </DoubleVectorProperty>

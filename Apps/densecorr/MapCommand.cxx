@@ -226,7 +226,7 @@ int runMap(const std::vector<std::string>& args)
   job->SetLandmarkFileName(landmarks.c_str());
   job->SetGeodesicMethod(
     line.choice("geodesic", {"smooth", "dijkstra"}, "smooth") == "smooth" ? 1 : 0);
-  job->SetMaxIterations(line.integer("max-iterations", 20, 0, 1000));
+  job->SetMaximumIterations(line.integer("max-iterations", 20, 0, 1000));
   Progress progress;
   progress.watch(job, "mapping");
   job->Update();

@@ -49,10 +49,6 @@ struct vtkDCDenseCorrespondence::Internals
     this->Cage->SetTargetConnection(this->Transfer->GetOutputPort(1));
     this->Extractor->SetInputConnection(0, this->Cage->GetOutputPort(0));
     this->Extractor->SetInputConnection(1, this->Cage->GetOutputPort(1));
-    // The stages before it align every part, so a point outside its partner
-    // can only come from a fold they reported: its closest triangle is then
-    // the best image there is, not a reason to lose the whole map.
-    this->Extractor->SetOutsideTolerance(VTK_DOUBLE_MAX);
   }
 
   /// Updates stage s and times it.
@@ -126,6 +122,11 @@ double vtkDCDenseCorrespondence::GetStageSeconds(int stage) const
   return stage >= 0 && stage < NUMBER_OF_STAGES ? this->Stages->Seconds[stage] : 0.0;
 }
 
+vtkDCAlgorithm* vtkDCDenseCorrespondence::GetStage(int stage)
+{
+  return stage >= 0 && stage < NUMBER_OF_STAGES ? this->Stages->stage(stage) : nullptr;
+}
+
 vtkPolyData* vtkDCDenseCorrespondence::GetSegmentedSource()
 {
   return this->Stages->CutSource->GetOutput(0);
@@ -173,15 +174,27 @@ void vtkDCDenseCorrespondence::ExecuteData(
   target->ShallowCopy(vtkPolyData::GetData(inputVector[1], 0));
   stages.CutSource->SetInputData(source);
   stages.CutTarget->SetInputData(target);
+  // Every parameter reaches its stage here (the stages only re-run when one
+  // of theirs changed).
   for (vtkDCPathCutter* cutter : {stages.CutSource.Get(), stages.CutTarget.Get()})
   {
     cutter->SetLandmarkFileName(this->LandmarkFileName);
     cutter->SetGeodesicMethod(this->GeodesicMethod);
+    cutter->SetAllowNonDiskParts(this->AllowNonDiskParts);
+    cutter->SetFillHoles(this->FillHoles);
+    cutter->SetSnap(this->Snap);
   }
   stages.CutSource->SetSideToSource();
   stages.CutTarget->SetSideToTarget();
-  stages.FlattenSource->SetMaximumIterations(this->MaxIterations);
-  stages.FlattenTarget->SetMaximumIterations(this->MaxIterations);
+  for (vtkDCABFFlattener* flattener : {stages.FlattenSource.Get(), stages.FlattenTarget.Get()})
+  {
+    flattener->SetMaximumIterations(this->MaximumIterations);
+    flattener->SetMinimumAngle(this->MinimumAngle);
+    flattener->SetMaximumAngle(this->MaximumAngle);
+  }
+  stages.Transfer->SetReference(this->Reference);
+  stages.Cage->SetMaximumSteps(this->MaximumSteps);
+  stages.Extractor->SetOutsideTolerance(this->OutsideTolerance);
   stages.Seconds.fill(0.0);
   // One stage at a time: the flattener's sparse Cholesky already keeps the
   // cores busy (OpenBLAS), and two side by side were measured slower.
@@ -261,6 +274,24 @@ void vtkDCDenseCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "LandmarkFileName: " << (this->LandmarkFileName ? this->LandmarkFileName : "(none)")
      << "\n";
-  os << indent << "GeodesicMethod: " << (this->GeodesicMethod ? "smooth" : "edge Dijkstra") << "\n";
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "GeodesicMethod: "
+     << (this->GeodesicMethod == vtkDCPathCutter::SMOOTH ? "smooth" : "edge Dijkstra") << "\n";
+  os << indent << "AllowNonDiskParts: " << (this->AllowNonDiskParts ? "on" : "off") << "\n";
+  os << indent << "FillHoles: " << (this->FillHoles ? "on" : "off") << "\n";
+  os << indent << "Snap: " << this->Snap << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
+  os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
+  static const char* const references[] = {"lower distortion", "source", "target"};
+  os << indent << "Reference: " << references[this->Reference] << "\n";
+  os << indent << "MaximumSteps: " << this->MaximumSteps << "\n";
+  os << indent << "OutsideTolerance: ";
+  if (this->OutsideTolerance == VTK_DOUBLE_MAX)
+  {
+    os << "off (VTK_DOUBLE_MAX)\n";
+  }
+  else
+  {
+    os << this->OutsideTolerance << "\n";
+  }
 }

@@ -19,7 +19,9 @@
 #define vtkDCDenseCorrespondence_h
 
 #include "DenseCorrPipelineModule.h"
+#include "vtkDCBoundaryTransfer.h" // for ReferenceType
 #include "vtkDCPairAlgorithm.h"
+#include "vtkDCPathCutter.h"       // for GeodesicMethodType
 
 #include <memory>
 
@@ -36,16 +38,94 @@ public:
   vtkGetStringMacro(LandmarkFileName);
   ///@}
 
+  // Every parameter of the stages, with the stage's name, type, default and
+  // range, forwarded to both sides where a stage runs twice. The path
+  // cutter's Side is not among them: the job sets it per side.
+
   ///@{
-  /// Smooth geodesics (1, the default) or edge Dijkstra paths (0) for the cuts.
-  vtkSetClampMacro(GeodesicMethod, int, 0, 1);
+  /// Cut (vtkDCPathCutter): how landmarks are joined, SMOOTH geodesics that
+  /// cross triangles (the default) or EDGE_DIJKSTRA shortest paths along edges.
+  vtkSetClampMacro(GeodesicMethod, int, vtkDCPathCutter::EDGE_DIJKSTRA, vtkDCPathCutter::SMOOTH);
   vtkGetMacro(GeodesicMethod, int);
+  void SetGeodesicMethodToSmooth() { this->SetGeodesicMethod(vtkDCPathCutter::SMOOTH); }
+  void SetGeodesicMethodToEdgeDijkstra()
+  {
+    this->SetGeodesicMethod(vtkDCPathCutter::EDGE_DIJKSTRA);
+  }
   ///@}
 
   ///@{
-  /// Newton iterations of ABF++ at most (default 20).
-  vtkSetClampMacro(MaxIterations, int, 0, 1000);
-  vtkGetMacro(MaxIterations, int);
+  /// Cut: keep parts that are not topological disks, with a warning, instead
+  /// of failing (default off).
+  vtkSetMacro(AllowNonDiskParts, bool);
+  vtkGetMacro(AllowNonDiskParts, bool);
+  vtkBooleanMacro(AllowNonDiskParts, bool);
+  ///@}
+
+  ///@{
+  /// Cut: close the meshes' holes before cutting (default on).
+  vtkSetMacro(FillHoles, bool);
+  vtkGetMacro(FillHoles, bool);
+  vtkBooleanMacro(FillHoles, bool);
+  ///@}
+
+  ///@{
+  /// Cut: barycentric distance below which a landmark reuses a vertex or lies
+  /// on an edge instead of splitting a triangle (default 1e-3).
+  vtkSetClampMacro(Snap, double, 0.0, 0.3);
+  vtkGetMacro(Snap, double);
+  ///@}
+
+  ///@{
+  /// Flatten (vtkDCABFFlattener): Newton iterations of ABF++ at most
+  /// (default 20); with 0 no part converges, and each is the reconstruction
+  /// of its initial angles or LSCM's flattening, whichever stretches less.
+  vtkSetClampMacro(MaximumIterations, int, 0, 1000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /// Flatten: smallest and largest optimal angle ABF++ aims at, in degrees
+  /// (defaults 1 and 179).
+  vtkSetClampMacro(MinimumAngle, double, 0.0, 60.0);
+  vtkGetMacro(MinimumAngle, double);
+  vtkSetClampMacro(MaximumAngle, double, 60.0, 180.0);
+  vtkGetMacro(MaximumAngle, double);
+  ///@}
+
+  ///@{
+  /// Align (vtkDCBoundaryTransfer): which flattening of each pair of parts
+  /// gives the boundary, the LOWER_DISTORTION one (the default), or always
+  /// the SOURCE's or the TARGET's.
+  vtkSetClampMacro(
+    Reference, int, vtkDCBoundaryTransfer::LOWER_DISTORTION, vtkDCBoundaryTransfer::TARGET);
+  vtkGetMacro(Reference, int);
+  void SetReferenceToLowerDistortion()
+  {
+    this->SetReference(vtkDCBoundaryTransfer::LOWER_DISTORTION);
+  }
+  void SetReferenceToSource() { this->SetReference(vtkDCBoundaryTransfer::SOURCE); }
+  void SetReferenceToTarget() { this->SetReference(vtkDCBoundaryTransfer::TARGET); }
+  ///@}
+
+  ///@{
+  /// Align (vtkDCCageDeformer): most steps the landmarks of one part may take
+  /// (default 2000).
+  vtkSetClampMacro(MaximumSteps, int, 1, 1000000);
+  vtkGetMacro(MaximumSteps, int);
+  ///@}
+
+  ///@{
+  /// Correspondence (vtkDCCorrespondenceExtractor): how far outside its
+  /// partner part an interior point may fall, relative to the part's planar
+  /// bounding-box diagonal, before the update fails. The default here is
+  /// VTK_DOUBLE_MAX, the check off, unlike the extractor's 0.01: the stages
+  /// before it align every part, so a point outside its partner can only come
+  /// from a fold they reported, and its closest triangle is then the best
+  /// image there is, not a reason to lose the whole map. Set it to make such
+  /// folds fail the job instead.
+  vtkSetClampMacro(OutsideTolerance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OutsideTolerance, double);
   ///@}
 
   /// The stages, in order: 0 cut source, 1 cut target, 2 flatten source,
@@ -65,6 +145,10 @@ public:
   static const char* GetStageName(int stage);
   /// Wall time of a stage in the last update, in seconds.
   double GetStageSeconds(int stage) const;
+  /// The filter that runs a stage (nullptr for no stage), to look at: the
+  /// parameters set here reach it at the next update. Changing it directly
+  /// is overridden then.
+  vtkDCAlgorithm* GetStage(int stage);
 
   ///@{
   /// Intermediate results of the last update (empty before one): the
@@ -97,8 +181,16 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Stages;
   char* LandmarkFileName = nullptr;
-  int GeodesicMethod = 1;
-  int MaxIterations = 20;
+  int GeodesicMethod = vtkDCPathCutter::SMOOTH;
+  bool AllowNonDiskParts = false;
+  bool FillHoles = true;
+  double Snap = 1e-3;
+  int MaximumIterations = 20;
+  double MinimumAngle = 1.0;
+  double MaximumAngle = 179.0;
+  int Reference = vtkDCBoundaryTransfer::LOWER_DISTORTION;
+  int MaximumSteps = 2000;
+  double OutsideTolerance = VTK_DOUBLE_MAX;
 };
 
 #endif

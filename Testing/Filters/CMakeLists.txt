@@ -2,7 +2,8 @@
 # listed in pipeline order; each test program links its module and the
 # modules upstream of it, which its tests use to make their inputs.
 set(upstream "")
-foreach(area IN ITEMS Common Segmentation Parameterization Alignment Correspondence Evaluation)
+foreach(area IN ITEMS Common Segmentation Parameterization Alignment Correspondence Evaluation
+    Pipeline)
   list(APPEND upstream DenseCorr::${area})
   file(GLOB area_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${area}/Test*.cxx")
   if(area_tests)

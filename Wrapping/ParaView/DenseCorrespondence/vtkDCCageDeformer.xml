@@ -34,7 +34,7 @@
         </DataTypeDomain>
         <Documentation>The target with its boundaries aligned.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="MaximumSteps" command="SetMaximumSteps" number_of_elements="1" default_values="2000">
+      <IntVectorProperty name="MaximumSteps" command="SetMaximumSteps" number_of_elements="1" default_values="2000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="1000000"/>
         <Documentation>
           Most steps the landmarks of one part may take before the deformer gives up and reports

@@ -42,12 +42,101 @@
           <Entry value="0" text="Edge Dijkstra"/>
           <Entry value="1" text="Smooth"/>
         </EnumerationDomain>
-        <Documentation>How the cuts join consecutive landmarks: smooth geodesics (the default) or paths along edges.</Documentation>
+        <Documentation>
+          How the cuts join consecutive landmarks (the path cutter's GeodesicMethod): Smooth
+          geodesics that cross triangles (the default), or Edge Dijkstra shortest paths along
+          mesh edges (faster, zig-zag).
+        </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="20">
+      <IntVectorProperty name="FillHoles" command="SetFillHoles" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Close both meshes' holes (boundary loops, as scans have) with refined, faired patches
+          before cutting (the path cutter's FillHoles): every loop when the landmark file has
+          closed paths, all but the longest when it has none. The map is kept off the patches.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AllowNonDiskParts" command="SetAllowNonDiskParts" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep parts that are not topological disks (with a warning) instead of failing (the path
+          cutter's AllowNonDiskParts). Such parts cannot be flattened without distortion.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Snap" command="SetSnap" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.3"/>
+        <Documentation>
+          Barycentric distance below which a landmark reuses a nearby vertex or lies on the nearby
+          edge instead of splitting its triangle (the path cutter's Snap).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Newton iterations of ABF++ at most, per part.</Documentation>
+        <Documentation>
+          Newton iterations of ABF++ at most, per part (the ABF flattener's MaximumIterations);
+          with 0 each part is the reconstruction of its initial angles or LSCM's flattening,
+          whichever stretches less.
+        </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumAngle" command="SetMinimumAngle" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="60"/>
+        <Documentation>
+          Smallest optimal angle ABF++ aims at, in degrees (the ABF flattener's MinimumAngle):
+          needle triangles would otherwise dominate its energy.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumAngle" command="SetMaximumAngle" number_of_elements="1" default_values="179" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="60" max="180"/>
+        <Documentation>Largest optimal angle ABF++ aims at, in degrees (the ABF flattener's MaximumAngle).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Reference" command="SetReference" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lower Distortion"/>
+          <Entry value="1" text="Source"/>
+          <Entry value="2" text="Target"/>
+        </EnumerationDomain>
+        <Documentation>
+          Which flattening of each pair of parts gives the boundary (the boundary transfer's
+          Reference): the one with the lower distortion (the method's rule), or always the
+          source's or the target's.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumSteps" command="SetMaximumSteps" number_of_elements="1" default_values="2000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000000"/>
+        <Documentation>
+          Most steps the landmarks of one part may take in the cage deformation (the cage
+          deformer's MaximumSteps) before it gives up and reports what it could not do.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OutsideTolerance" command="SetOutsideTolerance" number_of_elements="1" default_values="1.7976931348623157e+308" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          How far outside its partner part an interior point may fall, relative to the diagonal of
+          the part's planar bounding box, before the job fails (the correspondence extractor's
+          OutsideTolerance). The default, the largest double, turns the check off: the stages
+          before align every part, so a point outside its partner can only come from a fold they
+          reported, and its closest triangle is the best image there is. Set a small value (the
+          extractor's own default is 0.01) to make such folds fail the job instead.
+        </Documentation>
+      </DoubleVectorProperty>
+      <PropertyGroup label="Cut">
+        <Property name="GeodesicMethod"/>
+        <Property name="FillHoles"/>
+        <Property name="AllowNonDiskParts"/>
+        <Property name="Snap"/>
+      </PropertyGroup>
+      <PropertyGroup label="Flatten">
+        <Property name="MaximumIterations"/>
+        <Property name="MinimumAngle"/>
+        <Property name="MaximumAngle"/>
+      </PropertyGroup>
+      <PropertyGroup label="Align">
+        <Property name="Reference"/>
+        <Property name="MaximumSteps"/>
+      </PropertyGroup>
+      <PropertyGroup label="Correspondence">
+        <Property name="OutsideTolerance"/>
+      </PropertyGroup>
       <OutputPort name="source_to_target" index="0"/>
       <OutputPort name="target_to_source" index="1"/>
       <Hints>

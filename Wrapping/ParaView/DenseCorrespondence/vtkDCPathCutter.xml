@@ -47,7 +47,7 @@
           (faster, zig-zag).
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="AllowNonDiskParts" command="SetAllowNonDiskParts" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="AllowNonDiskParts" command="SetAllowNonDiskParts" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
           Keep parts that are not topological disks (with a warning) instead of failing. Such
@@ -64,7 +64,7 @@
           the map off the patches. A warning names the holes filled.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Snap" command="SetSnap" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="Snap" command="SetSnap" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.3"/>
         <Documentation>
           Barycentric distance below which a landmark reuses a nearby vertex or lies on the

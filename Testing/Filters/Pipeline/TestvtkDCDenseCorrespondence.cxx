@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// vtkDCDenseCorrespondence's parameters (issue 12): each stage parameter is
+// the composite's too, with the stage's default and range, and reaches the
+// stage that uses it.
+#include "DenseCorrTestData.h"
+#include "vtkDCABFFlattener.h"
+#include "vtkDCBoundaryTransfer.h"
+#include "vtkDCCageDeformer.h"
+#include "vtkDCCorrespondenceExtractor.h"
+#include "vtkDCDenseCorrespondence.h"
+#include "vtkDCPathCutter.h"
+#include "vtkDCPolyDataConversion.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace
+{
+using Job = vtkDCDenseCorrespondence;
+
+vtkDCPathCutter* cutter(Job* job, int stage)
+{
+  return vtkDCPathCutter::SafeDownCast(job->GetStage(stage));
+}
+vtkDCABFFlattener* flattener(Job* job, int stage)
+{
+  return vtkDCABFFlattener::SafeDownCast(job->GetStage(stage));
+}
+
+void sphereAndEllipsoid(Job* job)
+{
+  job->SetSourceData(densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath("sphere")));
+  job->SetTargetData(densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath("ellipsoid")));
+  job->SetLandmarkFileName(
+    densecorr::testing::testingDataPath("sphere_ellipsoid.landmarks.json").c_str());
+}
+} // namespace
+
+TEST(vtkDCDenseCorrespondence, DefaultsAreTheStagesDefaults)
+{
+  vtkNew<Job> job;
+  vtkNew<vtkDCPathCutter> cut;
+  vtkNew<vtkDCABFFlattener> flatten;
+  vtkNew<vtkDCBoundaryTransfer> transfer;
+  vtkNew<vtkDCCageDeformer> cage;
+  EXPECT_EQ(job->GetGeodesicMethod(), cut->GetGeodesicMethod());
+  EXPECT_EQ(job->GetAllowNonDiskParts(), cut->GetAllowNonDiskParts());
+  EXPECT_EQ(job->GetFillHoles(), cut->GetFillHoles());
+  EXPECT_EQ(job->GetSnap(), cut->GetSnap());
+  EXPECT_EQ(job->GetMaximumIterations(), flatten->GetMaximumIterations());
+  EXPECT_EQ(job->GetMinimumAngle(), flatten->GetMinimumAngle());
+  EXPECT_EQ(job->GetMaximumAngle(), flatten->GetMaximumAngle());
+  EXPECT_EQ(job->GetReference(), transfer->GetReference());
+  EXPECT_EQ(job->GetMaximumSteps(), cage->GetMaximumSteps());
+  // The one default that differs, on purpose: the check is off.
+  EXPECT_EQ(job->GetOutsideTolerance(), VTK_DOUBLE_MAX);
+}
+
+TEST(vtkDCDenseCorrespondence, RangesAreTheStagesRanges)
+{
+  vtkNew<Job> job;
+  vtkNew<vtkDCPathCutter> cut;
+  vtkNew<vtkDCABFFlattener> flatten;
+  vtkNew<vtkDCBoundaryTransfer> transfer;
+  vtkNew<vtkDCCageDeformer> cage;
+  vtkNew<vtkDCCorrespondenceExtractor> extract;
+  EXPECT_EQ(job->GetGeodesicMethodMinValue(), cut->GetGeodesicMethodMinValue());
+  EXPECT_EQ(job->GetGeodesicMethodMaxValue(), cut->GetGeodesicMethodMaxValue());
+  EXPECT_EQ(job->GetSnapMinValue(), cut->GetSnapMinValue());
+  EXPECT_EQ(job->GetSnapMaxValue(), cut->GetSnapMaxValue());
+  EXPECT_EQ(job->GetMaximumIterationsMinValue(), flatten->GetMaximumIterationsMinValue());
+  EXPECT_EQ(job->GetMaximumIterationsMaxValue(), flatten->GetMaximumIterationsMaxValue());
+  EXPECT_EQ(job->GetMinimumAngleMinValue(), flatten->GetMinimumAngleMinValue());
+  EXPECT_EQ(job->GetMinimumAngleMaxValue(), flatten->GetMinimumAngleMaxValue());
+  EXPECT_EQ(job->GetMaximumAngleMinValue(), flatten->GetMaximumAngleMinValue());
+  EXPECT_EQ(job->GetMaximumAngleMaxValue(), flatten->GetMaximumAngleMaxValue());
+  EXPECT_EQ(job->GetReferenceMinValue(), transfer->GetReferenceMinValue());
+  EXPECT_EQ(job->GetReferenceMaxValue(), transfer->GetReferenceMaxValue());
+  EXPECT_EQ(job->GetMaximumStepsMinValue(), cage->GetMaximumStepsMinValue());
+  EXPECT_EQ(job->GetMaximumStepsMaxValue(), cage->GetMaximumStepsMaxValue());
+  EXPECT_EQ(job->GetOutsideToleranceMinValue(), extract->GetOutsideToleranceMinValue());
+  EXPECT_EQ(job->GetOutsideToleranceMaxValue(), extract->GetOutsideToleranceMaxValue());
+  // The convenience setters set the stages' enum values.
+  job->SetGeodesicMethodToEdgeDijkstra();
+  EXPECT_EQ(job->GetGeodesicMethod(), vtkDCPathCutter::EDGE_DIJKSTRA);
+  job->SetGeodesicMethodToSmooth();
+  EXPECT_EQ(job->GetGeodesicMethod(), vtkDCPathCutter::SMOOTH);
+  job->SetReferenceToSource();
+  EXPECT_EQ(job->GetReference(), vtkDCBoundaryTransfer::SOURCE);
+  job->SetReferenceToTarget();
+  EXPECT_EQ(job->GetReference(), vtkDCBoundaryTransfer::TARGET);
+  job->SetReferenceToLowerDistortion();
+  EXPECT_EQ(job->GetReference(), vtkDCBoundaryTransfer::LOWER_DISTORTION);
+  EXPECT_EQ(job->GetStage(-1), nullptr);
+  EXPECT_EQ(job->GetStage(Job::NUMBER_OF_STAGES), nullptr);
+}
+
+TEST(vtkDCDenseCorrespondence, EveryParameterReachesItsStages)
+{
+  vtkNew<Job> job;
+  sphereAndEllipsoid(job);
+  job->SetGeodesicMethodToEdgeDijkstra();
+  job->AllowNonDiskPartsOn();
+  job->FillHolesOff();
+  job->SetSnap(0.05);
+  job->SetMaximumIterations(0);
+  job->SetMinimumAngle(5.0);
+  job->SetMaximumAngle(170.0);
+  job->SetReferenceToSource();
+  job->SetMaximumSteps(777);
+  job->SetOutsideTolerance(0.5);
+  job->Update();
+  EXPECT_STREQ(job->GetLastError(), "");
+  for (int s : {Job::CUT_SOURCE, Job::CUT_TARGET})
+  {
+    ASSERT_NE(cutter(job, s), nullptr);
+    EXPECT_EQ(cutter(job, s)->GetGeodesicMethod(), vtkDCPathCutter::EDGE_DIJKSTRA);
+    EXPECT_TRUE(cutter(job, s)->GetAllowNonDiskParts());
+    EXPECT_FALSE(cutter(job, s)->GetFillHoles());
+    EXPECT_EQ(cutter(job, s)->GetSnap(), 0.05);
+  }
+  EXPECT_EQ(cutter(job, Job::CUT_SOURCE)->GetSide(), vtkDCPathCutter::SOURCE);
+  EXPECT_EQ(cutter(job, Job::CUT_TARGET)->GetSide(), vtkDCPathCutter::TARGET);
+  for (int s : {Job::FLATTEN_SOURCE, Job::FLATTEN_TARGET})
+  {
+    ASSERT_NE(flattener(job, s), nullptr);
+    EXPECT_EQ(flattener(job, s)->GetMaximumIterations(), 0);
+    EXPECT_EQ(flattener(job, s)->GetMinimumAngle(), 5.0);
+    EXPECT_EQ(flattener(job, s)->GetMaximumAngle(), 170.0);
+  }
+  auto* transfer = vtkDCBoundaryTransfer::SafeDownCast(job->GetStage(Job::BOUNDARY_TRANSFER));
+  ASSERT_NE(transfer, nullptr);
+  EXPECT_EQ(transfer->GetReference(), vtkDCBoundaryTransfer::SOURCE);
+  auto* cage = vtkDCCageDeformer::SafeDownCast(job->GetStage(Job::CAGE_DEFORMATION));
+  ASSERT_NE(cage, nullptr);
+  EXPECT_EQ(cage->GetMaximumSteps(), 777);
+  auto* extract = vtkDCCorrespondenceExtractor::SafeDownCast(job->GetStage(Job::EXTRACTION));
+  ASSERT_NE(extract, nullptr);
+  EXPECT_EQ(extract->GetOutsideTolerance(), 0.5);
+
+  // And they act there: no ABF++ iteration on either side (so no part
+  // converged), the source gave every boundary.
+  for (vtkPolyData* flat : {job->GetFlatSource(), job->GetFlatTarget()})
+  {
+    vtkFieldData* field = flat->GetFieldData();
+    ASSERT_NE(field->GetArray("PartIterations"), nullptr);
+    EXPECT_EQ(field->GetArray("PartIterations")->GetRange()[1], 0.0);
+    EXPECT_EQ(field->GetArray("PartConverged")->GetRange()[1], 0.0);
+  }
+  vtkDataArray* gave = job->GetAlignedSource()->GetFieldData()->GetArray("PartGaveBoundary");
+  ASSERT_NE(gave, nullptr);
+  EXPECT_EQ(gave->GetRange()[0], 1.0);
+
+  std::ostringstream print;
+  job->Print(print);
+  for (const char* line : {"GeodesicMethod: edge Dijkstra", "AllowNonDiskParts: on",
+         "FillHoles: off", "Snap: 0.05", "MaximumIterations: 0", "MinimumAngle: 5",
+         "MaximumAngle: 170", "Reference: source", "MaximumSteps: 777", "OutsideTolerance: 0.5"})
+  {
+    EXPECT_NE(print.str().find(line), std::string::npos) << line << " in\n" << print.str();
+  }
+}
+
+TEST(vtkDCDenseCorrespondence, DefaultsMapTheSpheresAndPrint)
+{
+  vtkNew<Job> job;
+  sphereAndEllipsoid(job);
+  job->Update();
+  EXPECT_STREQ(job->GetLastError(), "");
+  auto* extract = vtkDCCorrespondenceExtractor::SafeDownCast(job->GetStage(Job::EXTRACTION));
+  EXPECT_EQ(extract->GetOutsideTolerance(), VTK_DOUBLE_MAX);
+  EXPECT_EQ(flattener(job, Job::FLATTEN_SOURCE)->GetMaximumIterations(), 20);
+  // With the default iterations ABF++ converges on the spheres.
+  EXPECT_EQ(job->GetFlatSource()->GetFieldData()->GetArray("PartConverged")->GetRange()[0], 1.0);
+  std::ostringstream print;
+  job->Print(print);
+  EXPECT_NE(print.str().find("OutsideTolerance: off"), std::string::npos) << print.str();
+  EXPECT_NE(print.str().find("Reference: lower distortion"), std::string::npos) << print.str();
+}

@@ -12,6 +12,7 @@ add_executable(densecorr
   Output.cxx
   Pictures.cxx
   Progress.cxx
+  StageOptions.cxx
   SuiteCommand.cxx)
 set(densecorr_app_modules
   DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Pipeline

@@ -2,9 +2,27 @@
 #include "CommandLine.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
 
 namespace densecorr::app
 {
+
+namespace
+{
+/// Options of earlier versions and their one spelling now (issue 12).
+const std::map<std::string, std::string> renamed = {{"geodesic", "--geodesic-method"},
+  {"max-iterations", "--maximum-iterations"}, {"allow-non-disk", "--allow-non-disk-parts"},
+  {"keep-holes", "--no-fill-holes"}};
+
+std::string shown(double number)
+{
+  std::ostringstream text;
+  text << number;
+  return text.str();
+}
+} // namespace
 
 CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<std::string>& options,
   const std::set<std::string>& flags)
@@ -20,6 +38,12 @@ CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<st
     const std::string name = arg.substr(2);
     if (!flags.count(name) && !options.count(name))
     {
+      const auto now = renamed.find(name);
+      if (now != renamed.end() && (flags.count(now->second.substr(2)) ||
+                                    options.count(now->second.substr(2))))
+      {
+        throw UsageError{"unknown option " + arg + ": it is spelled " + now->second + " now"};
+      }
       throw UsageError{"unknown option " + arg};
     }
     if (values_.count(name))
@@ -84,6 +108,43 @@ int CommandLine::integer(const std::string& name, int fallback, int low, int hig
       std::to_string(high) + ", not '" + text + "'"};
   }
   return number;
+}
+
+double CommandLine::real(const std::string& name, double fallback, double low, double high) const
+{
+  if (!has(name))
+  {
+    return fallback;
+  }
+  const std::string text = value(name, "");
+  std::size_t used = 0;
+  double number = 0.0;
+  try
+  {
+    number = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || !std::isfinite(number) || number < low ||
+    number > high)
+  {
+    const std::string range = high >= std::numeric_limits<double>::max()
+      ? "of at least " + shown(low)
+      : "from " + shown(low) + " to " + shown(high);
+    throw UsageError{"--" + name + " must be a number " + range + ", not '" + text + "'"};
+  }
+  return number;
+}
+
+bool CommandLine::toggle(const std::string& name, bool fallback) const
+{
+  if (has(name) && has("no-" + name))
+  {
+    throw UsageError{"--" + name + " and --no-" + name + " contradict each other"};
+  }
+  return has(name) ? true : has("no-" + name) ? false : fallback;
 }
 
 std::string CommandLine::choice(const std::string& name, const std::vector<std::string>& choices,

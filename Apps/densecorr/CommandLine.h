@@ -33,6 +33,11 @@ public:
   std::string value(const std::string& name, const std::string& fallback) const;
   /// The value of --name as an integer in [low, high].
   int integer(const std::string& name, int fallback, int low, int high) const;
+  /// The value of --name as a finite number in [low, high].
+  double real(const std::string& name, double fallback, double low, double high) const;
+  /// A switch with a negation: true for --name, false for --no-name,
+  /// `fallback` for neither (both are a UsageError). Both must be flags.
+  bool toggle(const std::string& name, bool fallback) const;
   /// One of `choices`, or a UsageError listing them.
   std::string choice(const std::string& name, const std::vector<std::string>& choices,
     const std::string& fallback) const;

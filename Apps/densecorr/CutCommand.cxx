@@ -5,6 +5,7 @@
 #include "Commands.h"
 #include "Output.h"
 #include "Progress.h"
+#include "StageOptions.h"
 
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
@@ -30,23 +31,15 @@ namespace densecorr::app
 
 const char* const cutUsage =
   "usage: densecorr cut MESH --landmarks L.json --side source|target --output OUT.vtp\n"
-  "                     [--paths PATHS.vtp] [common options]\n"
-  "       densecorr cut SOURCE TARGET --landmarks L.json --output DIR [common options]\n"
+  "                     [--paths PATHS.vtp] [cut options]\n"
+  "       densecorr cut SOURCE TARGET --landmarks L.json --output DIR [cut options]\n"
   "\n"
   "Cuts meshes along the closed paths of a landmark file into disk-like parts.\n"
   "With one mesh, writes the segmented mesh to OUT.vtp (and the paths as polylines to\n"
   "PATHS.vtp). With two, cuts both, pairs their parts by landmarks and writes\n"
   "DIR/source_cut.vtp, DIR/target_cut.vtp, DIR/source_paths.vtp, DIR/target_paths.vtp.\n"
   "Outputs appear only when the whole command succeeds.\n"
-  "\n"
-  "common options:\n"
-  "  --geodesic smooth|dijkstra  smooth geodesics across triangles (default) or\n"
-  "                              shortest paths along edges\n"
-  "  --allow-non-disk            keep parts that are not disks, with a warning\n"
-  "  --keep-holes                do not close the mesh's holes (boundary loops) first:\n"
-  "                              by default all are filled when the file has closed\n"
-  "                              paths, all but the longest when it has none\n";
-
+  "\n" DENSECORR_CUT_OPTIONS_HELP;
 namespace
 {
 struct CutSide
@@ -57,7 +50,7 @@ struct CutSide
 };
 
 CutSide cutMesh(const std::string& meshFile, const std::string& landmarks, int side,
-  const CommandLine& line, Progress& progress)
+  const CutOptions& options, Progress& progress)
 {
   const auto start = std::chrono::steady_clock::now();
   auto mesh = densecorr::vtk::readMesh(meshFile);
@@ -65,11 +58,7 @@ CutSide cutMesh(const std::string& meshFile, const std::string& landmarks, int s
   cutter->SetInputData(mesh);
   cutter->SetLandmarkFileName(landmarks.c_str());
   cutter->SetSide(side);
-  cutter->SetGeodesicMethod(line.choice("geodesic", {"smooth", "dijkstra"}, "smooth") == "smooth"
-      ? vtkDCPathCutter::SMOOTH
-      : vtkDCPathCutter::EDGE_DIJKSTRA);
-  cutter->SetAllowNonDiskParts(line.has("allow-non-disk"));
-  cutter->SetFillHoles(!line.has("keep-holes"));
+  options.applyTo(cutter);
   progress.watch(
     cutter, std::string("cutting ") + (side == vtkDCPathCutter::SOURCE ? "source" : "target"));
   cutter->Update();
@@ -112,7 +101,7 @@ void printSummary(const std::string& label, const CutSide& cut)
   }
 }
 
-int cutOne(const CommandLine& line, Progress& progress)
+int cutOne(const CommandLine& line, const CutOptions& options, Progress& progress)
 {
   const std::string landmarks = line.required("landmarks");
   line.required("side");
@@ -131,7 +120,7 @@ int cutOne(const CommandLine& line, Progress& progress)
     paths = std::make_unique<StagedOutput>(line.value("paths", ""), StagedOutput::Kind::File);
   }
   const CutSide cut = cutMesh(line.positional()[0], landmarks,
-    side == "source" ? vtkDCPathCutter::SOURCE : vtkDCPathCutter::TARGET, line, progress);
+    side == "source" ? vtkDCPathCutter::SOURCE : vtkDCPathCutter::TARGET, options, progress);
   densecorr::vtk::writePolyData(cut.segmented, output.staging().string(), output.shownName());
   if (paths)
   {
@@ -143,7 +132,7 @@ int cutOne(const CommandLine& line, Progress& progress)
   return 0;
 }
 
-int cutPair(const CommandLine& line, Progress& progress)
+int cutPair(const CommandLine& line, const CutOptions& options, Progress& progress)
 {
   const std::string landmarks = line.required("landmarks");
   if (line.has("side") || line.has("paths"))
@@ -155,9 +144,9 @@ int cutPair(const CommandLine& line, Progress& progress)
     {{"--output", line.required("output")}});
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
   const CutSide source =
-    cutMesh(line.positional()[0], landmarks, vtkDCPathCutter::SOURCE, line, progress);
+    cutMesh(line.positional()[0], landmarks, vtkDCPathCutter::SOURCE, options, progress);
   const CutSide target =
-    cutMesh(line.positional()[1], landmarks, vtkDCPathCutter::TARGET, line, progress);
+    cutMesh(line.positional()[1], landmarks, vtkDCPathCutter::TARGET, options, progress);
   const auto names = densecorr::vtk::landmarkNames(source.segmented, "source");
   const auto pairing =
     densecorr::pairParts(densecorr::vtk::partLandmarkSets(source.segmented, "source"),
@@ -185,14 +174,16 @@ int cutPair(const CommandLine& line, Progress& progress)
 int runCut(const std::vector<std::string>& args)
 {
   const CommandLine line(
-    args, {"landmarks", "side", "output", "paths", "geodesic"}, {"allow-non-disk", "keep-holes"});
+    args, join({{"landmarks", "side", "output", "paths"}, CutOptions::options}), CutOptions::flags);
+  // Every option is checked before any work.
+  const CutOptions options(line);
   Progress progress;
   switch (line.positional().size())
   {
     case 1:
-      return cutOne(line, progress);
+      return cutOne(line, options, progress);
     case 2:
-      return cutPair(line, progress);
+      return cutPair(line, options, progress);
     default:
       throw UsageError{"expected one mesh (with --side) or two meshes (source and target)"};
   }

@@ -4,6 +4,7 @@
 #include "Commands.h"
 #include "Output.h"
 #include "Progress.h"
+#include "StageOptions.h"
 
 #include "vtkDCABFFlattener.h"
 #include "vtkDCPolyDataConversion.h"
@@ -22,12 +23,13 @@ namespace densecorr::app
 {
 
 const char* const flattenUsage =
-  "usage: densecorr flatten MESH --output OUT.vtp [--max-iterations N]\n"
+  "usage: densecorr flatten MESH --output OUT.vtp [flatten options]\n"
   "\n"
   "Flattens MESH with ABF++: a mesh that is a topological disk, or a segmented mesh\n"
   "(from 'densecorr cut'), each of whose parts (PartId) is flattened on its own.\n"
   "OUT.vtp has the planar points (z = 0), the 3-D ones in the array Position3D, and\n"
-  "per-face and per-part distortion; the per-part figures are printed.\n";
+  "per-face and per-part distortion; the per-part figures are printed.\n"
+  "\n" DENSECORR_FLATTEN_OPTIONS_HELP;
 
 namespace
 {
@@ -64,7 +66,8 @@ void printMetrics(vtkPolyData* flat)
 
 int runFlatten(const std::vector<std::string>& args)
 {
-  const CommandLine line(args, {"output", "max-iterations"}, {});
+  const CommandLine line(args, join({{"output"}, FlattenOptions::options}), {});
+  const FlattenOptions options(line);
   if (line.positional().size() != 1)
   {
     throw UsageError{"expected one mesh"};
@@ -75,7 +78,7 @@ int runFlatten(const std::vector<std::string>& args)
   auto mesh = densecorr::vtk::readMesh(line.positional()[0]);
   vtkNew<vtkDCABFFlattener> flattener;
   flattener->SetInputData(mesh);
-  flattener->SetMaximumIterations(line.integer("max-iterations", 20, 0, 1000));
+  options.applyTo(flattener);
   progress.watch(flattener, "flattening");
   flattener->Update();
   progress.finish();

@@ -5,6 +5,7 @@
 #include "MapPictures.h"
 #include "Output.h"
 #include "Progress.h"
+#include "StageOptions.h"
 
 #include "vtkDCDenseCorrespondence.h"
 #include "vtkDCParts.h"
@@ -33,13 +34,16 @@ namespace densecorr::app
 
 const char* const mapUsage =
   "usage: densecorr map SOURCE TARGET --landmarks L.json --output DIR\n"
-  "                     [--geodesic smooth|dijkstra] [--max-iterations N] [--pictures]\n"
+  "                     [--pictures] [cut, flatten, align and correspondence options]\n"
   "\n"
   "Computes the dense correspondence of SOURCE and TARGET from the landmarks and\n"
   "closed paths of L.json: cut, flatten, align boundaries, deform by cage, extract.\n"
   "Writes DIR/source_to_target.vtp, DIR/target_to_source.vtp and DIR/report.json\n"
   "(FORMATS.md); --pictures adds PNGs (needs a display: run under xvfb-run -a on a\n"
-  "headless machine). DIR appears only when the whole job succeeds.\n";
+  "headless machine). DIR appears only when the whole job succeeds.\n"
+  "The options set the stages' parameters, with the stage filters' defaults\n"
+  "(vtkDCDenseCorrespondence's properties of the same names):\n"
+  "\n" DENSECORR_CUT_OPTIONS_HELP DENSECORR_FLATTEN_OPTIONS_HELP DENSECORR_ALIGN_OPTIONS_HELP;
 
 namespace
 {
@@ -145,6 +149,22 @@ json extractionReport(vtkPolyData* mapped)
   return figures;
 }
 
+/// The parameters the job ran with, named as the Python keywords and valued
+/// as the command line's options.
+json parametersReport(vtkDCDenseCorrespondence* job)
+{
+  static const char* const references[] = {"lower-distortion", "source", "target"};
+  return json{{"geodesic_method",
+                job->GetGeodesicMethod() == vtkDCPathCutter::SMOOTH ? "smooth" : "edge-dijkstra"},
+    {"allow_non_disk_parts", job->GetAllowNonDiskParts()}, {"fill_holes", job->GetFillHoles()},
+    {"snap", job->GetSnap()}, {"maximum_iterations", job->GetMaximumIterations()},
+    {"minimum_angle", job->GetMinimumAngle()}, {"maximum_angle", job->GetMaximumAngle()},
+    {"reference", references[job->GetReference()]}, {"maximum_steps", job->GetMaximumSteps()},
+    {"outside_tolerance",
+      job->GetOutsideTolerance() == VTK_DOUBLE_MAX ? json("off")
+                                                   : json(job->GetOutsideTolerance())}};
+}
+
 json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double seconds)
 {
   json stages = json::array();
@@ -169,7 +189,8 @@ json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double secon
   return json{{"format", "densecorr-report"}, {"version", 1},
     {"source", meshReport(line.positional()[0], job->GetSourceOutput(), job->GetAlignedSource())},
     {"target", meshReport(line.positional()[1], job->GetTargetOutput(), job->GetAlignedTarget())},
-    {"landmarks", line.required("landmarks")}, {"stages", stages}, {"total_seconds", seconds},
+    {"landmarks", line.required("landmarks")}, {"parameters", parametersReport(job)},
+    {"stages", stages}, {"total_seconds", seconds},
     {"parts", partsReport(job)},
     {"flipped_triangles",
       {{"source", flippedTriangles(job->GetAlignedSource())},
@@ -204,7 +225,14 @@ void printSummary(vtkDCDenseCorrespondence* job, const json& summary)
 
 int runMap(const std::vector<std::string>& args)
 {
-  const CommandLine line(args, {"landmarks", "output", "geodesic", "max-iterations"}, {"pictures"});
+  const CommandLine line(args,
+    join({{"landmarks", "output"}, CutOptions::options, FlattenOptions::options,
+      AlignOptions::options}),
+    join({{"pictures"}, CutOptions::flags}));
+  // Every option is checked before any work.
+  const CutOptions cut(line);
+  const FlattenOptions flatten(line);
+  const AlignOptions align(line);
   if (line.positional().size() != 2)
   {
     throw UsageError{"expected two meshes: SOURCE and TARGET"};
@@ -224,9 +252,16 @@ int runMap(const std::vector<std::string>& args)
   job->SetSourceData(meshes[0]);
   job->SetTargetData(meshes[1]);
   job->SetLandmarkFileName(landmarks.c_str());
-  job->SetGeodesicMethod(
-    line.choice("geodesic", {"smooth", "dijkstra"}, "smooth") == "smooth" ? 1 : 0);
-  job->SetMaximumIterations(line.integer("max-iterations", 20, 0, 1000));
+  job->SetGeodesicMethod(cut.geodesicMethod);
+  job->SetAllowNonDiskParts(cut.allowNonDiskParts);
+  job->SetFillHoles(cut.fillHoles);
+  job->SetSnap(cut.snap);
+  job->SetMaximumIterations(flatten.maximumIterations);
+  job->SetMinimumAngle(flatten.minimumAngle);
+  job->SetMaximumAngle(flatten.maximumAngle);
+  job->SetReference(align.reference);
+  job->SetMaximumSteps(align.maximumSteps);
+  job->SetOutsideTolerance(align.outsideTolerance);
   Progress progress;
   progress.watch(job, "mapping");
   job->Update();

@@ -108,12 +108,12 @@
           deformer's MaximumSteps) before it gives up and reports what it could not do.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="OutsideTolerance" command="SetOutsideTolerance" number_of_elements="1" default_values="1.7976931348623157e+308" panel_visibility="advanced">
+      <DoubleVectorProperty name="OutsideTolerance" command="SetOutsideTolerance" number_of_elements="1" default_values="1e+299" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           How far outside its partner part an interior point may fall, relative to the diagonal of
           the part's planar bounding box, before the job fails (the correspondence extractor's
-          OutsideTolerance). The default, the largest double, turns the check off: the stages
+          OutsideTolerance). The default, VTK_DOUBLE_MAX (1e+299), turns the check off: the stages
           before align every part, so a point outside its partner can only come from a fold they
           reported, and its closest triangle is the best image there is. Set a small value (the
           extractor's own default is 0.01) to make such folds fail the job instead.

@@ -1,12 +1,22 @@
 # ParaView plugin tests, run by pvbatch without a display.
 find_program(PVBATCH_EXECUTABLE pvbatch REQUIRED)
+set(plugin_test_environment
+  ${densecorr_test_environment} "DENSECORR_PLUGIN=${DENSECORR_PLUGIN_PATH}")
+if(DENSECORR_WRAP_PYTHON)
+  # The Python package too, so that pvbatch's client-side objects are the
+  # densecorr classes, with their own methods (GetStage, GetMaximumIterations).
+  list(APPEND plugin_test_environment
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${DENSECORR_PYTHON_DESTINATION}"
+    "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+endif()
 file(GLOB plugin_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
 foreach(test IN LISTS plugin_tests)
   get_filename_component(name "${test}" NAME_WE)
   add_test(NAME ParaView.${name}
     COMMAND "${PVBATCH_EXECUTABLE}" --force-offscreen-rendering "${test}")
   set_tests_properties(ParaView.${name} PROPERTIES
-    ENVIRONMENT "${densecorr_test_environment};DENSECORR_PLUGIN=${DENSECORR_PLUGIN_PATH}"
+    ENVIRONMENT "${plugin_test_environment}"
     FIXTURES_REQUIRED CGALMeshes
-    LABELS "paraview")
+    LABELS "paraview"
+    SKIP_RETURN_CODE 77)
 endforeach()

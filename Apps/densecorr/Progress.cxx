@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Progress.h"
 
-#include "Messages.h"
-
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -49,8 +47,8 @@ void Progress::onEvent(vtkObject* caller, unsigned long event, void* self, void*
   else if (event == vtkCommand::WarningEvent && data)
   {
     progress->finish();
-    std::cerr << "densecorr: warning: " << vtkMessageText(static_cast<const char*>(data))
-              << std::endl;
+    // densecorr's filters give the warning's own text (vtkDCAlgorithm::Warn).
+    std::cerr << "densecorr: warning: " << static_cast<const char*>(data) << std::endl;
   }
 }
 

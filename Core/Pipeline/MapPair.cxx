@@ -13,11 +13,24 @@ const char* mapStageName(MapStage stage)
   return names[static_cast<int>(stage)];
 }
 
+double mapStageWeight(MapStage stage)
+{
+  static const double weights[mapStageCount] = {0.08, 0.08, 0.3, 0.3, 0.08, 0.08, 0.08};
+  return weights[static_cast<int>(stage)];
+}
+
+double mapStageStart(MapStage stage)
+{
+  double sum = 0.0;
+  for (int s = 0; s < static_cast<int>(stage); ++s)
+  {
+    sum += mapStageWeight(static_cast<MapStage>(s));
+  }
+  return sum;
+}
+
 namespace
 {
-/// The share of the whole job each stage takes, roughly, for progress.
-constexpr std::array<double, mapStageCount> stageWeight = {0.08, 0.08, 0.3, 0.3, 0.08, 0.08, 0.08};
-
 /// Runs the stages one after the other: times them, reports their progress
 /// as the job's, names them in their errors and collects their warnings.
 class StageRunner
@@ -35,11 +48,11 @@ public:
   {
     const int s = static_cast<int>(stage);
     const auto start = std::chrono::steady_clock::now();
-    const std::function<void(double)> progress = [this, s](double fraction)
+    const std::function<void(double)> progress = [this, stage](double fraction)
     {
       if (this->Progress)
       {
-        this->Progress(this->Done + stageWeight[s] * fraction);
+        this->Progress(mapStageStart(stage) + mapStageWeight(stage) * fraction);
       }
     };
     progress(0.0);
@@ -48,7 +61,6 @@ public:
       auto value = work(progress);
       this->Result.seconds[s] =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      this->Done += stageWeight[s];
       return value;
     }
     catch (const Error& error)
@@ -68,7 +80,6 @@ public:
 private:
   const std::function<void(double)>& Progress;
   MapResult& Result;
-  double Done = 0.0;
 };
 
 Segmentation cut(const TriangleMesh& mesh, const LandmarkFile& landmarks, Side side,

@@ -3,6 +3,7 @@
 
 #include "densecorr/Mesh.h"
 
+#include <vtkCommand.h>
 #include <vtkDataObject.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -79,7 +80,16 @@ const char* vtkDCAlgorithm::GetWarning(int i) const
 void vtkDCAlgorithm::Warn(const std::string& text)
 {
   this->Warnings.push_back(text);
-  vtkWarningMacro(<< text);
+  // Observers get the text itself, not VTK's formatted message (file, line,
+  // class and address before it): nobody has to take that apart again.
+  if (this->HasObserver(vtkCommand::WarningEvent))
+  {
+    this->InvokeEvent(vtkCommand::WarningEvent, const_cast<char*>(text.c_str()));
+  }
+  else
+  {
+    vtkWarningMacro(<< text);
+  }
 }
 
 std::function<void(double)> vtkDCAlgorithm::ProgressRange(double start, double end)

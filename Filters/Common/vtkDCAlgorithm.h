@@ -44,9 +44,9 @@ public:
 
   ///@{
   /// The warnings of the last update, in order: what the user should know
-  /// that did not stop it, as plain text (each also went to vtkWarningMacro,
-  /// whose text carries VTK's prefix). GetWarning() of an index out of range
-  /// is "".
+  /// that did not stop it, as plain text. Each is also a WarningEvent whose
+  /// call data is that text (a char*), or, without an observer, a
+  /// vtkWarningMacro message. GetWarning() of an index out of range is "".
   int GetNumberOfWarnings() const;
   const char* GetWarning(int i) const;
   ///@}
@@ -74,7 +74,7 @@ protected:
   /// call it between a filter's steps.
   void CheckAbortOrThrow();
 
-  /// Records a warning of this update and reports it through vtkWarningMacro.
+  /// Records a warning of this update and reports it (GetWarning()).
   void Warn(const std::string& text);
 
 private:

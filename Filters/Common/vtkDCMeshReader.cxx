@@ -1060,7 +1060,7 @@ void vtkDCMeshReader::ExecuteData(vtkInformationVector**, vtkInformationVector* 
     this->ValidationSummary = report.summary();
     if (report.unreferencedPoints > 0 || report.components > 1)
     {
-      vtkWarningMacro(<< fileName << ": " << this->ValidationSummary);
+      this->Warn(fileName + ": " + this->ValidationSummary);
     }
   }
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(mesh);

@@ -7,7 +7,7 @@
 #include "vtkDCCorrespondenceExtractor.h"
 #include "vtkDCPathCutter.h"
 
-#include "densecorr/Mesh.h"
+#include "densecorr/MapPair.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -49,10 +49,6 @@ struct vtkDCDenseCorrespondence::Internals
     this->Cage->SetTargetConnection(this->Transfer->GetOutputPort(1));
     this->Extractor->SetInputConnection(0, this->Cage->GetOutputPort(0));
     this->Extractor->SetInputConnection(1, this->Cage->GetOutputPort(1));
-    // The stages before it align every part, so a point outside its partner
-    // can only come from a fold they reported: its closest triangle is then
-    // the best image there is, not a reason to lose the whole map.
-    this->Extractor->SetOutsideTolerance(VTK_DOUBLE_MAX);
   }
 
   /// Updates stage s and times it.
@@ -74,18 +70,12 @@ struct vtkDCDenseCorrespondence::Internals
 
 namespace
 {
-/// The share of the whole job each stage takes, roughly, for the progress bar.
-constexpr std::array<double, vtkDCDenseCorrespondence::NUMBER_OF_STAGES> stageWeight = {
-  0.08, 0.08, 0.3, 0.3, 0.08, 0.08, 0.08};
+static_assert(vtkDCDenseCorrespondence::NUMBER_OF_STAGES == densecorr::mapStageCount,
+  "the composite runs the steps of densecorr::mapPair");
 
-double progressBefore(int stage)
+densecorr::MapStage mapStage(int stage)
 {
-  double sum = 0.0;
-  for (int s = 0; s < stage; ++s)
-  {
-    sum += stageWeight[s];
-  }
-  return sum;
+  return static_cast<densecorr::MapStage>(stage);
 }
 } // namespace
 
@@ -116,14 +106,17 @@ vtkDCDenseCorrespondence::~vtkDCDenseCorrespondence()
 
 const char* vtkDCDenseCorrespondence::GetStageName(int stage)
 {
-  static const char* const names[NUMBER_OF_STAGES] = {"cut source", "cut target", "flatten source",
-    "flatten target", "boundary transfer", "cage deformation", "correspondence extraction"};
-  return stage >= 0 && stage < NUMBER_OF_STAGES ? names[stage] : "";
+  return stage >= 0 && stage < NUMBER_OF_STAGES ? densecorr::mapStageName(mapStage(stage)) : "";
 }
 
 double vtkDCDenseCorrespondence::GetStageSeconds(int stage) const
 {
   return stage >= 0 && stage < NUMBER_OF_STAGES ? this->Stages->Seconds[stage] : 0.0;
+}
+
+vtkDCAlgorithm* vtkDCDenseCorrespondence::GetStage(int stage)
+{
+  return stage >= 0 && stage < NUMBER_OF_STAGES ? this->Stages->stage(stage) : nullptr;
 }
 
 vtkPolyData* vtkDCDenseCorrespondence::GetSegmentedSource()
@@ -173,15 +166,27 @@ void vtkDCDenseCorrespondence::ExecuteData(
   target->ShallowCopy(vtkPolyData::GetData(inputVector[1], 0));
   stages.CutSource->SetInputData(source);
   stages.CutTarget->SetInputData(target);
+  // Every parameter reaches its stage here (the stages only re-run when one
+  // of theirs changed).
   for (vtkDCPathCutter* cutter : {stages.CutSource.Get(), stages.CutTarget.Get()})
   {
     cutter->SetLandmarkFileName(this->LandmarkFileName);
     cutter->SetGeodesicMethod(this->GeodesicMethod);
+    cutter->SetAllowNonDiskParts(this->AllowNonDiskParts);
+    cutter->SetFillHoles(this->FillHoles);
+    cutter->SetSnap(this->Snap);
   }
   stages.CutSource->SetSideToSource();
   stages.CutTarget->SetSideToTarget();
-  stages.FlattenSource->SetMaxIterations(this->MaxIterations);
-  stages.FlattenTarget->SetMaxIterations(this->MaxIterations);
+  for (vtkDCABFFlattener* flattener : {stages.FlattenSource.Get(), stages.FlattenTarget.Get()})
+  {
+    flattener->SetMaximumIterations(this->MaximumIterations);
+    flattener->SetMinimumAngle(this->MinimumAngle);
+    flattener->SetMaximumAngle(this->MaximumAngle);
+  }
+  stages.Transfer->SetReference(this->Reference);
+  stages.Cage->SetMaximumSteps(this->MaximumSteps);
+  stages.Extractor->SetOutsideTolerance(this->OutsideTolerance);
   stages.Seconds.fill(0.0);
   // One stage at a time: the flattener's sparse Cholesky already keeps the
   // cores busy (OpenBLAS), and two side by side were measured slower.
@@ -223,7 +228,8 @@ void vtkDCDenseCorrespondence::OnStageProgress(
   {
     return;
   }
-  job->UpdateProgress(progressBefore(s) + stageWeight[s] * *static_cast<double*>(data));
+  job->UpdateProgress(densecorr::mapStageStart(mapStage(s)) +
+    densecorr::mapStageWeight(mapStage(s)) * *static_cast<double*>(data));
   // An abort of this filter (during the update just now, or before) aborts
   // the stage that runs now: it sees it at its next progress report.
   if (job->GetAbortExecute())
@@ -236,14 +242,8 @@ void vtkDCDenseCorrespondence::OnStageWarning(
   vtkObject* caller, unsigned long, void* self, void* data)
 {
   auto* job = static_cast<vtkDCDenseCorrespondence*>(self);
-  std::string text = data ? static_cast<const char*>(data) : "";
-  const auto start = text.find("): ");
-  text = start == std::string::npos ? text : text.substr(start + 3);
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-  {
-    text.pop_back();
-  }
-  vtkWarningWithObjectMacro(job, << GetStageName(job->StageOf(caller)) << ": " << text);
+  job->Warn(std::string(GetStageName(job->StageOf(caller))) + ": " +
+    (data ? static_cast<const char*>(data) : ""));
 }
 
 void vtkDCDenseCorrespondence::RequireSuccess(int stage)
@@ -261,6 +261,24 @@ void vtkDCDenseCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "LandmarkFileName: " << (this->LandmarkFileName ? this->LandmarkFileName : "(none)")
      << "\n";
-  os << indent << "GeodesicMethod: " << (this->GeodesicMethod ? "smooth" : "edge Dijkstra") << "\n";
-  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "GeodesicMethod: "
+     << (this->GeodesicMethod == vtkDCPathCutter::SMOOTH ? "smooth" : "edge Dijkstra") << "\n";
+  os << indent << "AllowNonDiskParts: " << (this->AllowNonDiskParts ? "on" : "off") << "\n";
+  os << indent << "FillHoles: " << (this->FillHoles ? "on" : "off") << "\n";
+  os << indent << "Snap: " << this->Snap << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "MinimumAngle: " << this->MinimumAngle << "\n";
+  os << indent << "MaximumAngle: " << this->MaximumAngle << "\n";
+  static const char* const references[] = {"lower distortion", "source", "target"};
+  os << indent << "Reference: " << references[this->Reference] << "\n";
+  os << indent << "MaximumSteps: " << this->MaximumSteps << "\n";
+  os << indent << "OutsideTolerance: ";
+  if (this->OutsideTolerance == VTK_DOUBLE_MAX)
+  {
+    os << "off (VTK_DOUBLE_MAX)\n";
+  }
+  else
+  {
+    os << this->OutsideTolerance << "\n";
+  }
 }

@@ -35,6 +35,11 @@ constexpr int mapStageCount = 7;
 /// The name of a stage, e.g. "cut source".
 const char* mapStageName(MapStage stage);
 
+/// The share of the whole job a stage takes, roughly (for progress bars),
+/// and the sum of the shares of the stages before it.
+double mapStageWeight(MapStage stage);
+double mapStageStart(MapStage stage);
+
 /// A warning of one stage: something the user should know that did not
 /// stop the job.
 struct StageWarning

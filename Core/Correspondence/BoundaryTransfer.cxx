@@ -3,6 +3,7 @@
 
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/ConvexCombination.h"
+#include "densecorr/Geometry.h"
 #include "densecorr/PartBoundary.h"
 
 #include "FoldRepair.h"
@@ -18,7 +19,6 @@ namespace densecorr
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
 /// How far round its folds the pinned solve is relaxed before the common
 /// disk takes over: folds that need more are not local.
 constexpr int localRepairRings = 8;
@@ -147,8 +147,7 @@ int liftFoldedEars(const FlatPart& moving, const PartBoundary& boundary, Points2
     {
       continue;
     }
-    const double outwards =
-      ((zv - zp).x() * chord.y() - (zv - zp).y() * chord.x()) / length; // right of the chord
+    const double outwards = cross(zv - zp, chord) / length; // right of the chord
     const double ownHeight = height3 * length / length3;
     if (outwards >= 0.1 * ownHeight || !(ownHeight > 0.0))
     {
@@ -266,16 +265,6 @@ Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Po
   return uv;
 }
 } // namespace
-
-int countFlipped(const Triangles& triangles, const Points2& uv)
-{
-  int flipped = 0;
-  for (int f = 0; f < triangles.rows(); ++f)
-  {
-    flipped += signedArea(triangles, uv, f) <= 0.0 ? 1 : 0;
-  }
-  return flipped;
-}
 
 BoundaryTransferResult transferBoundary(
   const FlatPart& reference, const FlatPart& moving, const std::vector<std::string>& names)

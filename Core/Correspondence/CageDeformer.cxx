@@ -3,6 +3,7 @@
 
 #include "CageSplit.h"
 #include "FoldRepair.h"
+#include "densecorr/Geometry.h"
 #include "densecorr/Landmarks.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -314,7 +315,7 @@ std::vector<std::pair<CDT::Face_handle, int>> sleeve(
 
 double turn(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
 {
-  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  return cross(b - a, c - a);
 }
 
 Eigen::Vector2d position(const CDT::Vertex_handle& v)
@@ -483,29 +484,14 @@ bool cagePositive(const CDT& cdt, const Points2& cagePositions)
     {
       continue;
     }
-    const Point a = toPoint(cagePositions.row(f->vertex(0)->info()));
-    const Point b = toPoint(cagePositions.row(f->vertex(1)->info()));
-    const Point c = toPoint(cagePositions.row(f->vertex(2)->info()));
-    if (CGAL::orientation(a, b, c) != CGAL::LEFT_TURN)
+    const auto corner = [&](int k) -> Eigen::Vector2d
+    { return cagePositions.row(f->vertex(k)->info()).transpose(); };
+    if (!isCounterClockwise(corner(0), corner(1), corner(2)))
     {
       return false;
     }
   }
   return true;
-}
-
-int flippedTriangles(const Triangles& F, const Points2& uv)
-{
-  int flipped = 0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-  {
-    if (CGAL::orientation(toPoint(uv.row(F(f, 0))), toPoint(uv.row(F(f, 1))),
-          toPoint(uv.row(F(f, 2)))) != CGAL::LEFT_TURN)
-    {
-      ++flipped;
-    }
-  }
-  return flipped;
 }
 
 double largestResidual(const Points2& uv, const Indices& landmarks, const Points2& targets)
@@ -559,10 +545,7 @@ std::vector<int> newFolds(const PartRefinement& part, const Points2& moved)
   std::vector<int> folding;
   for (Eigen::Index f = 0; f < part.triangles.rows(); ++f)
   {
-    if (!part.foldedBefore[f] &&
-      CGAL::orientation(toPoint(moved.row(part.triangles(f, 0))),
-        toPoint(moved.row(part.triangles(f, 1))),
-        toPoint(moved.row(part.triangles(f, 2)))) != CGAL::LEFT_TURN)
+    if (!part.foldedBefore[f] && isFlipped(part.triangles, moved, static_cast<int>(f)))
     {
       folding.push_back(static_cast<int>(f));
     }
@@ -695,7 +678,7 @@ double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize
 /// boundary and the landmarks held.
 void repairWhatFolded(const Indices& boundary, const Indices& landmarks, CageResult& result)
 {
-  result.flipped = flippedTriangles(result.triangles, result.uv);
+  result.flipped = countFlipped(result.triangles, result.uv);
   if (result.flipped == 0)
   {
     return;
@@ -711,7 +694,7 @@ void repairWhatFolded(const Indices& boundary, const Indices& landmarks, CageRes
   // Folds left by round-off are local; relaxing farther only costs time
   // (minutes on a 10k-point part, sweeping ring after ring).
   result.repairedVertices = repairFolds(result.triangles, result.uv, pinned, 16);
-  result.flipped = flippedTriangles(result.triangles, result.uv);
+  result.flipped = countFlipped(result.triangles, result.uv);
 }
 
 /// The result's part: the refined one, its pieces and new points with their origins.
@@ -743,7 +726,7 @@ CageResult deformByCage(const Triangles& F, const Points2& uv, const Indices& bo
   const int landmarkCount = static_cast<int>(landmarks.size());
   if (landmarkCount == 0)
   {
-    result.flipped = flippedTriangles(F, uv);
+    result.flipped = countFlipped(F, uv);
     result.converged = result.flipped == 0;
     return result;
   }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "CageSplit.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include "densecorr/Geometry.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -15,23 +15,10 @@ namespace densecorr
 
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-
 /// A corner closer to a cage edge's line than this, relative to the edge's
 /// length, lies on it: points an earlier step put on a cage edge stay on it
 /// up to round-off, and must not be cut again a hair away from themselves.
 constexpr double onCageEdge = 1e-10;
-
-bool positive(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b, const Eigen::RowVector2d& c)
-{
-  return CGAL::orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()),
-           Kernel::Point_2(c.x(), c.y())) == CGAL::LEFT_TURN;
-}
-
-double cross(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 /// A corner of a piece: a point and its weights on the origin's corners.
 struct Corner
@@ -347,8 +334,8 @@ std::optional<std::vector<Piece>> SplitPlan::pieces(int f)
 
 bool SplitPlan::keepsOrientation(const Piece& piece) const
 {
-  return positive(before(piece[0].id), before(piece[1].id), before(piece[2].id)) &&
-    positive(after(piece[0].id), after(piece[1].id), after(piece[2].id));
+  return isCounterClockwise(before(piece[0].id), before(piece[1].id), before(piece[2].id)) &&
+    isCounterClockwise(after(piece[0].id), after(piece[1].id), after(piece[2].id));
 }
 
 std::vector<std::pair<int, int>> SplitPlan::splitEdges() const
@@ -417,7 +404,7 @@ PartRefinement::PartRefinement(const Triangles& F, const Points2& points)
   for (Eigen::Index f = 0; f < F.rows(); ++f)
   {
     origin[f] = static_cast<int>(f);
-    foldedBefore[f] = !positive(uv.row(F(f, 0)), uv.row(F(f, 1)), uv.row(F(f, 2)));
+    foldedBefore[f] = isFlipped(F, uv, static_cast<int>(f));
   }
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "FoldRepair.h"
 
-#include "densecorr/BoundaryTransfer.h"
+#include "densecorr/Geometry.h"
 
 #include <algorithm>
 #include <set>
@@ -33,14 +33,6 @@ std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
 
 } // namespace
 
-double signedArea(const Triangles& F, const Points2& uv, int f)
-{
-  const Eigen::Vector2d a = uv.row(F(f, 0));
-  const Eigen::Vector2d b = uv.row(F(f, 1));
-  const Eigen::Vector2d c = uv.row(F(f, 2));
-  return 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-}
-
 int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned, int maxRings)
 {
   const int vertexCount = static_cast<int>(uv.rows());
@@ -48,7 +40,7 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
   std::set<int> region;
   for (int f = 0; f < F.rows(); ++f)
   {
-    if (signedArea(F, uv, f) <= 0.0)
+    if (isFlipped(F, uv, f))
     {
       for (int k = 0; k < 3; ++k)
       {

@@ -12,9 +12,6 @@
 namespace densecorr
 {
 
-/// The signed area of planar triangle f (positive counter-clockwise).
-double signedArea(const Triangles& F, const Points2& uv, int f);
-
 /// Relaxes the free vertices around folded triangles of `uv` towards the
 /// average of their neighbours (a local Tutte embedding), growing the region
 /// ring by ring, until nothing folds, the region stops growing or it has

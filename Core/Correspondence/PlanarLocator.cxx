@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/PlanarLocator.h"
 
+#include "densecorr/Geometry.h"
 #include "densecorr/Landmarks.h"
 
 #include <algorithm>
@@ -13,11 +14,6 @@ namespace densecorr
 
 namespace
 {
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 /// Barycentric weights of p in (a, b, c), each from its own sub-triangle so
 /// that a point on an edge gets an exact zero there; false for zero area.
 bool barycentricWeights(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

@@ -2,6 +2,7 @@
 #include "densecorr/SuiteGenerator.h"
 
 #include "SuiteMeshes.h"
+#include "densecorr/Geometry.h"
 #include "densecorr/OFFReader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -157,7 +158,6 @@ Remeshing remeshTwice(const TriangleMesh& surface, int sourceVertices, int targe
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
 
 LandmarkLocation vertexLocation(int vertex)
 {

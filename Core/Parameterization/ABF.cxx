@@ -6,6 +6,7 @@
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/DiskTopology.h"
 #include "densecorr/Distortion.h"
+#include "densecorr/Geometry.h"
 
 #include <Eigen/Geometry>
 
@@ -22,7 +23,6 @@ namespace densecorr
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
 /// Fraction of the distance to 0 or pi that one step may cover.
 constexpr double stepToBoundary = 0.9;
 /// Halvings of a step that does not decrease the residual enough.
@@ -512,9 +512,10 @@ Quality checkFlattening(const Points& V, const Triangles& F, const Points2& uv)
   const double tiny = 1e-12 * detail::surfaceArea(V, F) / static_cast<double>(F.rows());
   for (int f = 0; f < static_cast<int>(F.rows()); ++f)
   {
-    const double area = detail::signedArea(uv, F, f);
-    quality.flipped += area <= 0.0;
-    quality.nearlyDegenerate += area > 0.0 && area <= tiny;
+    const double area = signedArea(F, uv, f);
+    const bool flipped = isFlipped(F, uv, f);
+    quality.flipped += flipped;
+    quality.nearlyDegenerate += !flipped && area <= tiny;
     const Eigen::Vector3d a = V.row(F(f, 0));
     const Eigen::Vector3d b = V.row(F(f, 1));
     const Eigen::Vector3d c = V.row(F(f, 2));

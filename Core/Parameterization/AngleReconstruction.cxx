@@ -4,6 +4,7 @@
 #include "FaceBlockMatrix.h"
 #include "FreeBoundary.h"
 #include "densecorr/DiskTopology.h"
+#include "densecorr/Geometry.h"
 
 #include <Eigen/Geometry>
 
@@ -17,7 +18,6 @@ namespace densecorr
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
 constexpr double smallestAngle = 1e-6;
 
 /// Rows of one triangle's conformal residual sum_j e_j z_j / sqrt(area),
@@ -247,13 +247,6 @@ double surfaceArea(const Points& V, const Triangles& F)
   return area;
 }
 
-double signedArea(const Points2& uv, const Triangles& F, int f)
-{
-  const Eigen::RowVector2d a = uv.row(F(f, 1)) - uv.row(F(f, 0));
-  const Eigen::RowVector2d b = uv.row(F(f, 2)) - uv.row(F(f, 0));
-  return 0.5 * (a.x() * b.y() - a.y() * b.x());
-}
-
 Points2 flattenFreeBoundary(
   const Points& V, const Triangles& F, const Eigen::VectorXd& angles, const Indices& boundary)
 {
@@ -284,7 +277,7 @@ Points2 flattenFreeBoundary(
   double planarArea = 0.0;
   for (int f = 0; f < static_cast<int>(F.rows()); ++f)
   {
-    planarArea += signedArea(uv, F, f);
+    planarArea += signedArea(F, uv, f);
   }
   const double area = surfaceArea(V, F);
   if (planarArea > 0.0 && area > 0.0)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/ConvexCombination.h"
 
+#include "densecorr/Geometry.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/SparseLU>
 
@@ -14,8 +16,6 @@ namespace densecorr
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
-
 /// -1 for each free vertex, else its row in `boundary`.
 std::vector<int> boundaryRows(const Indices& boundary, int vertexCount)
 {

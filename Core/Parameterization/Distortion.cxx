@@ -3,6 +3,7 @@
 
 #include "FreeBoundary.h"
 #include "densecorr/AngleReconstruction.h"
+#include "densecorr/Geometry.h"
 
 #include <Eigen/Geometry>
 
@@ -40,7 +41,7 @@ double planarAngle(const Points2& uv, const Triangles& F, Eigen::Index f, int k)
   const Eigen::RowVector2d p = uv.row(F(f, k));
   const Eigen::RowVector2d a = uv.row(F(f, (k + 1) % 3)) - p;
   const Eigen::RowVector2d b = uv.row(F(f, (k + 2) % 3)) - p;
-  return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+  return std::atan2(std::abs(cross(a, b)), a.dot(b));
 }
 } // namespace
 
@@ -60,25 +61,20 @@ Distortion measureDistortion(
   double planarArea = 0.0;
   for (int f = 0; f < faceCount; ++f)
   {
-    planarArea += std::abs(detail::signedArea(uv, F, f));
+    planarArea += std::abs(signedArea(F, uv, f));
   }
   const double surface = detail::surfaceArea(V, F);
   result.uvScale = planarArea > 0.0 ? std::sqrt(surface / planarArea) : 1.0;
   const Points2 scaled = result.uvScale * uv;
   const double degenerateArea = relativeEpsilon * surface / faceCount;
+  // Of the given positions, not the scaled ones: scaling rounds.
+  result.flippedCount = countFlipped(F, uv);
 
   double weightedSquares = 0.0;
   for (int f = 0; f < faceCount; ++f)
   {
-    const double area = detail::signedArea(scaled, F, f);
-    if (std::abs(area) <= degenerateArea)
-    {
-      ++result.degenerateCount;
-    }
-    else if (area < 0.0)
-    {
-      ++result.flippedCount;
-    }
+    const double area = signedArea(F, scaled, f);
+    result.degenerateCount += std::abs(area) <= degenerateArea ? 1 : 0;
     // Sander et al. 2001: the partial derivatives of the 3-D position with
     // respect to the planar coordinates (s, t).
     Eigen::Vector3d ds = Eigen::Vector3d::Zero();

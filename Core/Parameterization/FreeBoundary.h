@@ -17,8 +17,6 @@ Points2 flattenFreeBoundary(
 
 /// Total area of the 3-D triangles.
 double surfaceArea(const Points& V, const Triangles& F);
-/// Signed area of planar triangle f (positive when counter-clockwise).
-double signedArea(const Points2& uv, const Triangles& F, int f);
 
 } // namespace densecorr::detail
 

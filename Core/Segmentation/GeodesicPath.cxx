@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/GeodesicPath.h"
 
+#include "densecorr/Geometry.h"
+
 #include <boost/graph/astar_search.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
@@ -101,18 +103,12 @@ Error disconnected(int from, int to, const Blocked& blocked)
   return Error(message.str());
 }
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
-
 /// Unsigned angle between two plane vectors, accurate near 0 and pi.
 double angleBetween(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
 {
   return std::atan2(std::abs(cross(a, b)), a.dot(b));
 }
 
-constexpr double kPi = 3.14159265358979323846;
 /// A flip is made only when it shortens the path by more than rounding: the
 /// gain of a flip at angle pi - d is of order d^2 times the nearby segments.
 constexpr double kFlipAngleTolerance = 1e-6;
@@ -915,7 +911,7 @@ std::vector<Flip> GeodesicPathFinder::Impl::flips(
     stripAngle += angleBetween(previous, d.position[bends[k + 1]] - at);
     const Flip flip{w, d.firstPortal[p], d.lastPortal[p] + 1, d.portalHalfedge[d.firstPortal[p]],
       d.portalHalfedge[d.lastPortal[p]]};
-    if (totalAngle[w] - stripAngle < kPi - kFlipAngleTolerance &&
+    if (totalAngle[w] - stripAngle < pi - kFlipAngleTolerance &&
       (result.empty() || result.back().last < flip.first))
     {
       result.push_back(flip);

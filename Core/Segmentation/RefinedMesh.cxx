@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "RefinedMesh.h"
 
+#include "densecorr/Geometry.h"
+
 #include "densecorr/HalfedgeTopology.h"
 
 #include <Eigen/Dense>
@@ -302,11 +304,6 @@ int commonTriangle(const PathPoint& p, const PathPoint& q, const HalfedgeTopolog
 }
 
 using Polygon2 = std::vector<Eigen::Vector2d>;
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 /// Smallest angle of triangle (a, b, c), for choosing well-shaped ears.
 double smallestAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)

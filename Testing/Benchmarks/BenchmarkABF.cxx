@@ -10,6 +10,7 @@
 //                                   (for a profiler)
 #include "densecorr/ABF.h"
 #include "densecorr/Distortion.h"
+#include "densecorr/Geometry.h"
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
@@ -31,7 +32,7 @@
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
+using densecorr::pi;
 
 /// A 70-degree spherical cap with Gaussian bumps. The square grid is mapped
 /// onto the disk by Shirley and Chiu's concentric map, whose creases run

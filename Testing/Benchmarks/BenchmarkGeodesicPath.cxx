@@ -5,6 +5,7 @@
 // of Smooth's length excess over CGAL's exact geodesics on 8k-face versions
 // of the same surfaces (exact geodesics take minutes on 100k faces).
 #include "densecorr/GeodesicPath.h"
+#include "densecorr/Geometry.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -29,7 +30,7 @@ using densecorr::GeodesicPathOptions;
 using densecorr::HalfedgeTopology;
 using densecorr::TriangleMesh;
 
-constexpr double kPi = 3.14159265358979323846;
+using densecorr::pi;
 constexpr int kLandmarks = 25;
 
 /// A bumpy ellipsoid: each face of an icosahedron split into frequency^2
@@ -118,7 +119,7 @@ std::vector<int> landmarks(const densecorr::Points& directions)
   std::vector<int> result;
   for (int k = 0; k < kLandmarks; ++k)
   {
-    const double angle = 2.0 * kPi * k / kLandmarks;
+    const double angle = 2.0 * pi * k / kLandmarks;
     const Eigen::Vector3d d =
       Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.4 * std::sin(3 * angle)).normalized();
     Eigen::Index best = 0;

@@ -4,6 +4,7 @@
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/DiskTopology.h"
 #include "densecorr/Distortion.h"
+#include "densecorr/Geometry.h"
 #include "densecorr/HalfedgeTopology.h"
 
 #include <gtest/gtest.h>
@@ -15,7 +16,7 @@
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
+using densecorr::pi;
 
 /// An n by m grid of squares, two triangles each, on the surface point(s, t)
 /// for s, t in [0, 1].

@@ -3,6 +3,7 @@
 #include "densecorr/AngleReconstruction.h"
 #include "densecorr/DiskTopology.h"
 #include "densecorr/Distortion.h"
+#include "densecorr/Geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
+using densecorr::pi;
 
 /// An irregular planar disk: a jittered n by n grid in the plane z = 0.
 densecorr::TriangleMesh jitteredGrid(int n)

@@ -3,6 +3,7 @@
 #include "SyntheticMeshes.h"
 #include "densecorr/ConvexCombination.h"
 #include "densecorr/DiskTopology.h"
+#include "densecorr/Geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@
 namespace
 {
 using namespace densecorr;
-constexpr double pi = 3.14159265358979323846;
+using densecorr::pi;
 
 int flippedTriangles(const Triangles& F, const Points2& uv)
 {

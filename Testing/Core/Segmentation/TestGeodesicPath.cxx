@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DenseCorrTestData.h"
 #include "densecorr/GeodesicPath.h"
+#include "densecorr/Geometry.h"
 
 // CGAL's exact geodesics are the reference. Simple_cartesian: this program is
 // not built with -frounding-math, which CGAL's filtered kernels need.
@@ -35,7 +36,7 @@ using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 using ShortestPaths =
   CGAL::Surface_mesh_shortest_path<CGAL::Surface_mesh_shortest_path_traits<Kernel, CgalMesh>>;
 
-constexpr double kPi = 3.14159265358979323846;
+using densecorr::pi;
 
 /// Exact geodesic distances (Chen & Han, by CGAL) from `source` to `targets`.
 std::vector<double> exactDistances(
@@ -226,7 +227,7 @@ TriangleMesh closedCylinder(int sides)
   {
     for (int s = 0; s < sides; ++s)
     {
-      const double angle = 2.0 * kPi * s / sides;
+      const double angle = 2.0 * pi * s / sides;
       mesh.points.row(r * sides + s) << std::cos(angle), std::sin(angle), r - 2.0;
     }
   }
@@ -331,7 +332,7 @@ TEST(GeodesicPath, IsLocallyShortest)
         if (w >= 0 && !topology.isBoundaryVertex(w))
         {
           const auto [one, other] = sideAngles(mesh, topology, path, static_cast<int>(i));
-          EXPECT_GE(std::min(one, other), kPi - 1e-6)
+          EXPECT_GE(std::min(one, other), pi - 1e-6)
             << name << ": vertex " << from << " to " << to << " passes vertex " << w;
           ++checked;
         }
@@ -474,7 +475,7 @@ TEST(GeodesicPath, GoesHalfWayRoundAClosedCylinder)
   const int to = 3 * sides + sides / 2;
   const GeodesicPath path = finder.find(from, to);
   expectValidPath(mesh, topology, path, from, to, finder.options().snapTolerance);
-  const double halfPerimeter = sides * std::sin(kPi / sides);
+  const double halfPerimeter = sides * std::sin(pi / sides);
   const double expected = std::hypot(halfPerimeter, 2.0);
   EXPECT_NEAR(path.length, expected, 1e-9 * expected);
   EXPECT_NEAR(exactDistances(mesh, from, {to}).front(), expected, 1e-9 * expected);

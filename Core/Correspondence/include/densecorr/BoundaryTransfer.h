@@ -2,6 +2,8 @@
 #ifndef densecorr_BoundaryTransfer_h
 #define densecorr_BoundaryTransfer_h
 
+// countFlipped(): how the results below count folds.
+#include "densecorr/Geometry.h"
 #include "densecorr/Mesh.h"
 
 #include <string>
@@ -65,9 +67,6 @@ struct BoundaryTransferResult
 /// reported as a flipped correspondence); `names` (#L, optional) names them.
 BoundaryTransferResult transferBoundary(
   const FlatPart& reference, const FlatPart& moving, const std::vector<std::string>& names = {});
-
-/// Triangles of `uv` with non-positive signed area.
-int countFlipped(const Triangles& triangles, const Points2& uv);
 
 } // namespace densecorr
 

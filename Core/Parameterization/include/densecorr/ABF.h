@@ -2,6 +2,7 @@
 #ifndef densecorr_ABF_h
 #define densecorr_ABF_h
 
+#include "densecorr/Geometry.h"
 #include "densecorr/Mesh.h"
 
 #include <functional>
@@ -32,8 +33,8 @@ struct ABFOptions
   double stationarityTolerance = 1e-3;
   /// The optimal angles are clamped into [minimumAngle, maximumAngle]
   /// (radians), so that needles and caps get bounded weights 1/angle^2.
-  double minimumAngle = 3.14159265358979323846 / 180.0;
-  double maximumAngle = 3.14159265358979323846 * 179.0 / 180.0;
+  double minimumAngle = pi / 180.0;
+  double maximumAngle = pi * 179.0 / 180.0;
   /// Called with the fraction done, in [0, 1], between all the steps of each
   /// Newton iteration (and of its conjugate gradients, its line search) and
   /// around the reconstructions: at least every few hundredths of a second on

@@ -25,9 +25,13 @@ struct Distortion
   /// Mean and largest |planar angle - 3-D angle| over all corners, radians.
   double angleErrorMean = 0.0;
   double angleErrorMax = 0.0;
-  /// Planar triangles of negative signed area, not counting degenerate ones.
+  /// Planar triangles that are not strictly counter-clockwise, decided
+  /// exactly: countFlipped() (Geometry.h), the one fold count of densecorr,
+  /// so a zero-area triangle counts here too.
   int flippedCount = 0;
-  /// Planar triangles with |area| <= relativeEpsilon times the mean planar area.
+  /// Planar triangles with |area| <= relativeEpsilon times the mean planar
+  /// area, flipped or not: a tolerance band that tells slivers apart from
+  /// folds, kept beside flippedCount rather than inside it.
   int degenerateCount = 0;
   /// The factor the planar positions were multiplied by before measuring.
   double uvScale = 1.0;

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/Geometry.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+namespace densecorr
+{
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+Kernel::Point_2 toPoint(const Eigen::Vector2d& x)
+{
+  return {x.x(), x.y()};
+}
+
+Eigen::Vector2d corner(const Triangles& F, const Points2& uv, int f, int k)
+{
+  return uv.row(F(f, k)).transpose();
+}
+} // namespace
+
+double signedArea(const Triangles& F, const Points2& uv, int f)
+{
+  const Eigen::Vector2d a = corner(F, uv, f, 0);
+  return 0.5 * cross(corner(F, uv, f, 1) - a, corner(F, uv, f, 2) - a);
+}
+
+bool isCounterClockwise(
+  const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c)
+{
+  return CGAL::orientation(toPoint(a), toPoint(b), toPoint(c)) == CGAL::LEFT_TURN;
+}
+
+bool isFlipped(const Triangles& F, const Points2& uv, int f)
+{
+  return !isCounterClockwise(corner(F, uv, f, 0), corner(F, uv, f, 1), corner(F, uv, f, 2));
+}
+
+int countFlipped(const Triangles& F, const Points2& uv)
+{
+  int flipped = 0;
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    flipped += isFlipped(F, uv, f) ? 1 : 0;
+  }
+  return flipped;
+}
+
+} // namespace densecorr

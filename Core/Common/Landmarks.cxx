@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/Landmarks.h"
 
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/FileWriting.h"
 
 #include <Eigen/Geometry>
@@ -578,59 +579,6 @@ std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
 
 // --- Resolution on a mesh -------------------------------------------------
 
-Eigen::Vector3d closestPointOnSegment(
-  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double* t)
-{
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  *t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return *t == 1.0 ? b : Eigen::Vector3d(a + *t * ab);
-}
-
-Eigen::Vector3d closestPointOnEdges(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric)
-{
-  const Eigen::Vector3d* corners[3] = {&a, &b, &c};
-  Eigen::Vector3d best;
-  double bestDistance2 = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k)
-  {
-    double t = 0.0;
-    const Eigen::Vector3d x = closestPointOnSegment(p, *corners[k], *corners[(k + 1) % 3], &t);
-    const double distance2 = (x - p).squaredNorm();
-    if (distance2 < bestDistance2)
-    {
-      bestDistance2 = distance2;
-      best = x;
-      if (barycentric)
-      {
-        barycentric->setZero();
-        (*barycentric)[k] = 1.0 - t;
-        (*barycentric)[(k + 1) % 3] = t;
-      }
-    }
-  }
-  return best;
-}
-
-Eigen::Vector3d unitWeight(int k)
-{
-  return Eigen::Vector3d::Unit(k);
-}
-
-/// A point of triangle t; at a corner, the vertex SurfacePoint of that corner.
-SurfacePoint onTriangle(const TriangleMesh& mesh, int t, const Eigen::Vector3d& weights)
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    if (weights[k] == 1.0)
-    {
-      return {mesh.triangles(t, k), t, unitWeight(k)};
-    }
-  }
-  return {-1, t, weights};
-}
-
 /// For each point, one triangle using it, or -1 when none does.
 std::vector<int> triangleOfEachVertex(const TriangleMesh& mesh)
 {
@@ -679,7 +627,7 @@ SurfacePoint atVertex(const TriangleMesh& mesh, const std::vector<int>& triangle
   {
     ++corner;
   }
-  return {vertex, t, unitWeight(corner)};
+  return {vertex, t, Eigen::Vector3d::Unit(corner)};
 }
 
 SurfacePoint onFace(const TriangleMesh& mesh, const LandmarkLocation& location, int landmark,
@@ -691,7 +639,7 @@ SurfacePoint onFace(const TriangleMesh& mesh, const LandmarkLocation& location, 
       "face " + std::to_string(location.face) + " is out of range: " + context.meshName + " has " +
         std::to_string(mesh.triangleCount()) + " triangles");
   }
-  return onTriangle(mesh, location.face, location.barycentric / location.barycentric.sum());
+  return surfacePointOn(mesh, location.face, location.barycentric / location.barycentric.sum());
 }
 
 /// The first earlier landmark within `tolerance` of each landmark, found
@@ -842,128 +790,6 @@ void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
   // written, so a file densecorr writes is always one it reads.
   parseLandmarks(text, fileName);
   writeWholeFile(fileName, text, fileName);
-}
-
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric)
-{
-  const Eigen::Vector3d ab = b - a;
-  const Eigen::Vector3d ac = c - a;
-  if (ab.cross(ac).squaredNorm() == 0.0)
-  {
-    return closestPointOnEdges(p, a, b, c, barycentric);
-  }
-  const auto result = [barycentric](const Eigen::Vector3d& x, const Eigen::Vector3d& weights)
-  {
-    if (barycentric)
-    {
-      *barycentric = weights;
-    }
-    return x;
-  };
-  const Eigen::Vector3d ap = p - a;
-  const double d1 = ab.dot(ap);
-  const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    return result(a, unitWeight(0));
-  }
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp);
-  const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return result(b, unitWeight(1));
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double v = d1 / (d1 - d3);
-    return result(a + v * ab, {1.0 - v, v, 0.0});
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp);
-  const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return result(c, unitWeight(2));
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double w = d2 / (d2 - d6);
-    return result(a + w * ac, {1.0 - w, 0.0, w});
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-  {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return result(b + w * (c - b), {0.0, 1.0 - w, w});
-  }
-  // Inside. Rounding can leave a tiny negative area next to an edge; clamping
-  // keeps the weights a convex combination.
-  Eigen::Vector3d weights = Eigen::Vector3d(va, vb, vc).cwiseMax(0.0);
-  weights /= weights.sum();
-  return result(weights[0] * a + weights[1] * b + weights[2] * c, weights);
-}
-
-std::vector<SurfacePoint> closestSurfacePoints(const TriangleMesh& mesh,
-  const std::vector<Eigen::Vector3d>& queries, std::vector<double>* distances)
-{
-  if (mesh.triangleCount() == 0)
-  {
-    throw Error("closestSurfacePoints: the mesh has no triangles");
-  }
-  const std::size_t n = queries.size();
-  std::vector<double> best2(n, std::numeric_limits<double>::infinity());
-  std::vector<int> bestTriangle(n, -1);
-  std::vector<Eigen::Vector3d> bestWeights(n, Eigen::Vector3d::Zero());
-  // Triangles outside, queries inside: each triangle's corners are loaded
-  // once for all queries.
-  for (int t = 0; t < mesh.triangleCount(); ++t)
-  {
-    const Eigen::Vector3d a = mesh.points.row(mesh.triangles(t, 0)).transpose();
-    const Eigen::Vector3d b = mesh.points.row(mesh.triangles(t, 1)).transpose();
-    const Eigen::Vector3d c = mesh.points.row(mesh.triangles(t, 2)).transpose();
-    const Eigen::Vector3d low = a.cwiseMin(b).cwiseMin(c);
-    const Eigen::Vector3d high = a.cwiseMax(b).cwiseMax(c);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const Eigen::Vector3d& q = queries[i];
-      const double box2 = (low - q).cwiseMax(q - high).cwiseMax(0.0).squaredNorm();
-      if (box2 >= best2[i])
-      {
-        continue;
-      }
-      Eigen::Vector3d weights;
-      const double distance2 = (closestPointOnTriangle(q, a, b, c, &weights) - q).squaredNorm();
-      if (distance2 < best2[i])
-      {
-        best2[i] = distance2;
-        bestTriangle[i] = t;
-        bestWeights[i] = weights;
-      }
-    }
-  }
-  std::vector<SurfacePoint> result;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (bestTriangle[i] < 0)
-    {
-      // Only a query whose squared distance to every triangle overflows, or
-      // a NaN, gets here.
-      throw Error("closestSurfacePoints: query " + std::to_string(i) +
-        " is too far from the mesh (or not a number) for its distance to be computed");
-    }
-    result.push_back(onTriangle(mesh, bestTriangle[i], bestWeights[i]));
-  }
-  if (distances)
-  {
-    distances->resize(n);
-    std::transform(
-      best2.begin(), best2.end(), distances->begin(), [](double d2) { return std::sqrt(d2); });
-  }
-  return result;
 }
 
 std::vector<SurfacePoint> resolveLandmarks(const LandmarkFile& file, Side side,

@@ -3,8 +3,8 @@
 
 #include "CageSplit.h"
 #include "FoldRepair.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/Geometry.h"
-#include "densecorr/Landmarks.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/CorrespondenceMap.h"
 
-#include "densecorr/Landmarks.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/PartBoundary.h"
 #include "densecorr/PlanarLocator.h"
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -518,16 +517,11 @@ Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Poin
 
 namespace
 {
-/// Images on a hole patch of `to` moved to the closest point of the input's
-/// own triangles round the patches: the map is of the input surfaces.
-void keepOffPatches(const AlignedMesh& to, PointMap& map)
+/// The input's own triangles round the hole patches of `to`: those with a
+/// corner on a patch, as a mesh of their own (row i is triangle rim[i]).
+TriangleMesh rimOfPatches(const AlignedMesh& to, std::vector<int>& rim)
 {
   const auto inputCount = static_cast<int>(to.inputTriangles.rows());
-  const bool anyOnPatch = to.patchStart >= 0 && (map.inputTriangle.array() >= to.patchStart).any();
-  if (!anyOnPatch)
-  {
-    return;
-  }
   std::vector<char> onPatch(static_cast<std::size_t>(to.inputTriangles.maxCoeff()) + 1, 0);
   for (int f = to.patchStart; f < inputCount; ++f)
   {
@@ -536,7 +530,6 @@ void keepOffPatches(const AlignedMesh& to, PointMap& map)
       onPatch[to.inputTriangles(f, k)] = 1;
     }
   }
-  std::vector<int> rim;
   for (int f = 0; f < to.patchStart; ++f)
   {
     const auto corners = to.inputTriangles.row(f);
@@ -545,6 +538,27 @@ void keepOffPatches(const AlignedMesh& to, PointMap& map)
       rim.push_back(f);
     }
   }
+  TriangleMesh mesh{to.position, Triangles(static_cast<Eigen::Index>(rim.size()), 3)};
+  for (std::size_t i = 0; i < rim.size(); ++i)
+  {
+    mesh.triangles.row(static_cast<Eigen::Index>(i)) = to.inputTriangles.row(rim[i]);
+  }
+  return mesh;
+}
+
+/// Images on a hole patch of `to` moved to the closest point of the input's
+/// own triangles round the patches: the map is of the input surfaces.
+void keepOffPatches(const AlignedMesh& to, PointMap& map)
+{
+  const bool anyOnPatch = to.patchStart >= 0 && (map.inputTriangle.array() >= to.patchStart).any();
+  if (!anyOnPatch)
+  {
+    return;
+  }
+  std::vector<int> rim;
+  // A patch closes a hole of the input, so it has a rim. One index instead
+  // of a pass over the whole rim for each image: a patch can hold thousands.
+  const ClosestPointIndex index(rimOfPatches(to, rim));
   const auto corner = [&](int f, int k) -> Eigen::Vector3d
   { return to.position.row(to.inputTriangles(f, k)).transpose(); };
   for (Eigen::Index p = 0; p < map.inputTriangle.size(); ++p)
@@ -554,21 +568,15 @@ void keepOffPatches(const AlignedMesh& to, PointMap& map)
       continue;
     }
     const Eigen::Vector3d image = map.point.row(p).transpose();
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const int f : rim)
-    {
-      Eigen::Vector3d weights;
-      const Eigen::Vector3d closest =
-        closestPointOnTriangle(image, corner(f, 0), corner(f, 1), corner(f, 2), &weights);
-      const double distance = (closest - image).squaredNorm();
-      if (distance < nearest)
-      {
-        nearest = distance;
-        map.inputTriangle[p] = f;
-        map.inputBarycentric.row(p) = weights.transpose();
-        map.point.row(p) = closest.transpose();
-      }
-    }
+    const int f = rim[index.closest(image).point.triangle];
+    Eigen::Vector3d weights;
+    // The point as the search through the rim computed it, not the weighted
+    // sum of the corners, which rounds differently.
+    const Eigen::Vector3d closest =
+      closestPointOnTriangle(image, corner(f, 0), corner(f, 1), corner(f, 2), &weights);
+    map.inputTriangle[p] = f;
+    map.inputBarycentric.row(p) = weights.transpose();
+    map.point.row(p) = closest.transpose();
     ++map.offPatchCount;
   }
 }

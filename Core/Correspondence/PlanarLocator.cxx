@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/PlanarLocator.h"
 
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/Geometry.h"
-#include "densecorr/Landmarks.h"
 
 #include <algorithm>
 #include <cmath>

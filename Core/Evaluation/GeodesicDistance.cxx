@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/GeodesicDistance.h"
 
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/HalfedgeTopology.h"
-#include "densecorr/Landmarks.h"
 
 #include "Common/CgalSurfaceMesh.h"
 

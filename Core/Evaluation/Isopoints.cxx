@@ -1,13 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/Isopoints.h"
 
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/HalfedgeTopology.h"
-#include "densecorr/Landmarks.h"
-
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
 #include <string>
@@ -17,58 +12,6 @@ namespace densecorr
 
 namespace
 {
-// Closest-point queries only construct points: no exact predicates needed.
-using Kernel = CGAL::Simple_cartesian<double>;
-using Triangle3 = Kernel::Triangle_3;
-using TriangleIterator = std::vector<Triangle3>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-
-Kernel::Point_3 toCgal(const Eigen::Vector3d& p)
-{
-  return {p.x(), p.y(), p.z()};
-}
-
-Eigen::Vector3d corner(const TriangleMesh& mesh, int triangle, int k)
-{
-  return mesh.points.row(mesh.triangles(triangle, k)).transpose();
-}
-
-/// Closest points on a mesh for many queries: an AABB tree over its triangles.
-class SurfaceProjector
-{
-public:
-  explicit SurfaceProjector(const TriangleMesh& mesh)
-    : mesh_(mesh)
-  {
-    triangles_.reserve(mesh.triangleCount());
-    for (int f = 0; f < mesh.triangleCount(); ++f)
-    {
-      triangles_.emplace_back(
-        toCgal(corner(mesh, f, 0)), toCgal(corner(mesh, f, 1)), toCgal(corner(mesh, f, 2)));
-    }
-    tree_.insert(triangles_.cbegin(), triangles_.cend());
-    tree_.accelerate_distance_queries();
-  }
-
-  SurfacePoint project(const Eigen::Vector3d& query) const
-  {
-    const auto hit = tree_.closest_point_and_primitive(toCgal(query));
-    SurfacePoint p;
-    p.triangle = static_cast<int>(hit.second - triangles_.cbegin());
-    // The tree finds the triangle; the weights come from the exact
-    // closest-point routine shared with landmark snapping.
-    closestPointOnTriangle(query, corner(mesh_, p.triangle, 0), corner(mesh_, p.triangle, 1),
-      corner(mesh_, p.triangle, 2), &p.barycentric);
-    return p;
-  }
-
-private:
-  const TriangleMesh& mesh_;
-  std::vector<Triangle3> triangles_;
-  Tree tree_;
-};
-
 Eigen::Vector3d pointOf(const TriangleMesh& mesh, int v)
 {
   return mesh.points.row(v).transpose();
@@ -145,7 +88,7 @@ std::vector<Isopoint> extractIsopoints(
 std::vector<SurfacePoint> carryIsopoints(
   const std::vector<Isopoint>& isopoints, const MeshMap& sourceToTarget, const TriangleMesh& target)
 {
-  const SurfaceProjector projector(target);
+  const ClosestPointIndex index(target);
   std::vector<SurfacePoint> carried;
   carried.reserve(isopoints.size());
   for (std::size_t i = 0; i < isopoints.size(); ++i)
@@ -163,7 +106,7 @@ std::vector<SurfacePoint> carryIsopoints(
     requireImage(sourceToTarget, p.edgeHead, i);
     const Eigen::Vector3d blend = (1.0 - p.t) * sourceToTarget.point.row(p.edgeTail).transpose() +
       p.t * sourceToTarget.point.row(p.edgeHead).transpose();
-    carried.push_back(projector.project(blend));
+    carried.push_back(index.closest(blend).point);
   }
   return carried;
 }
@@ -174,12 +117,12 @@ std::vector<SurfacePoint> projectOntoSurface(const TriangleMesh& mesh, const Poi
   {
     throw Error("projectOntoSurface: the mesh has no triangles");
   }
-  const SurfaceProjector projector(mesh);
+  const ClosestPointIndex index(mesh);
   std::vector<SurfacePoint> points;
   points.reserve(static_cast<std::size_t>(queries.rows()));
   for (Eigen::Index q = 0; q < queries.rows(); ++q)
   {
-    points.push_back(projector.project(queries.row(q).transpose()));
+    points.push_back(index.closest(queries.row(q).transpose()).point);
   }
   return points;
 }

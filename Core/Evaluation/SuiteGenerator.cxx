@@ -2,6 +2,7 @@
 #include "densecorr/SuiteGenerator.h"
 
 #include "SuiteMeshes.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/Geometry.h"
 #include "densecorr/OFFReader.h"
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DenseCorrTestData.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/Landmarks.h"
 
 #include <Eigen/Geometry>
@@ -433,79 +434,6 @@ TEST(Landmarks, ReadingAMissingFileNamesIt)
       std::string(error.what()).find(": is a directory, not a landmark file"), std::string::npos)
       << error.what();
   }
-}
-
-TEST(ClosestPointOnTriangle, EachVoronoiRegionGivesExactWeights)
-{
-  const Eigen::Vector3d a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
-  Eigen::Vector3d w;
-  // Above the interior: the orthogonal projection.
-  EXPECT_TRUE(densecorr::closestPointOnTriangle({0.5, 0.5, 3}, a, b, c, &w)
-                .isApprox(Eigen::Vector3d(0.5, 0.5, 0)));
-  EXPECT_TRUE(w.isApprox(Eigen::Vector3d(0.5, 0.25, 0.25)));
-  // Beyond each corner: the corner itself, with an exact unit weight.
-  EXPECT_EQ(densecorr::closestPointOnTriangle({-1, -1, 1}, a, b, c, &w), a);
-  EXPECT_EQ(w, Eigen::Vector3d(1, 0, 0));
-  EXPECT_EQ(densecorr::closestPointOnTriangle({5, -1, 0}, a, b, c, &w), b);
-  EXPECT_EQ(w, Eigen::Vector3d(0, 1, 0));
-  EXPECT_EQ(densecorr::closestPointOnTriangle({-1, 5, 0}, a, b, c, &w), c);
-  EXPECT_EQ(w, Eigen::Vector3d(0, 0, 1));
-  // Beyond each edge: a point of the edge, the opposite weight exactly 0.
-  EXPECT_TRUE(
-    densecorr::closestPointOnTriangle({1, -3, 1}, a, b, c, &w).isApprox(Eigen::Vector3d(1, 0, 0)));
-  EXPECT_EQ(w[2], 0.0);
-  EXPECT_TRUE(
-    densecorr::closestPointOnTriangle({2, 2, 0}, a, b, c, &w).isApprox(Eigen::Vector3d(1, 1, 0)));
-  EXPECT_EQ(w[0], 0.0);
-  EXPECT_TRUE(
-    densecorr::closestPointOnTriangle({-1, 1, 0}, a, b, c, &w).isApprox(Eigen::Vector3d(0, 1, 0)));
-  EXPECT_EQ(w[1], 0.0);
-}
-
-TEST(ClosestPointOnTriangle, MatchesDenseSamplingOnRandomTriangles)
-{
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> coordinate(-1.0, 1.0);
-  const auto randomPoint = [&]
-  { return Eigen::Vector3d(coordinate(random), coordinate(random), coordinate(random)); };
-  constexpr int steps = 200;
-  for (int trial = 0; trial < 200; ++trial)
-  {
-    const Eigen::Vector3d a = randomPoint(), b = randomPoint(), c = randomPoint();
-    const Eigen::Vector3d p = 2.0 * randomPoint();
-    Eigen::Vector3d w;
-    const Eigen::Vector3d x = densecorr::closestPointOnTriangle(p, a, b, c, &w);
-    EXPECT_GE(w.minCoeff(), 0.0);
-    EXPECT_NEAR(w.sum(), 1.0, 1e-12);
-    EXPECT_LT((w[0] * a + w[1] * b + w[2] * c - x).norm(), 1e-12);
-    double sampled = std::numeric_limits<double>::infinity();
-    for (int i = 0; i <= steps; ++i)
-    {
-      for (int j = 0; i + j <= steps; ++j)
-      {
-        const Eigen::Vector3d y = a + (b - a) * i / steps + (c - a) * j / steps;
-        sampled = std::min(sampled, (y - p).norm());
-      }
-    }
-    const double spacing = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()}) / steps;
-    EXPECT_LE((x - p).norm(), sampled + 1e-12) << "trial " << trial;
-    EXPECT_GE((x - p).norm(), sampled - spacing) << "trial " << trial;
-  }
-}
-
-TEST(ClosestPointOnTriangle, DegenerateTrianglesAreTheirEdges)
-{
-  Eigen::Vector3d w;
-  // Collinear corners: the closest point of the segment from a to c.
-  const Eigen::Vector3d x =
-    densecorr::closestPointOnTriangle({1.5, 1, 0}, {0, 0, 0}, {1, 0, 0}, {2, 0, 0}, &w);
-  EXPECT_TRUE(x.isApprox(Eigen::Vector3d(1.5, 0, 0)));
-  EXPECT_TRUE((w[0] * Eigen::Vector3d(0, 0, 0) + w[1] * Eigen::Vector3d(1, 0, 0) +
-    w[2] * Eigen::Vector3d(2, 0, 0))
-                .isApprox(x));
-  // All corners equal.
-  EXPECT_EQ(densecorr::closestPointOnTriangle({3, 4, 5}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}),
-    Eigen::Vector3d(1, 1, 1));
 }
 
 TEST(ResolveLandmarks, VertexAndFaceLocations)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SyntheticMeshes.h"
-#include "densecorr/Landmarks.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/PlanarLocator.h"
 
 #include <gtest/gtest.h>

@@ -2,6 +2,7 @@
 #include "DenseCorrTestData.h"
 #include "DenseCorrTestMaps.h"
 #include "SyntheticMeshes.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/GeodesicDistance.h"
 #include "densecorr/Isopoints.h"
 #include "densecorr/SuiteGenerator.h"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DenseCorrTestData.h"
 
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/MeshValidation.h"
 #include "densecorr/PathCutter.h"
 #include "densecorr/SuiteGenerator.h"

@@ -84,45 +84,13 @@ LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName
 /// a rule of the format, and writes nothing then.
 void writeLandmarks(const LandmarkFile& file, const std::string& fileName);
 
-/// The closest point to p on triangle (a, b, c), exact up to rounding (the
-/// Voronoi-region method of Ericson, Real-Time Collision Detection, 5.1.5).
-/// Degenerate triangles (collinear or repeated corners) are treated as their
-/// three edges.
-///
-/// Inputs:
-///   p  query point
-///   a, b, c  triangle corners
-/// Outputs:
-///   barycentric  if not null, weights of a, b, c (non-negative, summing to
-///     1; exactly 0 or 1 where the closest point is on an edge or a corner)
-/// Returns the closest point.
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric = nullptr);
-
-/// The closest surface points of mesh to a few query points, exact: one pass
-/// over all triangles, skipping those whose bounding box is farther than the
-/// best so far. Cost is #F times #queries box tests (about 2.5 ms per query
-/// on 1e6 triangles); meant for a few dozen landmarks, not for projecting
-/// whole meshes. Ties go to the lowest triangle.
-///
-/// Inputs:
-///   mesh  #V by 3 points, #F by 3 triangles; densecorr::Error when #F is 0
-///   queries  points in space
-/// Outputs:
-///   distances  if not null, resized to queries.size(): distance of each
-///     query to its closest point
-/// Returns one SurfacePoint per query; one at a corner (a unit weight) is a
-/// vertex SurfacePoint.
-std::vector<SurfacePoint> closestSurfacePoints(const TriangleMesh& mesh,
-  const std::vector<Eigen::Vector3d>& queries, std::vector<double>* distances = nullptr);
-
 /// Places the landmarks of one side on its mesh.
 ///
 /// A vertex location becomes a vertex SurfacePoint (triangle: one incident
 /// triangle, unit weight at that corner). A face location keeps its triangle
 /// and weights, rescaled to sum exactly to 1; a weight of exactly 1 makes it
 /// a vertex SurfacePoint. A point location is snapped with
-/// closestSurfacePoints().
+/// closestSurfacePoints() (ClosestPoint.h).
 ///
 /// Throws densecorr::Error naming the file, the landmark, the side and
 /// meshName when a vertex or face index is out of range, a vertex is used by

@@ -22,6 +22,21 @@ struct SurfacePoint
   bool isVertex() const { return vertex >= 0; }
 };
 
+/// The point of triangle t of mesh at weights (in cell order, summing to 1);
+/// a unit weight makes it the vertex point of that corner, so that a point
+/// found at a corner compares equal to the vertex however it was found.
+inline SurfacePoint surfacePointOn(const TriangleMesh& mesh, int t, const Eigen::Vector3d& weights)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (weights[k] == 1.0)
+    {
+      return {mesh.triangles(t, k), t, Eigen::Vector3d::Unit(k)};
+    }
+  }
+  return {-1, t, weights};
+}
+
 /// The 3-D position of p on mesh.
 inline Eigen::Vector3d position(const TriangleMesh& mesh, const SurfacePoint& p)
 {

@@ -68,8 +68,8 @@ std::vector<Isopoint> extractIsopoints(
 std::vector<SurfacePoint> carryIsopoints(const std::vector<Isopoint>& isopoints,
   const MeshMap& sourceToTarget, const TriangleMesh& target);
 
-/// The closest point of mesh to each query point, through an AABB tree
-/// (for whole meshes; Landmarks.h's closestSurfacePoints() is for a few).
+/// The closest point of mesh to each query point, through a
+/// ClosestPointIndex (ClosestPoint.h).
 ///
 /// Inputs:
 ///   mesh  the surface; densecorr::Error when it has no triangle

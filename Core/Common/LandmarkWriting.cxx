@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// writeLandmarks(): Landmarks.h's files written the way FORMATS.md shows them.
+#include "densecorr/Landmarks.h"
+
+#include "LandmarkFormat.h"
+#include "densecorr/FileWriting.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+#include <string>
+
+namespace densecorr
+{
+
+namespace
+{
+using detail::fail;
+using detail::formatName;
+using detail::formatVersion;
+using detail::inQuotes;
+
+using OrderedJson = nlohmann::ordered_json;
+
+OrderedJson locationJson(const LandmarkLocation& location)
+{
+  const auto triple = [](const Eigen::Vector3d& x) {
+    return OrderedJson::array({x[0], x[1], x[2]});
+  };
+  if (location.kind == LandmarkLocation::Kind::Vertex)
+  {
+    return {{"vertex", location.vertex}};
+  }
+  if (location.kind == LandmarkLocation::Kind::Face)
+  {
+    return {
+      {"face", location.face}, {"barycentric", triple(location.barycentric)}};
+  }
+  return {{"point", triple(location.point)}};
+}
+
+/// The file's text: one landmark and one path per line, like FORMATS.md.
+std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
+{
+  std::ostringstream text;
+  text << "{\n  \"format\": " << inQuotes(formatName) << ",\n  \"version\": " << formatVersion
+       << ",\n  \"landmarks\": [";
+  for (std::size_t i = 0; i < file.landmarks.size(); ++i)
+  {
+    const Landmark& landmark = file.landmarks[i];
+    const OrderedJson entry = {{"name", landmark.name}, {"source", locationJson(landmark.source)},
+      {"target", locationJson(landmark.target)}};
+    text << (i == 0 ? "\n    " : ",\n    ") << entry.dump();
+  }
+  text << "\n  ],\n  \"closed_paths\": [";
+  for (std::size_t j = 0; j < file.closedPaths.size(); ++j)
+  {
+    OrderedJson names = OrderedJson::array();
+    for (const int index : file.closedPaths[j])
+    {
+      if (index < 0 || index >= static_cast<int>(file.landmarks.size()))
+      {
+        fail(fileName, "closed path " + std::to_string(j),
+          "refers to landmark index " + std::to_string(index) + ", but there are " +
+            std::to_string(file.landmarks.size()) + " landmarks");
+      }
+      names.push_back(file.landmarks[index].name);
+    }
+    text << (j == 0 ? "\n    " : ",\n    ") << names.dump();
+  }
+  text << (file.closedPaths.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  return text.str();
+}
+
+} // namespace
+
+void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
+{
+  const std::string text = landmarkText(file, fileName);
+  // Reading the text back applies every rule of the format before a byte is
+  // written, so a file densecorr writes is always one it reads.
+  parseLandmarks(text, fileName);
+  writeWholeFile(fileName, text, fileName);
+}
+
+} // namespace densecorr

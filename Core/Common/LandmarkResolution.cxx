@@ -79,14 +79,14 @@ SurfacePoint atVertex(const TriangleMesh& mesh, const std::vector<int>& triangle
 SurfacePoint onFace(const TriangleMesh& mesh, const LandmarkLocation& location, int landmark,
   const ResolveContext& context)
 {
-  if (location.face < 0 || location.face >= mesh.triangleCount())
+  if (location.surface.triangle < 0 || location.surface.triangle >= mesh.triangleCount())
   {
     context.fail(landmark,
-      "face " + std::to_string(location.face) + " is out of range: " +
+      "face " + std::to_string(location.surface.triangle) + " is out of range: " +
         context.meshName + " has " + std::to_string(mesh.triangleCount()) + " triangles");
   }
-  return surfacePointOn(mesh, location.face,
-    location.barycentric / location.barycentric.sum());
+  return surfacePointOn(mesh, location.surface.triangle,
+    location.surface.barycentric / location.surface.barycentric.sum());
 }
 
 /// The first earlier landmark within `tolerance` of each landmark, found
@@ -196,7 +196,7 @@ std::vector<SurfacePoint> resolveLandmarks(const LandmarkFile& file, Side side,
     switch (location.kind)
     {
       case LandmarkLocation::Kind::Vertex:
-        resolved[i] = atVertex(mesh, triangleOf, location.vertex, i, context);
+        resolved[i] = atVertex(mesh, triangleOf, location.surface.vertex, i, context);
         break;
       case LandmarkLocation::Kind::Face:
         resolved[i] = onFace(mesh, location, i, context);

@@ -29,12 +29,12 @@ OrderedJson locationJson(const LandmarkLocation& location)
   };
   if (location.kind == LandmarkLocation::Kind::Vertex)
   {
-    return {{"vertex", location.vertex}};
+    return {{"vertex", location.surface.vertex}};
   }
   if (location.kind == LandmarkLocation::Kind::Face)
   {
     return {
-      {"face", location.face}, {"barycentric", triple(location.barycentric)}};
+      {"face", location.surface.triangle}, {"barycentric", triple(location.surface.barycentric)}};
   }
   return {{"point", triple(location.point)}};
 }

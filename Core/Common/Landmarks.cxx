@@ -364,14 +364,14 @@ LandmarkLocation readLocation(
   if (location.contains("vertex"))
   {
     result.kind = LandmarkLocation::Kind::Vertex;
-    result.vertex = readIndex(location, "vertex", fileName, where);
+    result.surface.vertex = readIndex(location, "vertex", fileName, where);
   }
   else if (location.contains("face"))
   {
     result.kind = LandmarkLocation::Kind::Face;
-    result.face = readIndex(location, "face", fileName, where);
-    result.barycentric = readTriple(location, "barycentric", fileName, where);
-    checkWeights(result.barycentric, fileName, where);
+    result.surface.triangle = readIndex(location, "face", fileName, where);
+    result.surface.barycentric = readTriple(location, "barycentric", fileName, where);
+    checkWeights(result.surface.barycentric, fileName, where);
   }
   else
   {

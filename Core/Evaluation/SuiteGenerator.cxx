@@ -163,7 +163,7 @@ namespace
 LandmarkLocation vertexLocation(int vertex)
 {
   LandmarkLocation location;
-  location.vertex = vertex;
+  location.surface.vertex = vertex;
   return location;
 }
 
@@ -350,8 +350,8 @@ LandmarkFile probedLandmarks(const SuiteCase& c, const TriangleMesh& surface,
     const int vertex = nearestVertex(c.source, position(surface, places[k]));
     landmark.source = vertexLocation(vertex);
     landmark.target.kind = LandmarkLocation::Kind::Face;
-    landmark.target.face = c.truth.truth[vertex].triangle;
-    landmark.target.barycentric = c.truth.truth[vertex].barycentric;
+    landmark.target.surface.triangle = c.truth.truth[vertex].triangle;
+    landmark.target.surface.barycentric = c.truth.truth[vertex].barycentric;
     file.landmarks.push_back(landmark);
   }
   for (const auto& names : paths)

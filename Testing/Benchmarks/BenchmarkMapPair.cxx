@@ -67,7 +67,7 @@ LandmarkLocation near(const TriangleMesh& mesh, const Shape& shape, double theta
   (mesh.points.rowwise() - direction).rowwise().squaredNorm().minCoeff(&nearest);
   LandmarkLocation location;
   location.kind = LandmarkLocation::Kind::Vertex;
-  location.vertex = static_cast<int>(nearest);
+  location.surface.vertex = static_cast<int>(nearest);
   return location;
 }
 } // namespace

@@ -97,9 +97,10 @@ bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b)
   switch (a.kind)
   {
     case LandmarkLocation::Kind::Vertex:
-      return a.vertex == b.vertex;
+      return a.surface.vertex == b.surface.vertex;
     case LandmarkLocation::Kind::Face:
-      return a.face == b.face && a.barycentric == b.barycentric;
+      return a.surface.triangle == b.surface.triangle &&
+        a.surface.barycentric == b.surface.barycentric;
     case LandmarkLocation::Kind::Point:
       return a.point == b.point;
   }

@@ -233,7 +233,7 @@ LandmarkLocation vertexLocation(int vertex)
 {
   LandmarkLocation location;
   location.kind = LandmarkLocation::Kind::Vertex;
-  location.vertex = vertex;
+  location.surface.vertex = vertex;
   return location;
 }
 
@@ -241,8 +241,8 @@ LandmarkLocation faceLocation(int face, const Eigen::Vector3d& weights)
 {
   LandmarkLocation location;
   location.kind = LandmarkLocation::Kind::Face;
-  location.face = face;
-  location.barycentric = weights;
+  location.surface.triangle = face;
+  location.surface.barycentric = weights;
   return location;
 }
 
@@ -282,13 +282,13 @@ TEST(Landmarks, FormatsExampleParses)
   const auto& foot = file.landmarks[2];
   EXPECT_EQ(foot.name, "r_foot");
   EXPECT_EQ(foot.on(Side::Source).kind, LandmarkLocation::Kind::Vertex);
-  EXPECT_EQ(foot.on(Side::Source).vertex, 7001);
+  EXPECT_EQ(foot.on(Side::Source).surface.vertex, 7001);
   EXPECT_EQ(foot.on(Side::Target).kind, LandmarkLocation::Kind::Face);
-  EXPECT_EQ(foot.on(Side::Target).face, 9120);
-  EXPECT_EQ(foot.on(Side::Target).barycentric, Eigen::Vector3d(0.5, 0.5, 0.0));
+  EXPECT_EQ(foot.on(Side::Target).surface.triangle, 9120);
+  EXPECT_EQ(foot.on(Side::Target).surface.barycentric, Eigen::Vector3d(0.5, 0.5, 0.0));
   const auto& nose = file.landmarks[5];
   EXPECT_EQ(nose.source.kind, LandmarkLocation::Kind::Face);
-  EXPECT_EQ(nose.source.barycentric, Eigen::Vector3d(0.2, 0.3, 0.5));
+  EXPECT_EQ(nose.source.surface.barycentric, Eigen::Vector3d(0.2, 0.3, 0.5));
   EXPECT_EQ(nose.target.kind, LandmarkLocation::Kind::Point);
   EXPECT_EQ(nose.target.point, Eigen::Vector3d(0.01, 1.62, 0.12));
   EXPECT_STREQ(densecorr::sideName(Side::Source), "source");
@@ -341,7 +341,7 @@ TEST(Landmarks, ClosedPathsMayBeAbsentOrEmptyAndShareLandmarks)
   // Weights within 1e-6 of summing to 1 are accepted as written.
   const auto loose = densecorr::parseLandmarks(
     withTarget(R"({"face": 1, "barycentric": [0.5, 0.5, 9e-7]})"), fileName);
-  EXPECT_EQ(loose.landmarks[2].target.barycentric[2], 9e-7);
+  EXPECT_EQ(loose.landmarks[2].target.surface.barycentric[2], 9e-7);
 }
 
 TEST(Landmarks, WriteThenReadRoundTripsExactly)
@@ -365,9 +365,9 @@ TEST(Landmarks, WriteThenReadRoundTripsExactly)
       const LandmarkLocation& a = file.landmarks[i].on(side);
       const LandmarkLocation& b = back.landmarks[i].on(side);
       EXPECT_EQ(a.kind, b.kind) << i;
-      EXPECT_EQ(a.vertex, b.vertex) << i;
-      EXPECT_EQ(a.face, b.face) << i;
-      EXPECT_EQ(a.barycentric, b.barycentric) << i;
+      EXPECT_EQ(a.surface.vertex, b.surface.vertex) << i;
+      EXPECT_EQ(a.surface.triangle, b.surface.triangle) << i;
+      EXPECT_EQ(a.surface.barycentric, b.surface.barycentric) << i;
       EXPECT_EQ(a.point, b.point) << i;
     }
   }

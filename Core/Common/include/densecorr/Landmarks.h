@@ -24,18 +24,23 @@ enum class Side
 const char* sideName(Side side);
 
 /// Where a landmark lies on one mesh, as written in the file (unresolved).
+///
+/// A vertex or a face location is a SurfacePoint, as the file gives it: not
+/// yet checked against a mesh, so a vertex has no triangle yet and face
+/// weights are as written (summing to 1 within the format's tolerance);
+/// resolveLandmarks() completes them. What a location adds to a
+/// SurfacePoint is the third kind, a point in space: it becomes a
+/// SurfacePoint only on a given mesh, by snapping.
 struct LandmarkLocation
 {
   enum class Kind
   {
-    Vertex, ///< point `vertex` of the mesh
-    Face,   ///< on triangle `face` with weights `barycentric` in cell order
+    Vertex, ///< point `surface.vertex` of the mesh
+    Face,   ///< on triangle `surface.triangle`, weights `surface.barycentric`
     Point   ///< `point` in space, snapped to the closest point of the surface
   };
   Kind kind = Kind::Vertex;
-  int vertex = -1;
-  int face = -1;
-  Eigen::Vector3d barycentric = Eigen::Vector3d::Zero();
+  SurfacePoint surface;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 

@@ -167,17 +167,36 @@ struct Walk
   int arrival = -1;
 };
 
-} // namespace
-
-Eigen::Vector3d position(const TriangleMesh& mesh, const PathPoint& p)
+/// Vertex v as a path point, on the triangle of its first outgoing half-edge
+/// (none for a vertex no triangle uses, which only a path from a vertex to
+/// itself can be at).
+PathPoint vertexPoint(const HalfedgeTopology& topology, int v)
 {
-  if (p.isVertex())
+  PathPoint p;
+  p.vertex = v;
+  const int h = topology.outgoing(v);
+  if (h >= 0)
   {
-    return mesh.points.row(p.vertex).transpose();
+    p.triangle = HalfedgeTopology::face(h);
+    p.barycentric = Eigen::Vector3d::Unit(h % 3);
   }
-  return (1.0 - p.t) * mesh.points.row(p.edgeTail).transpose() +
-    p.t * mesh.points.row(p.edgeHead).transpose();
+  return p;
 }
+
+/// The point at t along half-edge h, on h's triangle: its tail is corner h % 3.
+PathPoint edgePoint(const HalfedgeTopology& topology, int h, double t)
+{
+  PathPoint p;
+  p.triangle = HalfedgeTopology::face(h);
+  p.barycentric = Eigen::Vector3d::Zero();
+  p.barycentric[h % 3] = 1.0 - t;
+  p.barycentric[(h % 3 + 1) % 3] = t;
+  p.edgeTail = topology.tail(h);
+  p.edgeHead = topology.head(h);
+  p.t = t;
+  return p;
+}
+} // namespace
 
 struct GeodesicPathFinder::Impl
 {
@@ -421,7 +440,7 @@ GeodesicPath GeodesicPathFinder::Impl::edgePath(const std::vector<int>& vertices
   points.reserve(vertices.size());
   for (const int v : vertices)
   {
-    points.push_back(PathPoint{v});
+    points.push_back(vertexPoint(topology, v));
   }
   return finish(points);
 }
@@ -440,12 +459,12 @@ PathPoint GeodesicPathFinder::Impl::nodePoint(int n) const
 {
   if (isVertexNode(n))
   {
-    return PathPoint{n};
+    return vertexPoint(topology, n);
   }
   const int k = options.steinerPoints;
   const int h = edgeHalfedge[(n - vertexCount()) / k];
   const double t = static_cast<double>((n - vertexCount()) % k + 1) / (k + 1);
-  return PathPoint{-1, topology.tail(h), topology.head(h), t};
+  return edgePoint(topology, h, t);
 }
 
 bool GeodesicPathFinder::Impl::onFace(int n, int f) const
@@ -970,14 +989,14 @@ PathPoint GeodesicPathFinder::Impl::crossing(
   const Eigen::Vector2d direction = to - from;
   const double t =
     std::clamp(-cross(direction, tail - from) / cross(direction, head - tail), 0.0, 1.0);
-  return PathPoint{-1, topology.tail(h), topology.head(h), t};
+  return edgePoint(topology, h, t);
 }
 
 /// The path's points: its bends and where its straight runs cross portals.
 std::vector<PathPoint> GeodesicPathFinder::Impl::trace(
   const Development& d, const std::vector<int>& bends) const
 {
-  std::vector<PathPoint> points{PathPoint{d.vertex[bends.front()]}};
+  std::vector<PathPoint> points{vertexPoint(topology, d.vertex[bends.front()])};
   for (std::size_t k = 0; k + 1 < bends.size(); ++k)
   {
     const Eigen::Vector2d& from = d.position[bends[k]];
@@ -986,7 +1005,7 @@ std::vector<PathPoint> GeodesicPathFinder::Impl::trace(
     {
       points.push_back(crossing(d, i, from, to));
     }
-    points.push_back(PathPoint{d.vertex[bends[k + 1]]});
+    points.push_back(vertexPoint(topology, d.vertex[bends[k + 1]]));
   }
   return points;
 }
@@ -1023,7 +1042,7 @@ GeodesicPath GeodesicPathFinder::Impl::finish(const std::vector<PathPoint>& poin
   {
     if (!p.isVertex() && (p.t <= options.snapTolerance || p.t >= 1.0 - options.snapTolerance))
     {
-      p = PathPoint{p.t <= options.snapTolerance ? p.edgeTail : p.edgeHead};
+      p = vertexPoint(topology, p.t <= options.snapTolerance ? p.edgeTail : p.edgeHead);
     }
     if (p.isVertex())
     {
@@ -1057,7 +1076,7 @@ GeodesicPath GeodesicPathFinder::Impl::smoothPath(int from, int to, const Blocke
   const std::vector<int> nodes = steinerPath(from, to, blocked);
   std::transform(
     nodes.begin(), nodes.end(), std::back_inserter(start), [&](int n) { return nodePoint(n); });
-  std::vector<PathPoint> points{PathPoint{from}};
+  std::vector<PathPoint> points{vertexPoint(topology, from)};
   int iterations = 0;
   for (Strip& strip : strips(nodes, blocked))
   {
@@ -1126,7 +1145,7 @@ GeodesicPath GeodesicPathFinder::Impl::find(
   if (from == to)
   {
     GeodesicPath path;
-    path.points.push_back(PathPoint{from});
+    path.points.push_back(vertexPoint(topology, from));
     return path;
   }
   return method == GeodesicMethod::Smooth ? smoothPath(from, to, blocked)

@@ -4,6 +4,7 @@
 
 #include "densecorr/HalfedgeTopology.h"
 #include "densecorr/Mesh.h"
+#include "densecorr/SurfacePoint.h"
 
 #include <Eigen/Core>
 
@@ -16,18 +17,20 @@ namespace densecorr
 /// A point of a path: a mesh vertex (vertex >= 0), or a point strictly inside
 /// edge (edgeTail, edgeHead) at (1-t)*tail + t*head, with t in
 /// [snapTolerance, 1 - snapTolerance] (see GeodesicPathOptions).
-struct PathPoint
+///
+/// As a SurfacePoint, a vertex is on one of its triangles, and an edge point
+/// on the triangle left of the edge from edgeTail to edgeHead, weights 1-t
+/// and t at those corners, 0 at the third: position() and anything else that
+/// takes a SurfacePoint takes a path point. What it adds is the edge: paths
+/// are joined across triangles and along edges, and cut by splitting edges
+/// at t, which a triangle and its weights do not name (an edge point lies on
+/// two triangles, and a zero weight does not say which edge of which).
+struct PathPoint : SurfacePoint
 {
-  int vertex = -1;
   int edgeTail = -1;
   int edgeHead = -1;
   double t = 0.0;
-
-  bool isVertex() const { return vertex >= 0; }
 };
-
-/// The 3-D position of p on mesh.
-Eigen::Vector3d position(const TriangleMesh& mesh, const PathPoint& p);
 
 enum class GeodesicMethod
 {

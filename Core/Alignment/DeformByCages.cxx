@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/DeformByCages.h"
 
-#include "densecorr/CorrespondenceMap.h"
 #include "densecorr/DiskTopology.h"
 
 #include <map>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/Landmarks.h"
 
-#include "densecorr/FileWriting.h"
+#include "LandmarkFormat.h"
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
@@ -25,25 +25,14 @@ namespace
 {
 using Json = nlohmann::json;
 
-constexpr const char* formatName = "densecorr-landmarks";
-constexpr int formatVersion = 1;
+using detail::fail;
+using detail::formatName;
+using detail::formatVersion;
+using detail::inQuotes;
+using detail::numberText;
+
 constexpr double weightTolerance = 1e-6;
 constexpr const char* weightToleranceText = "1e-6";
-// Landmarks closer than this fraction of the mesh's bounding-box diagonal are
-// one point: cutting there would create triangles too small to flatten.
-constexpr double coincidenceTolerance = 1e-9;
-
-std::string inQuotes(const std::string& text)
-{
-  return '"' + text + '"';
-}
-
-std::string numberText(double value)
-{
-  std::ostringstream text;
-  text << std::setprecision(12) << value;
-  return text.str();
-}
 
 /// A JSON value as it appears in the file, shortened for a message.
 std::string shortText(const Json& value)
@@ -55,12 +44,6 @@ std::string shortText(const Json& value)
     text = text.substr(0, maxLength - 3) + "...";
   }
   return text;
-}
-
-[[noreturn]] void fail(
-  const std::string& fileName, const std::string& where, const std::string& what)
-{
-  throw Error(fileName + ": " + (where.empty() ? "" : where + ": ") + what);
 }
 
 /// Finds the first key repeated within one JSON object: nlohmann::json
@@ -381,14 +364,14 @@ LandmarkLocation readLocation(
   if (location.contains("vertex"))
   {
     result.kind = LandmarkLocation::Kind::Vertex;
-    result.vertex = readIndex(location, "vertex", fileName, where);
+    result.surface.vertex = readIndex(location, "vertex", fileName, where);
   }
   else if (location.contains("face"))
   {
     result.kind = LandmarkLocation::Kind::Face;
-    result.face = readIndex(location, "face", fileName, where);
-    result.barycentric = readTriple(location, "barycentric", fileName, where);
-    checkWeights(result.barycentric, fileName, where);
+    result.surface.triangle = readIndex(location, "face", fileName, where);
+    result.surface.barycentric = readTriple(location, "barycentric", fileName, where);
+    checkWeights(result.surface.barycentric, fileName, where);
   }
   else
   {
@@ -525,261 +508,6 @@ std::vector<std::vector<int>> readPaths(const Json& document, const LandmarkFile
   return result;
 }
 
-using OrderedJson = nlohmann::ordered_json;
-
-OrderedJson locationJson(const LandmarkLocation& location)
-{
-  const auto triple = [](const Eigen::Vector3d& x) {
-    return OrderedJson::array({x[0], x[1], x[2]});
-  };
-  if (location.kind == LandmarkLocation::Kind::Vertex)
-  {
-    return {{"vertex", location.vertex}};
-  }
-  if (location.kind == LandmarkLocation::Kind::Face)
-  {
-    return {{"face", location.face}, {"barycentric", triple(location.barycentric)}};
-  }
-  return {{"point", triple(location.point)}};
-}
-
-/// The file's text: one landmark and one path per line, like FORMATS.md.
-std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
-{
-  std::ostringstream text;
-  text << "{\n  \"format\": " << inQuotes(formatName) << ",\n  \"version\": " << formatVersion
-       << ",\n  \"landmarks\": [";
-  for (std::size_t i = 0; i < file.landmarks.size(); ++i)
-  {
-    const Landmark& landmark = file.landmarks[i];
-    const OrderedJson entry = {{"name", landmark.name}, {"source", locationJson(landmark.source)},
-      {"target", locationJson(landmark.target)}};
-    text << (i == 0 ? "\n    " : ",\n    ") << entry.dump();
-  }
-  text << "\n  ],\n  \"closed_paths\": [";
-  for (std::size_t j = 0; j < file.closedPaths.size(); ++j)
-  {
-    OrderedJson names = OrderedJson::array();
-    for (const int index : file.closedPaths[j])
-    {
-      if (index < 0 || index >= static_cast<int>(file.landmarks.size()))
-      {
-        fail(fileName, "closed path " + std::to_string(j),
-          "refers to landmark index " + std::to_string(index) + ", but there are " +
-            std::to_string(file.landmarks.size()) + " landmarks");
-      }
-      names.push_back(file.landmarks[index].name);
-    }
-    text << (j == 0 ? "\n    " : ",\n    ") << names.dump();
-  }
-  text << (file.closedPaths.empty() ? "]\n}\n" : "\n  ]\n}\n");
-  return text.str();
-}
-
-// --- Resolution on a mesh -------------------------------------------------
-
-Eigen::Vector3d closestPointOnSegment(
-  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double* t)
-{
-  const Eigen::Vector3d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  *t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return *t == 1.0 ? b : Eigen::Vector3d(a + *t * ab);
-}
-
-Eigen::Vector3d closestPointOnEdges(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric)
-{
-  const Eigen::Vector3d* corners[3] = {&a, &b, &c};
-  Eigen::Vector3d best;
-  double bestDistance2 = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k)
-  {
-    double t = 0.0;
-    const Eigen::Vector3d x = closestPointOnSegment(p, *corners[k], *corners[(k + 1) % 3], &t);
-    const double distance2 = (x - p).squaredNorm();
-    if (distance2 < bestDistance2)
-    {
-      bestDistance2 = distance2;
-      best = x;
-      if (barycentric)
-      {
-        barycentric->setZero();
-        (*barycentric)[k] = 1.0 - t;
-        (*barycentric)[(k + 1) % 3] = t;
-      }
-    }
-  }
-  return best;
-}
-
-Eigen::Vector3d unitWeight(int k)
-{
-  return Eigen::Vector3d::Unit(k);
-}
-
-/// A point of triangle t; at a corner, the vertex SurfacePoint of that corner.
-SurfacePoint onTriangle(const TriangleMesh& mesh, int t, const Eigen::Vector3d& weights)
-{
-  for (int k = 0; k < 3; ++k)
-  {
-    if (weights[k] == 1.0)
-    {
-      return {mesh.triangles(t, k), t, unitWeight(k)};
-    }
-  }
-  return {-1, t, weights};
-}
-
-/// For each point, one triangle using it, or -1 when none does.
-std::vector<int> triangleOfEachVertex(const TriangleMesh& mesh)
-{
-  std::vector<int> triangleOf(mesh.vertexCount(), -1);
-  for (int t = mesh.triangleCount() - 1; t >= 0; --t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      triangleOf[mesh.triangles(t, k)] = t;
-    }
-  }
-  return triangleOf;
-}
-
-/// The context of one landmark's messages during resolution.
-struct ResolveContext
-{
-  const LandmarkFile& file;
-  Side side;
-  const std::string& meshName;
-
-  [[noreturn]] void fail(int landmark, const std::string& what) const
-  {
-    throw Error(file.fileName + ": landmark " + inQuotes(file.landmarks[landmark].name) + " (" +
-      sideName(side) + "): " + what);
-  }
-};
-
-SurfacePoint atVertex(const TriangleMesh& mesh, const std::vector<int>& triangleOf, int vertex,
-  int landmark, const ResolveContext& context)
-{
-  if (vertex < 0 || vertex >= mesh.vertexCount())
-  {
-    context.fail(landmark,
-      "vertex " + std::to_string(vertex) + " is out of range: " + context.meshName + " has " +
-        std::to_string(mesh.vertexCount()) + " points");
-  }
-  const int t = triangleOf[vertex];
-  if (t < 0)
-  {
-    context.fail(landmark,
-      "vertex " + std::to_string(vertex) + " is used by no triangle of " + context.meshName);
-  }
-  int corner = 0;
-  while (mesh.triangles(t, corner) != vertex)
-  {
-    ++corner;
-  }
-  return {vertex, t, unitWeight(corner)};
-}
-
-SurfacePoint onFace(const TriangleMesh& mesh, const LandmarkLocation& location, int landmark,
-  const ResolveContext& context)
-{
-  if (location.face < 0 || location.face >= mesh.triangleCount())
-  {
-    context.fail(landmark,
-      "face " + std::to_string(location.face) + " is out of range: " + context.meshName + " has " +
-        std::to_string(mesh.triangleCount()) + " triangles");
-  }
-  return onTriangle(mesh, location.face, location.barycentric / location.barycentric.sum());
-}
-
-/// The first earlier landmark within `tolerance` of each landmark, found
-/// through a grid of cells as wide as the tolerance (a file may hold tens of
-/// thousands of landmarks: comparing all pairs took minutes).
-void requireDistinct(
-  const TriangleMesh& mesh, const std::vector<SurfacePoint>& points, const ResolveContext& context)
-{
-  const Eigen::RowVector3d low = mesh.points.colwise().minCoeff();
-  const double scale = (mesh.points.colwise().maxCoeff() - low).norm();
-  const double tolerance = coincidenceTolerance * scale;
-  const double cellSize = tolerance > 0.0 ? tolerance : 1.0;
-  using Cell = std::array<long long, 3>;
-  const auto cellOf = [&](const Eigen::Vector3d& x)
-  {
-    Cell cell;
-    for (int k = 0; k < 3; ++k)
-    {
-      cell[k] = static_cast<long long>(std::floor((x[k] - low[k]) / cellSize));
-    }
-    return cell;
-  };
-  const auto hash = [](const Cell& c)
-  { return std::hash<long long>()(c[0] * 73856093LL ^ c[1] * 19349663LL ^ c[2] * 83492791LL); };
-  std::unordered_map<Cell, std::vector<int>, decltype(hash)> grid(points.size(), hash);
-  std::vector<Eigen::Vector3d> positions;
-  positions.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    positions.push_back(position(mesh, points[i]));
-    const Cell cell = cellOf(positions[i]);
-    int earliest = -1;
-    for (long long dx = -1; dx <= 1; ++dx)
-    {
-      for (long long dy = -1; dy <= 1; ++dy)
-      {
-        for (long long dz = -1; dz <= 1; ++dz)
-        {
-          const auto found = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
-          if (found == grid.end())
-          {
-            continue;
-          }
-          for (const int j : found->second)
-          {
-            if ((positions[i] - positions[j]).norm() <= tolerance && (earliest < 0 || j < earliest))
-            {
-              earliest = j;
-            }
-          }
-        }
-      }
-    }
-    if (earliest >= 0)
-    {
-      std::ostringstream where;
-      where << "resolves to the same point of " << context.meshName << " as landmark "
-            << inQuotes(context.file.landmarks[earliest].name) << " ("
-            << positions[i].transpose().format(Eigen::IOFormat(12, 0, ", ")) << ")";
-      context.fail(static_cast<int>(i), where.str());
-    }
-    grid[cell].push_back(static_cast<int>(i));
-  }
-}
-
-/// A point landmark is snapped to the surface; one this far from the mesh
-/// (in bounding-box diagonals) is a mistake (wrong units or frame), and one
-/// far enough away overflows the squared distances the search compares.
-constexpr double farPointLimit = 10.0;
-
-void requireNearTheMesh(const TriangleMesh& mesh, const Eigen::Vector3d& point, int landmark,
-  const ResolveContext& context)
-{
-  const Eigen::Vector3d low = mesh.points.colwise().minCoeff().transpose();
-  const Eigen::Vector3d high = mesh.points.colwise().maxCoeff().transpose();
-  const double diagonal = (high - low).norm();
-  // The largest coordinate gap to the box: no squares, so no overflow.
-  const double gap = (low - point).cwiseMax(point - high).cwiseMax(0.0).maxCoeff();
-  if (!(gap <= farPointLimit * diagonal))
-  {
-    context.fail(landmark,
-      "point (" + numberText(point[0]) + ", " + numberText(point[1]) + ", " + numberText(point[2]) +
-        ") lies at least " + numberText(gap) + " from " + context.meshName + ", more than " +
-        numberText(farPointLimit) + " times its size (bounding-box diagonal " +
-        numberText(diagonal) +
-        "): a point landmark must lie on or near the surface; check its coordinates and units");
-  }
-}
 } // namespace
 
 const char* sideName(Side side)
@@ -833,187 +561,6 @@ LandmarkFile readLandmarks(const std::string& fileName)
   std::ostringstream text;
   text << in.rdbuf();
   return parseLandmarks(text.str(), fileName);
-}
-
-void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
-{
-  const std::string text = landmarkText(file, fileName);
-  // Reading the text back applies every rule of the format before a byte is
-  // written, so a file densecorr writes is always one it reads.
-  parseLandmarks(text, fileName);
-  writeWholeFile(fileName, text, fileName);
-}
-
-Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c, Eigen::Vector3d* barycentric)
-{
-  const Eigen::Vector3d ab = b - a;
-  const Eigen::Vector3d ac = c - a;
-  if (ab.cross(ac).squaredNorm() == 0.0)
-  {
-    return closestPointOnEdges(p, a, b, c, barycentric);
-  }
-  const auto result = [barycentric](const Eigen::Vector3d& x, const Eigen::Vector3d& weights)
-  {
-    if (barycentric)
-    {
-      *barycentric = weights;
-    }
-    return x;
-  };
-  const Eigen::Vector3d ap = p - a;
-  const double d1 = ab.dot(ap);
-  const double d2 = ac.dot(ap);
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    return result(a, unitWeight(0));
-  }
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp);
-  const double d4 = ac.dot(bp);
-  if (d3 >= 0.0 && d4 <= d3)
-  {
-    return result(b, unitWeight(1));
-  }
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    const double v = d1 / (d1 - d3);
-    return result(a + v * ab, {1.0 - v, v, 0.0});
-  }
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp);
-  const double d6 = ac.dot(cp);
-  if (d6 >= 0.0 && d5 <= d6)
-  {
-    return result(c, unitWeight(2));
-  }
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    const double w = d2 / (d2 - d6);
-    return result(a + w * ac, {1.0 - w, 0.0, w});
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
-  {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return result(b + w * (c - b), {0.0, 1.0 - w, w});
-  }
-  // Inside. Rounding can leave a tiny negative area next to an edge; clamping
-  // keeps the weights a convex combination.
-  Eigen::Vector3d weights = Eigen::Vector3d(va, vb, vc).cwiseMax(0.0);
-  weights /= weights.sum();
-  return result(weights[0] * a + weights[1] * b + weights[2] * c, weights);
-}
-
-std::vector<SurfacePoint> closestSurfacePoints(const TriangleMesh& mesh,
-  const std::vector<Eigen::Vector3d>& queries, std::vector<double>* distances)
-{
-  if (mesh.triangleCount() == 0)
-  {
-    throw Error("closestSurfacePoints: the mesh has no triangles");
-  }
-  const std::size_t n = queries.size();
-  std::vector<double> best2(n, std::numeric_limits<double>::infinity());
-  std::vector<int> bestTriangle(n, -1);
-  std::vector<Eigen::Vector3d> bestWeights(n, Eigen::Vector3d::Zero());
-  // Triangles outside, queries inside: each triangle's corners are loaded
-  // once for all queries.
-  for (int t = 0; t < mesh.triangleCount(); ++t)
-  {
-    const Eigen::Vector3d a = mesh.points.row(mesh.triangles(t, 0)).transpose();
-    const Eigen::Vector3d b = mesh.points.row(mesh.triangles(t, 1)).transpose();
-    const Eigen::Vector3d c = mesh.points.row(mesh.triangles(t, 2)).transpose();
-    const Eigen::Vector3d low = a.cwiseMin(b).cwiseMin(c);
-    const Eigen::Vector3d high = a.cwiseMax(b).cwiseMax(c);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      const Eigen::Vector3d& q = queries[i];
-      const double box2 = (low - q).cwiseMax(q - high).cwiseMax(0.0).squaredNorm();
-      if (box2 >= best2[i])
-      {
-        continue;
-      }
-      Eigen::Vector3d weights;
-      const double distance2 = (closestPointOnTriangle(q, a, b, c, &weights) - q).squaredNorm();
-      if (distance2 < best2[i])
-      {
-        best2[i] = distance2;
-        bestTriangle[i] = t;
-        bestWeights[i] = weights;
-      }
-    }
-  }
-  std::vector<SurfacePoint> result;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (bestTriangle[i] < 0)
-    {
-      // Only a query whose squared distance to every triangle overflows, or
-      // a NaN, gets here.
-      throw Error("closestSurfacePoints: query " + std::to_string(i) +
-        " is too far from the mesh (or not a number) for its distance to be computed");
-    }
-    result.push_back(onTriangle(mesh, bestTriangle[i], bestWeights[i]));
-  }
-  if (distances)
-  {
-    distances->resize(n);
-    std::transform(
-      best2.begin(), best2.end(), distances->begin(), [](double d2) { return std::sqrt(d2); });
-  }
-  return result;
-}
-
-std::vector<SurfacePoint> resolveLandmarks(const LandmarkFile& file, Side side,
-  const TriangleMesh& mesh, const std::string& meshName, std::vector<double>* snapDistances)
-{
-  const ResolveContext context{file, side, meshName};
-  if (mesh.triangleCount() == 0)
-  {
-    throw Error(meshName + ": has no triangles to place the landmarks of " + file.fileName + " on");
-  }
-  const std::vector<int> triangleOf = triangleOfEachVertex(mesh);
-  const int count = static_cast<int>(file.landmarks.size());
-  std::vector<SurfacePoint> resolved(count);
-  std::vector<int> snapped;
-  std::vector<Eigen::Vector3d> queries;
-  for (int i = 0; i < count; ++i)
-  {
-    const LandmarkLocation& location = file.landmarks[i].on(side);
-    switch (location.kind)
-    {
-      case LandmarkLocation::Kind::Vertex:
-        resolved[i] = atVertex(mesh, triangleOf, location.vertex, i, context);
-        break;
-      case LandmarkLocation::Kind::Face:
-        resolved[i] = onFace(mesh, location, i, context);
-        break;
-      case LandmarkLocation::Kind::Point:
-        requireNearTheMesh(mesh, location.point, i, context);
-        snapped.push_back(i);
-        queries.push_back(location.point);
-        break;
-    }
-  }
-  std::vector<double> distances;
-  const std::vector<SurfacePoint> closest =
-    queries.empty() ? std::vector<SurfacePoint>() : closestSurfacePoints(mesh, queries, &distances);
-  if (snapDistances)
-  {
-    snapDistances->assign(count, 0.0);
-  }
-  for (std::size_t k = 0; k < snapped.size(); ++k)
-  {
-    resolved[snapped[k]] = closest[k];
-    if (snapDistances)
-    {
-      (*snapDistances)[snapped[k]] = distances[k];
-    }
-  }
-  requireDistinct(mesh, resolved, context);
-  return resolved;
 }
 
 } // namespace densecorr

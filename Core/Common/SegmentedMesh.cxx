@@ -1,10 +1,58 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/SegmentedMesh.h"
 
+#include "densecorr/ClosestPoint.h"
+
 #include <algorithm>
 
 namespace densecorr
 {
+
+namespace
+{
+/// An input weight this small on a point the image's input triangle lacks is
+/// round-off of the cutter, not a location elsewhere.
+constexpr double carryTolerance = 1e-12;
+} // namespace
+
+Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Points& positions,
+  int input, const Eigen::Vector3i& cornerTriangles, const Eigen::Matrix3d& cornerWeights,
+  const Eigen::Vector3d& weights, const Eigen::Vector3d& image)
+{
+  Eigen::Vector3d result = Eigen::Vector3d::Zero();
+  bool shared = true;
+  for (int k = 0; k < 3 && shared; ++k)
+  {
+    for (int j = 0; j < 3 && shared && weights[k] > 0.0; ++j)
+    {
+      const double weight = cornerWeights(k, j);
+      if (weight <= carryTolerance)
+      {
+        continue;
+      }
+      const int id = inputTriangles(cornerTriangles[k], j);
+      int slot = 0;
+      while (slot < 3 && inputTriangles(input, slot) != id)
+      {
+        ++slot;
+      }
+      shared = slot < 3;
+      if (shared)
+      {
+        result[slot] += weights[k] * weight;
+      }
+    }
+  }
+  if (shared && result.sum() > 0.0)
+  {
+    return result / result.sum();
+  }
+  const auto corner = [&](int k) -> Eigen::Vector3d
+  { return positions.row(inputTriangles(input, k)).transpose(); };
+  Eigen::Vector3d projected;
+  closestPointOnTriangle(image, corner(0), corner(1), corner(2), &projected);
+  return projected;
+}
 
 std::vector<std::vector<int>> trianglesOfParts(
   const Indices& partOfTriangle, const std::string& what)

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/CorrespondenceMap.h"
 
-#include "densecorr/Landmarks.h"
+#include "densecorr/ClosestPoint.h"
 #include "densecorr/PartBoundary.h"
 #include "densecorr/PlanarLocator.h"
 
 #include <algorithm>
-#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -19,10 +18,6 @@ namespace densecorr
 
 namespace
 {
-/// An input weight this small on a point the image's input triangle lacks is
-/// round-off of the cutter, not a location elsewhere.
-constexpr double carryTolerance = 1e-12;
-
 /// Names for messages: "source part 2", "landmark 'nose'".
 struct Naming
 {
@@ -475,59 +470,12 @@ void checkPairing(const PartPairing& pairing, std::size_t sourceParts, std::size
       " target parts, each needs a partner (pair them with pairParts)");
   }
 }
-} // namespace
 
-Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Points& positions,
-  int input, const Eigen::Vector3i& cornerTriangles, const Eigen::Matrix3d& cornerWeights,
-  const Eigen::Vector3d& weights, const Eigen::Vector3d& image)
-{
-  Eigen::Vector3d result = Eigen::Vector3d::Zero();
-  bool shared = true;
-  for (int k = 0; k < 3 && shared; ++k)
-  {
-    for (int j = 0; j < 3 && shared && weights[k] > 0.0; ++j)
-    {
-      const double weight = cornerWeights(k, j);
-      if (weight <= carryTolerance)
-      {
-        continue;
-      }
-      const int id = inputTriangles(cornerTriangles[k], j);
-      int slot = 0;
-      while (slot < 3 && inputTriangles(input, slot) != id)
-      {
-        ++slot;
-      }
-      shared = slot < 3;
-      if (shared)
-      {
-        result[slot] += weights[k] * weight;
-      }
-    }
-  }
-  if (shared && result.sum() > 0.0)
-  {
-    return result / result.sum();
-  }
-  const auto corner = [&](int k) -> Eigen::Vector3d
-  { return positions.row(inputTriangles(input, k)).transpose(); };
-  Eigen::Vector3d projected;
-  closestPointOnTriangle(image, corner(0), corner(1), corner(2), &projected);
-  return projected;
-}
-
-namespace
-{
-/// Images on a hole patch of `to` moved to the closest point of the input's
-/// own triangles round the patches: the map is of the input surfaces.
-void keepOffPatches(const SegmentedMesh& to, PointMap& map)
+/// The input's own triangles round the hole patches of `to`: those with a
+/// corner on a patch, as a mesh of their own (row i is triangle rim[i]).
+TriangleMesh rimOfPatches(const SegmentedMesh& to, std::vector<int>& rim)
 {
   const auto inputCount = static_cast<int>(to.inputTriangles.rows());
-  const bool anyOnPatch = to.patchStart >= 0 && (map.inputTriangle.array() >= to.patchStart).any();
-  if (!anyOnPatch)
-  {
-    return;
-  }
   std::vector<char> onPatch(static_cast<std::size_t>(to.inputTriangles.maxCoeff()) + 1, 0);
   for (int f = to.patchStart; f < inputCount; ++f)
   {
@@ -536,7 +484,6 @@ void keepOffPatches(const SegmentedMesh& to, PointMap& map)
       onPatch[to.inputTriangles(f, k)] = 1;
     }
   }
-  std::vector<int> rim;
   for (int f = 0; f < to.patchStart; ++f)
   {
     const auto corners = to.inputTriangles.row(f);
@@ -545,6 +492,27 @@ void keepOffPatches(const SegmentedMesh& to, PointMap& map)
       rim.push_back(f);
     }
   }
+  TriangleMesh mesh{to.position, Triangles(static_cast<Eigen::Index>(rim.size()), 3)};
+  for (std::size_t i = 0; i < rim.size(); ++i)
+  {
+    mesh.triangles.row(static_cast<Eigen::Index>(i)) = to.inputTriangles.row(rim[i]);
+  }
+  return mesh;
+}
+
+/// Images on a hole patch of `to` moved to the closest point of the input's
+/// own triangles round the patches: the map is of the input surfaces.
+void keepOffPatches(const SegmentedMesh& to, PointMap& map)
+{
+  const bool anyOnPatch = to.patchStart >= 0 && (map.inputTriangle.array() >= to.patchStart).any();
+  if (!anyOnPatch)
+  {
+    return;
+  }
+  std::vector<int> rim;
+  // A patch closes a hole of the input, so it has a rim. One index instead
+  // of a pass over the whole rim for each image: a patch can hold thousands.
+  const ClosestPointIndex index(rimOfPatches(to, rim));
   const auto corner = [&](int f, int k) -> Eigen::Vector3d
   { return to.position.row(to.inputTriangles(f, k)).transpose(); };
   for (Eigen::Index p = 0; p < map.inputTriangle.size(); ++p)
@@ -554,21 +522,15 @@ void keepOffPatches(const SegmentedMesh& to, PointMap& map)
       continue;
     }
     const Eigen::Vector3d image = map.point.row(p).transpose();
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const int f : rim)
-    {
-      Eigen::Vector3d weights;
-      const Eigen::Vector3d closest =
-        closestPointOnTriangle(image, corner(f, 0), corner(f, 1), corner(f, 2), &weights);
-      const double distance = (closest - image).squaredNorm();
-      if (distance < nearest)
-      {
-        nearest = distance;
-        map.inputTriangle[p] = f;
-        map.inputBarycentric.row(p) = weights.transpose();
-        map.point.row(p) = closest.transpose();
-      }
-    }
+    const int f = rim[index.closest(image).point.triangle];
+    Eigen::Vector3d weights;
+    // The point as the search through the rim computed it, not the weighted
+    // sum of the corners, which rounds differently.
+    const Eigen::Vector3d closest =
+      closestPointOnTriangle(image, corner(f, 0), corner(f, 1), corner(f, 2), &weights);
+    map.inputTriangle[p] = f;
+    map.inputBarycentric.row(p) = weights.transpose();
+    map.point.row(p) = closest.transpose();
     ++map.offPatchCount;
   }
 }

@@ -2,6 +2,8 @@
 #include "densecorr/SuiteGenerator.h"
 
 #include "SuiteMeshes.h"
+#include "densecorr/ClosestPoint.h"
+#include "densecorr/Geometry.h"
 #include "densecorr/OFFReader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -157,12 +159,11 @@ Remeshing remeshTwice(const TriangleMesh& surface, int sourceVertices, int targe
 
 namespace
 {
-constexpr double pi = 3.14159265358979323846;
 
 LandmarkLocation vertexLocation(int vertex)
 {
   LandmarkLocation location;
-  location.vertex = vertex;
+  location.surface.vertex = vertex;
   return location;
 }
 
@@ -349,8 +350,8 @@ LandmarkFile probedLandmarks(const SuiteCase& c, const TriangleMesh& surface,
     const int vertex = nearestVertex(c.source, position(surface, places[k]));
     landmark.source = vertexLocation(vertex);
     landmark.target.kind = LandmarkLocation::Kind::Face;
-    landmark.target.face = c.truth.truth[vertex].triangle;
-    landmark.target.barycentric = c.truth.truth[vertex].barycentric;
+    landmark.target.surface.triangle = c.truth.truth[vertex].triangle;
+    landmark.target.surface.barycentric = c.truth.truth[vertex].barycentric;
     file.landmarks.push_back(landmark);
   }
   for (const auto& names : paths)

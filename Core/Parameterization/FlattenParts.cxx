@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/FlattenParts.h"
 
+#include "densecorr/Geometry.h"
 #include "densecorr/Parallel.h"
 #include "densecorr/SegmentedMesh.h"
 
@@ -68,13 +69,9 @@ FlattenedParts flattenParts(const Points& position, const Triangles& triangles,
   }
   // Flips are judged on the result itself, so that the array tells what a viewer sees.
   result.flipped = Indices::Zero(triangles.rows());
-  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
+  for (int f = 0; f < static_cast<int>(triangles.rows()); ++f)
   {
-    const Eigen::Vector2d a = result.uv.row(triangles(f, 0));
-    const Eigen::Vector2d b = result.uv.row(triangles(f, 1));
-    const Eigen::Vector2d c = result.uv.row(triangles(f, 2));
-    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    result.flipped[f] = area < 0.0 ? 1 : 0;
+    result.flipped[f] = isFlipped(triangles, result.uv, f) ? 1 : 0;
   }
   return result;
 }

@@ -60,6 +60,17 @@ struct SegmentedMesh
   int triangleCount() const { return static_cast<int>(triangles.rows()); }
 };
 
+/// The weights, in input triangle `input`, of a point with weights `weights`
+/// on three cut-mesh points that lie in input triangles `cornerTriangles`
+/// with weights `cornerWeights` (row k: point k): each point's weights
+/// matched to the corners of `input` by point id. Where a point has weight
+/// on a point that `input` lacks, `image` (the 3-D point) is projected onto
+/// `input` instead, its corners taken from `positions` (rows indexed by
+/// input point id).
+Eigen::Vector3d carryToInputTriangle(const Triangles& inputTriangles, const Points& positions,
+  int input, const Eigen::Vector3i& cornerTriangles, const Eigen::Matrix3d& cornerWeights,
+  const Eigen::Vector3d& weights, const Eigen::Vector3d& image);
+
 /// Per part, the ids of its triangles in ascending order. Throws
 /// densecorr::Error naming `what` for a negative id or a part without
 /// triangles (part ids must be 0, 1, 2, ...).

@@ -28,7 +28,7 @@ struct FlattenedParts
   /// #F: each triangle's stretch in its part's flattening (Distortion).
   Eigen::VectorXd faceStretchL2;
   Eigen::VectorXd faceStretchLinf;
-  /// #F: 1 where the triangle is flipped in `uv` (isFlipped), else 0.
+  /// #F: 1 where the triangle is flipped in `uv` (isFlipped, Geometry.h), else 0.
   Indices flipped;
   /// Parts that did not converge or hold a protrusion, in words.
   std::vector<std::string> warnings;

@@ -10,6 +10,8 @@
 #include "vtkDCPolyDataConversion.h"
 #include "vtkDCSchema.h"
 
+#include "densecorr/Geometry.h"
+
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -56,8 +58,9 @@ void printMetrics(vtkPolyData* flat)
               << value(densecorr::vtk::schema::PartStretchL2, p) << "  " << std::setw(12)
               << value(densecorr::vtk::schema::PartStretchLinf, p) << "  " << std::setprecision(3)
               << std::setw(12)
-              << value(densecorr::vtk::schema::PartAngleErrorMean, p) * 180.0 / M_PI << ", "
-              << std::setw(8) << value(densecorr::vtk::schema::PartAngleErrorMax, p) * 180.0 / M_PI
+              << value(densecorr::vtk::schema::PartAngleErrorMean, p) * 180.0 / densecorr::pi
+              << ", " << std::setw(8)
+              << value(densecorr::vtk::schema::PartAngleErrorMax, p) * 180.0 / densecorr::pi
               << "        " << std::setw(7) << count(densecorr::vtk::schema::PartFlipped, p) << "  "
               << std::setw(10) << count(densecorr::vtk::schema::PartDegenerate, p) << "  "
               << std::setw(8) << value(densecorr::vtk::schema::PartSeconds, p) << "\n";

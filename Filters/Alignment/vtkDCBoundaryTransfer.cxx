@@ -36,10 +36,8 @@ void vtkDCBoundaryTransfer::ExecuteData(
     densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[0], 0));
   const auto targetInput =
     densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[1], 0));
-  auto source = densecorr::vtk::schema::readSegmentedMesh(sourceInput, "source", true);
-  auto target = densecorr::vtk::schema::readSegmentedMesh(targetInput, "target", true);
-  const auto pairing = densecorr::pairParts(
-    densecorr::partLandmarkSets(source), densecorr::partLandmarkSets(target), source.landmarkNames);
+  auto [source, target, pairing] =
+    densecorr::vtk::schema::readSegmentedPair(sourceInput, targetInput, "source", "target");
   const auto result = densecorr::transferBoundaries(
     source, target, pairing, referenceRule(this->Reference), this->ProgressRange(0.0, 1.0));
   for (const auto& warning : result.warnings)

@@ -68,10 +68,8 @@ void vtkDCCageDeformer::ExecuteData(
     densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[0], 0));
   const auto targetInput =
     densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[1], 0));
-  auto source = densecorr::vtk::schema::readSegmentedMesh(sourceInput, "source", true);
-  const auto target = densecorr::vtk::schema::readSegmentedMesh(targetInput, "target", true);
-  const auto pairing = densecorr::pairParts(
-    densecorr::partLandmarkSets(source), densecorr::partLandmarkSets(target), source.landmarkNames);
+  auto [source, target, pairing] =
+    densecorr::vtk::schema::readSegmentedPair(sourceInput, targetInput, "source", "target");
   densecorr::CageOptions options;
   options.maxSteps = this->MaximumSteps;
   options.progress = this->ProgressRange(0.0, 1.0);

@@ -369,6 +369,22 @@ SegmentedMesh readSegmentedMesh(vtkPolyData* polyData, const std::string& what, 
   return mesh;
 }
 
+SegmentedPair readSegmentedPair(vtkPolyData* source, vtkPolyData* target,
+  const std::string& sourceName, const std::string& targetName)
+{
+  SegmentedPair pair;
+  pair.source = readSegmentedMesh(source, sourceName, true);
+  pair.target = readSegmentedMesh(target, targetName, true);
+  if (pair.target.landmarkNames != pair.source.landmarkNames)
+  {
+    throw Error("the source and target meshes were cut with different landmarks (their "
+                "LandmarkNames differ): cut both with the same landmark file");
+  }
+  pair.pairing = pairParts(
+    partLandmarkSets(pair.source), partLandmarkSets(pair.target), pair.source.landmarkNames);
+  return pair;
+}
+
 std::vector<std::vector<std::string>> readPartLandmarks(vtkFieldData* field)
 {
   auto* names = vtkStringArray::SafeDownCast(field->GetAbstractArray(PartLandmarks));

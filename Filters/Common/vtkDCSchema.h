@@ -14,6 +14,7 @@
 #include "densecorr/CorrespondenceMap.h"
 #include "densecorr/DeformByCages.h"
 #include "densecorr/FlattenParts.h"
+#include "densecorr/PartPairing.h"
 #include "densecorr/SegmentMesh.h"
 #include "densecorr/TransferBoundaries.h"
 
@@ -124,6 +125,20 @@ DENSECORRCOMMON_EXPORT Indices readPartIds(vtkPolyData* mesh);
 /// to run first.
 DENSECORRCOMMON_EXPORT SegmentedMesh readSegmentedMesh(
   vtkPolyData* mesh, const std::string& what, bool flattened);
+
+/// Both sides of a two-mesh stage, read as readSegmentedMesh reads them
+/// (`flattened` for each), and their parts paired (pairParts).
+struct SegmentedPair
+{
+  SegmentedMesh source;
+  SegmentedMesh target;
+  PartPairing pairing;
+};
+
+/// Throws, besides what readSegmentedMesh and pairParts throw, when the
+/// sides were cut with different landmarks. The names are for messages.
+DENSECORRCOMMON_EXPORT SegmentedPair readSegmentedPair(vtkPolyData* source, vtkPolyData* target,
+  const std::string& sourceName, const std::string& targetName);
 
 /// Per part, the names of its landmarks (PartLandmarks).
 DENSECORRCOMMON_EXPORT std::vector<std::vector<std::string>> readPartLandmarks(vtkFieldData* field);

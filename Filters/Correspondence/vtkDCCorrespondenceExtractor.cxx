@@ -42,17 +42,9 @@ void fillOutput(const densecorr::SegmentedMesh& side, const densecorr::PointMap&
 void vtkDCCorrespondenceExtractor::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto source =
-    schema::readSegmentedMesh(vtkPolyData::GetData(inputVector[0], 0), "source mesh", true);
-  const auto target =
-    schema::readSegmentedMesh(vtkPolyData::GetData(inputVector[1], 0), "target mesh", true);
-  if (target.landmarkNames != source.landmarkNames)
-  {
-    throw densecorr::Error("the source and target meshes were cut with different landmarks (their "
-                           "LandmarkNames differ): cut both with the same landmark file");
-  }
-  const auto pairing = densecorr::pairParts(
-    densecorr::partLandmarkSets(source), densecorr::partLandmarkSets(target), source.landmarkNames);
+  const auto [source, target, pairing] =
+    schema::readSegmentedPair(vtkPolyData::GetData(inputVector[0], 0),
+      vtkPolyData::GetData(inputVector[1], 0), "source mesh", "target mesh");
   this->UpdateProgress(0.05);
   this->CheckAbortOrThrow();
 

@@ -5,12 +5,11 @@
 #include "vtkDCSchema.h"
 
 #include "densecorr/FlattenParts.h"
+#include "densecorr/Geometry.h"
 
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
-
-#include <cmath>
 
 vtkStandardNewMacro(vtkDCABFFlattener);
 
@@ -23,8 +22,8 @@ void vtkDCABFFlattener::ExecuteData(
 
   densecorr::ABFOptions options;
   options.maxIterations = this->MaximumIterations;
-  options.minimumAngle = this->MinimumAngle * M_PI / 180.0;
-  options.maximumAngle = this->MaximumAngle * M_PI / 180.0;
+  options.minimumAngle = this->MinimumAngle * densecorr::pi / 180.0;
+  options.maximumAngle = this->MaximumAngle * densecorr::pi / 180.0;
   options.progress = this->ProgressRange(0.0, 1.0);
   const auto flattening = densecorr::flattenParts(mesh.points, mesh.triangles, parts, options);
   for (const auto& warning : flattening.warnings)

@@ -3,7 +3,6 @@
 
 #include "densecorr/Geometry.h"
 #include "densecorr/Parallel.h"
-#include "densecorr/SegmentedMesh.h"
 
 namespace densecorr
 {
@@ -74,6 +73,19 @@ FlattenedParts flattenParts(const Points& position, const Triangles& triangles,
     result.flipped[f] = isFlipped(triangles, result.uv, f) ? 1 : 0;
   }
   return result;
+}
+
+void applyFlattening(const FlattenedParts& flattening, SegmentedMesh& mesh)
+{
+  const auto parts = static_cast<Eigen::Index>(flattening.parts.size());
+  mesh.planar = flattening.uv;
+  mesh.partStretchL2.resize(parts);
+  mesh.partStretchLinf.resize(parts);
+  for (Eigen::Index p = 0; p < parts; ++p)
+  {
+    mesh.partStretchL2[p] = flattening.parts[p].distortion.stretchL2;
+    mesh.partStretchLinf[p] = flattening.parts[p].distortion.stretchLinf;
+  }
 }
 
 } // namespace densecorr

@@ -95,14 +95,7 @@ FlattenedParts flatten(
 {
   options.progress = progress;
   FlattenedParts flat = flattenParts(mesh.position, mesh.triangles, mesh.partOfTriangle, options);
-  mesh.planar = flat.uv;
-  mesh.partStretchL2.resize(static_cast<Eigen::Index>(flat.parts.size()));
-  mesh.partStretchLinf.resize(static_cast<Eigen::Index>(flat.parts.size()));
-  for (std::size_t p = 0; p < flat.parts.size(); ++p)
-  {
-    mesh.partStretchL2[static_cast<Eigen::Index>(p)] = flat.parts[p].distortion.stretchL2;
-    mesh.partStretchLinf[static_cast<Eigen::Index>(p)] = flat.parts[p].distortion.stretchLinf;
-  }
+  applyFlattening(flat, mesh);
   return flat;
 }
 } // namespace

@@ -148,8 +148,9 @@ TEST(MapPair, ProgressRisesToOneAndACancelStopsTheJob)
   EXPECT_THROW(mapPair(pair.source, pair.target, pair.landmarks, options), Cancelled);
   ASSERT_FALSE(reported.empty());
   EXPECT_TRUE(std::is_sorted(reported.begin(), reported.end()));
-  EXPECT_GT(reported.back(), 0.5);
-  EXPECT_LT(reported.back(), 0.6);
+  // The job stopped at the callback that threw: nothing reported after it.
+  EXPECT_EQ(std::count_if(reported.begin(), reported.end(), [](double f) { return f > 0.5; }), 1);
+  EXPECT_LT(reported.back(), mapStageStart(MapStage::BoundaryTransfer));
 }
 
 TEST(MapPair, AnErrorNamesItsStage)

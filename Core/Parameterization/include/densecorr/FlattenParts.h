@@ -4,6 +4,7 @@
 
 #include "densecorr/ABF.h"
 #include "densecorr/Distortion.h"
+#include "densecorr/SegmentedMesh.h"
 
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ struct FlattenedParts
 /// whole mesh. Throws densecorr::Error naming the part.
 FlattenedParts flattenParts(const Points& position, const Triangles& triangles,
   const Indices& partOfTriangle, const ABFOptions& options = {});
+
+/// Puts `flattening` (of `mesh`'s parts) on `mesh`, as stage 3 reads it:
+/// the planar positions and each part's stretch.
+void applyFlattening(const FlattenedParts& flattening, SegmentedMesh& mesh);
 
 } // namespace densecorr
 

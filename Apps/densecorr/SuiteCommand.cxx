@@ -5,8 +5,8 @@
 #include "Output.h"
 #include "Suite.h"
 
-#include "vtkDCMeshMap.h"
 #include "vtkDCPolyDataConversion.h"
+#include "vtkDCSchema.h"
 
 #include <vtkPolyData.h>
 
@@ -42,10 +42,10 @@ SuiteCaseFiles writeSuiteCase(const SuiteCase& c, const std::filesystem::path& d
   writeLandmarks(c.landmarks, files.landmarks.string());
   writeGroundTruth(c.truth, c.target, files.groundTruth.string());
   densecorr::vtk::writePolyData(
-    densecorr::vtk::mappingPolyData(c.source, c.sourceToTarget, "Target"),
+    densecorr::vtk::schema::mappingPolyData(c.source, c.sourceToTarget, "Target"),
     (directory / "exact" / "source_to_target.vtp").string());
   densecorr::vtk::writePolyData(
-    densecorr::vtk::mappingPolyData(c.target, c.targetToSource, "Source"),
+    densecorr::vtk::schema::mappingPolyData(c.target, c.targetToSource, "Source"),
     (directory / "exact" / "target_to_source.vtp").string());
   return files;
 }

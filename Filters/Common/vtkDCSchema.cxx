@@ -277,6 +277,24 @@ void readInputMesh(vtkFieldData* field, const std::string& what, SegmentedMesh& 
   }
 }
 
+vtkDataArray* mapArray(
+  vtkPolyData* polyData, const std::string& name, int components, const std::string& what)
+{
+  vtkDataArray* array = polyData->GetPointData()->GetArray(name.c_str());
+  if (!array)
+  {
+    throw densecorr::Error(what + ": has no point array '" + name +
+      "'; expected a mapping as `densecorr map` writes it (FORMATS.md)");
+  }
+  if (array->GetNumberOfComponents() != components ||
+    array->GetNumberOfTuples() != polyData->GetNumberOfPoints())
+  {
+    throw densecorr::Error(what + ": the point array '" + name + "' must have " +
+      std::to_string(components) + " component(s) and one tuple per point");
+  }
+  return array;
+}
+
 void readFlattening(vtkPolyData* polyData, const std::string& what, SegmentedMesh& mesh)
 {
   mesh.planar = planarPoints(polyData);
@@ -494,6 +512,50 @@ void writeMapCounts(const PointMap& map, vtkFieldData* field)
   count(OffPatchPointCount, map.offPatchCount);
   field->AddArray(
     doubleArray(MaxOutsideDistance, Eigen::VectorXd::Constant(1, map.maxOutsideDistance)));
+}
+
+/// The map stored on `polyData` towards the `other` side ("Target" or "Source").
+MeshMap readMeshMap(
+  vtkPolyData* polyData, const std::string& other, int otherTriangles, const std::string& what)
+{
+  vtkDataArray* cells = mapArray(polyData, other + CellIdSuffix, 1, what);
+  vtkDataArray* weights = mapArray(polyData, other + BarycentricSuffix, 3, what);
+  vtkDataArray* points = mapArray(polyData, other + PointSuffix, 3, what);
+  const vtkIdType n = polyData->GetNumberOfPoints();
+  MeshMap map;
+  map.triangle.resize(n);
+  map.barycentric.resize(n, 3);
+  map.point.resize(n, 3);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    // Checked before the conversion: a huge value is no int.
+    const double cell = cells->GetComponent(v, 0);
+    if (!(cell >= -1 && cell < otherTriangles) ||
+      cell != static_cast<double>(static_cast<int>(cell)))
+    {
+      throw Error(what + ": point " + std::to_string(v) + " has " + other + "CellId " +
+        number(cell) + ", not a triangle of the " + (other == "Target" ? "target" : "source") +
+        " mesh");
+    }
+    map.triangle[v] = static_cast<int>(cell);
+    for (int k = 0; k < 3; ++k)
+    {
+      map.barycentric(v, k) = weights->GetComponent(v, k);
+      map.point(v, k) = points->GetComponent(v, k);
+    }
+  }
+  return map;
+}
+
+vtkSmartPointer<vtkPolyData> mappingPolyData(
+  const TriangleMesh& mesh, const MeshMap& map, const std::string& other)
+{
+  auto polyData = toPolyData(mesh);
+  vtkPointData* points = polyData->GetPointData();
+  points->AddArray(idArray((other + CellIdSuffix).c_str(), map.triangle));
+  points->AddArray(doubleArray((other + BarycentricSuffix).c_str(), map.barycentric));
+  points->AddArray(doubleArray((other + PointSuffix).c_str(), map.point));
+  return polyData;
 }
 
 } // namespace densecorr::vtk::schema

@@ -14,9 +14,12 @@
 #include "densecorr/CorrespondenceMap.h"
 #include "densecorr/DeformByCages.h"
 #include "densecorr/FlattenParts.h"
+#include "densecorr/Isopoints.h"
 #include "densecorr/PartPairing.h"
 #include "densecorr/SegmentMesh.h"
 #include "densecorr/TransferBoundaries.h"
+
+#include <vtkSmartPointer.h>
 
 #include <string>
 #include <vector>
@@ -160,6 +163,18 @@ DENSECORRCOMMON_EXPORT void writeCageTable(const CageTable& table, vtkFieldData*
 /// whose points and triangles changed: the cage's splits).
 DENSECORRCOMMON_EXPORT void writeSegmentedMesh(
   const SegmentedMesh& mesh, vtkPolyData* output, bool withStageArrays);
+
+/// The map stored on `polyData` towards the `other` side: point arrays
+/// `<other>CellId` (1 component), `<other>Barycentric` and `<other>Point`
+/// (3 components), one tuple per point; other is "Target" or "Source".
+/// Throws densecorr::Error naming `what` when an array is missing or
+/// misshapen, or a cell id is outside [-1, otherTriangles).
+DENSECORRCOMMON_EXPORT MeshMap readMeshMap(
+  vtkPolyData* polyData, const std::string& other, int otherTriangles, const std::string& what);
+
+/// `mesh` with `map` as those three point arrays: a FORMATS.md mapping file.
+DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> mappingPolyData(
+  const TriangleMesh& mesh, const MeshMap& map, const std::string& other);
 
 /// Stage 5's field arrays: the counts of a map (PointMap).
 DENSECORRCOMMON_EXPORT void writeMapCounts(const PointMap& map, vtkFieldData* field);

@@ -6,11 +6,8 @@
 
 #include "densecorr/CorrespondenceMap.h"
 
-#include <vtkDoubleArray.h>
-#include <vtkIdTypeArray.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
-#include <vtkPointData.h>
 #include <vtkPolyData.h>
 
 #include <string>
@@ -26,15 +23,10 @@ void fillOutput(const densecorr::SegmentedMesh& side, const densecorr::PointMap&
   const std::string& other, vtkPolyData* output)
 {
   const Eigen::Index n = side.ownPoints;
-  output->ShallowCopy(densecorr::vtk::toPolyData(
-    {side.position.topRows(n), side.inputTriangles.topRows(side.patchStart)}));
-  vtkPointData* points = output->GetPointData();
-  points->AddArray(
-    densecorr::vtk::idArray((other + schema::CellIdSuffix).c_str(), map.inputTriangle.head(n)));
-  points->AddArray(densecorr::vtk::doubleArray(
-    (other + schema::BarycentricSuffix).c_str(), map.inputBarycentric.topRows(n)));
-  points->AddArray(
-    densecorr::vtk::doubleArray((other + schema::PointSuffix).c_str(), map.point.topRows(n)));
+  const densecorr::TriangleMesh input{
+    side.position.topRows(n), side.inputTriangles.topRows(side.patchStart)};
+  output->ShallowCopy(schema::mappingPolyData(input,
+    {map.inputTriangle.head(n), map.inputBarycentric.topRows(n), map.point.topRows(n)}, other));
   schema::writeMapCounts(map, output->GetFieldData());
 }
 } // namespace

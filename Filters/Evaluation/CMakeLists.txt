@@ -1,4 +1,3 @@
-vtk_module_add_module(DenseCorr::Evaluation CLASSES vtkDCIsopointEvaluator SOURCES
-                        vtkDCMeshMap.cxx NOWRAP_HEADERS vtkDCMeshMap.h)
-#Core's types appear in the unwrapped mapping header, so Core is public.
-  vtk_module_link(DenseCorr::Evaluation PUBLIC DenseCorr::Core)
+vtk_module_add_module(DenseCorr::Evaluation
+  CLASSES vtkDCIsopointEvaluator)
+vtk_module_link(DenseCorr::Evaluation PRIVATE DenseCorr::Core)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkDCIsopointEvaluator.h"
 
-#include "vtkDCMeshMap.h"
 #include "vtkDCPolyDataConversion.h"
+#include "vtkDCSchema.h"
 
 #include "densecorr/GeodesicDistance.h"
 #include "densecorr/GroundTruth.h"
@@ -302,10 +302,10 @@ void vtkDCIsopointEvaluator::ExecuteData(
   vtkPolyData* targetData = vtkPolyData::GetData(inputVector[1], 0);
   const TriangleMesh source = readMesh(sourceData, "source_to_target");
   const TriangleMesh target = readMesh(targetData, "target_to_source");
-  const MeshMap sourceToTarget =
-    densecorr::vtk::readMeshMap(sourceData, "Target", target.triangleCount(), "source_to_target");
-  const MeshMap targetToSource =
-    densecorr::vtk::readMeshMap(targetData, "Source", source.triangleCount(), "target_to_source");
+  const MeshMap sourceToTarget = densecorr::vtk::schema::readMeshMap(
+    sourceData, "Target", target.triangleCount(), "source_to_target");
+  const MeshMap targetToSource = densecorr::vtk::schema::readMeshMap(
+    targetData, "Source", source.triangleCount(), "target_to_source");
   densecorr::requireUsableMesh(source, "source_to_target");
   densecorr::requireUsableMesh(target, "target_to_source");
   const densecorr::SurfacePoint seed = this->Seed(source);

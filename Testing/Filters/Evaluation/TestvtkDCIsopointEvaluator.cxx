@@ -2,8 +2,8 @@
 #include "DenseCorrTestData.h"
 #include "DenseCorrTestMaps.h"
 #include "vtkDCIsopointEvaluator.h"
-#include "vtkDCMeshMap.h"
 #include "vtkDCPolyDataConversion.h"
+#include "vtkDCSchema.h"
 
 #include "densecorr/GeodesicDistance.h"
 #include "densecorr/GroundTruth.h"
@@ -57,8 +57,8 @@ TEST(vtkDCIsopointEvaluator, IdentityMapHasZeroErrors)
     {"name": "tail", "source": {"face": 500, "barycentric": [0.2, 0.3, 0.5]}, "target": {"vertex": 20}}]})";
 
   vtkNew<vtkDCIsopointEvaluator> evaluator;
-  evaluator->SetInputData(0, densecorr::vtk::mappingPolyData(bull, map, "Target"));
-  evaluator->SetInputData(1, densecorr::vtk::mappingPolyData(bull, map, "Source"));
+  evaluator->SetInputData(0, densecorr::vtk::schema::mappingPolyData(bull, map, "Target"));
+  evaluator->SetInputData(1, densecorr::vtk::schema::mappingPolyData(bull, map, "Source"));
   evaluator->SetLandmarkFileName(landmarks.c_str());
   evaluator->SetSeedLandmark("tail");
   evaluator->SetNumberOfIsocurves(7);
@@ -111,7 +111,8 @@ TEST(vtkDCIsopointEvaluator, MissingMapArraysAreNamed)
 {
   const TriangleMesh bull = densecorr::testing::cgalMesh("eight");
   vtkNew<vtkDCIsopointEvaluator> evaluator;
-  evaluator->SetInputData(0, densecorr::vtk::mappingPolyData(bull, identityMap(bull), "Target"));
+  evaluator->SetInputData(
+    0, densecorr::vtk::schema::mappingPolyData(bull, identityMap(bull), "Target"));
   evaluator->SetInputData(1, densecorr::vtk::toPolyData(bull));
   evaluator->SetSeedVertex(3);
   evaluator->Update();
@@ -130,8 +131,8 @@ TEST(vtkDCIsopointEvaluator, UnknownSeedLandmarkIsNamed)
   std::ofstream(landmarks) << R"({"format": "densecorr-landmarks", "version": 1, "landmarks": [
     {"name": "a", "source": {"vertex": 1}, "target": {"vertex": 1}}]})";
   vtkNew<vtkDCIsopointEvaluator> evaluator;
-  evaluator->SetInputData(0, densecorr::vtk::mappingPolyData(eight, map, "Target"));
-  evaluator->SetInputData(1, densecorr::vtk::mappingPolyData(eight, map, "Source"));
+  evaluator->SetInputData(0, densecorr::vtk::schema::mappingPolyData(eight, map, "Target"));
+  evaluator->SetInputData(1, densecorr::vtk::schema::mappingPolyData(eight, map, "Source"));
   evaluator->SetLandmarkFileName(landmarks.c_str());
   evaluator->SetSeedLandmark("nose");
   evaluator->Update();
@@ -158,9 +159,9 @@ TEST(vtkDCIsopointEvaluator, SuiteExactMapsHaveZeroGroundTruthError)
     densecorr::writeLandmarks(c.landmarks, landmarks);
     vtkNew<vtkDCIsopointEvaluator> evaluator;
     evaluator->SetInputData(
-      0, densecorr::vtk::mappingPolyData(c.source, c.sourceToTarget, "Target"));
+      0, densecorr::vtk::schema::mappingPolyData(c.source, c.sourceToTarget, "Target"));
     evaluator->SetInputData(
-      1, densecorr::vtk::mappingPolyData(c.target, c.targetToSource, "Source"));
+      1, densecorr::vtk::schema::mappingPolyData(c.target, c.targetToSource, "Source"));
     evaluator->SetLandmarkFileName(landmarks.c_str());
     evaluator->SetGroundTruthFileName(gt.c_str());
     evaluator->Update();
@@ -192,8 +193,8 @@ TEST(vtkDCIsopointEvaluator, DistanceMethodIsPassedOn)
       std::pair{vtkDCIsopointEvaluator::HEAT, densecorr::DistanceMethod::Heat}})
   {
     vtkNew<vtkDCIsopointEvaluator> evaluator;
-    evaluator->SetInputData(0, densecorr::vtk::mappingPolyData(eight, map, "Target"));
-    evaluator->SetInputData(1, densecorr::vtk::mappingPolyData(eight, map, "Source"));
+    evaluator->SetInputData(0, densecorr::vtk::schema::mappingPolyData(eight, map, "Target"));
+    evaluator->SetInputData(1, densecorr::vtk::schema::mappingPolyData(eight, map, "Source"));
     evaluator->SetDistanceMethod(property);
     evaluator->Update();
     ASSERT_STREQ(evaluator->GetLastError(), "");

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -74,6 +75,74 @@ void requireSameCycle(
   }
 }
 
+/// Per vertex, how many triangles use it and the last of them.
+struct VertexTriangles
+{
+  std::vector<int> count;
+  std::vector<int> last;
+};
+
+VertexTriangles vertexTriangles(const FlatPart& part)
+{
+  VertexTriangles incidence{
+    std::vector<int>(part.uv.rows(), 0), std::vector<int>(part.uv.rows(), -1)};
+  for (int f = 0; f < part.triangles.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ++incidence.count[part.triangles(f, k)];
+      incidence.last[part.triangles(f, k)] = f;
+    }
+  }
+  return incidence;
+}
+
+/// Whether triangle f's corners are p, v and n.
+bool isEar(const FlatPart& part, int f, int p, int v, int n)
+{
+  bool ear = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int corner = part.triangles(f, k);
+    ear = ear && (corner == v || corner == p || corner == n);
+  }
+  return ear;
+}
+
+/// Where the tip v of the ear p, v, n goes, pinned at zp, zv, zn; none when
+/// the ear stays (see liftFoldedEars).
+std::optional<Eigen::RowVector2d> liftedTip(const FlatPart& moving, int p, int v, int n,
+  const Eigen::RowVector2d& zp, const Eigen::RowVector2d& zv, const Eigen::RowVector2d& zn)
+{
+  // The ear in 3-D: position s along its chord and height h off it.
+  const Eigen::RowVector3d chord3 = moving.positions.row(n) - moving.positions.row(p);
+  const double length3 = chord3.norm();
+  if (!(length3 > 0.0))
+  {
+    return std::nullopt;
+  }
+  const Eigen::RowVector3d tip3 = moving.positions.row(v) - moving.positions.row(p);
+  const double height3 = (tip3 - (tip3.dot(chord3) / (length3 * length3)) * chord3).norm();
+  // The pinned ear: the triangle runs p, v, n counter-clockwise (the boundary
+  // has the triangles on its left), so a sound ear has its tip to the right
+  // of the chord p -> n, that is a positive cross product (v - p) x (n - p).
+  const Eigen::RowVector2d chord = zn - zp;
+  const double length = chord.norm();
+  if (!(length > 0.0))
+  {
+    return std::nullopt;
+  }
+  const double outwards = cross(zv - zp, chord) / length; // right of the chord
+  const double ownHeight = height3 * length / length3;
+  if (outwards >= 0.1 * ownHeight || !(ownHeight > 0.0))
+  {
+    return std::nullopt;
+  }
+  const double along = std::clamp((zv - zp).dot(chord) / (length * length), 0.05, 0.95);
+  const Eigen::RowVector2d right(chord.y() / length, -chord.x() / length);
+  return Eigen::RowVector2d(zp + along * chord + ownHeight * right);
+}
+
 /// Lifts the ears that the pinned boundary flattens or folds. An ear is a
 /// triangle whose three corners are consecutive boundary vertices p, v, n:
 /// with all three pinned, neither the interior solve nor the repair can move
@@ -93,70 +162,30 @@ int liftFoldedEars(const FlatPart& moving, const PartBoundary& boundary, Points2
   {
     return 0;
   }
-  std::vector<int> triangleCount(moving.uv.rows(), 0);
-  std::vector<int> lastTriangle(moving.uv.rows(), -1);
-  for (int f = 0; f < moving.triangles.rows(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      ++triangleCount[moving.triangles(f, k)];
-      lastTriangle[moving.triangles(f, k)] = f;
-    }
-  }
+  const VertexTriangles incidence = vertexTriangles(moving);
   int lifted = 0;
   for (int i = 0; i < size; ++i)
   {
     const int previous = i == 0 ? size - 1 : i - 1;
     const int following = boundary.next(i);
     const int v = boundary.loop[i];
-    if (boundary.landmark[i] >= 0 || triangleCount[v] != 1)
+    if (boundary.landmark[i] >= 0 || incidence.count[v] != 1)
     {
       continue;
     }
     const int p = boundary.loop[previous];
     const int n = boundary.loop[following];
-    const int f = lastTriangle[v];
-    bool isEar = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      const int corner = moving.triangles(f, k);
-      isEar = isEar && (corner == v || corner == p || corner == n);
-    }
-    if (!isEar)
+    if (!isEar(moving, incidence.last[v], p, v, n))
     {
       continue;
     }
-    // The ear in 3-D: position s along its chord and height h off it.
-    const Eigen::RowVector3d chord3 = moving.positions.row(n) - moving.positions.row(p);
-    const double length3 = chord3.norm();
-    if (!(length3 > 0.0))
+    const auto tip =
+      liftedTip(moving, p, v, n, pinnedUV.row(previous), pinnedUV.row(i), pinnedUV.row(following));
+    if (tip)
     {
-      continue;
+      pinnedUV.row(i) = *tip;
+      ++lifted;
     }
-    const Eigen::RowVector3d tip3 = moving.positions.row(v) - moving.positions.row(p);
-    const double height3 = (tip3 - (tip3.dot(chord3) / (length3 * length3)) * chord3).norm();
-    // The pinned ear: the triangle runs p, v, n counter-clockwise (the boundary
-    // has the triangles on its left), so a sound ear has its tip to the right
-    // of the chord p -> n, that is a positive cross product (v - p) x (n - p).
-    const Eigen::RowVector2d zp = pinnedUV.row(previous);
-    const Eigen::RowVector2d zn = pinnedUV.row(following);
-    const Eigen::RowVector2d zv = pinnedUV.row(i);
-    const Eigen::RowVector2d chord = zn - zp;
-    const double length = chord.norm();
-    if (!(length > 0.0))
-    {
-      continue;
-    }
-    const double outwards = cross(zv - zp, chord) / length; // right of the chord
-    const double ownHeight = height3 * length / length3;
-    if (outwards >= 0.1 * ownHeight || !(ownHeight > 0.0))
-    {
-      continue;
-    }
-    const double along = std::clamp((zv - zp).dot(chord) / (length * length), 0.05, 0.95);
-    const Eigen::RowVector2d right(chord.y() / length, -chord.x() / length);
-    pinnedUV.row(i) = zp + along * chord + ownHeight * right;
-    ++lifted;
   }
   return lifted;
 }

@@ -596,6 +596,33 @@ Points2 splitWhatFolds(PartRefinement& part, const CDT& cage, const Points2& cag
   return follow(part.uv, coordinates, trial, cageOf);
 }
 
+/// The cage positions with the moving vertices (the last ones, one per path)
+/// at parameter `at` of their paths.
+Points2 positionsAt(const Points2& cagePositions, const std::vector<Path>& paths, double at)
+{
+  const int moving = static_cast<int>(paths.size());
+  const int firstMoving = static_cast<int>(cagePositions.rows()) - moving;
+  Points2 trial = cagePositions;
+  for (int m = 0; m < moving; ++m)
+  {
+    trial.row(firstMoving + m) = paths[m].at(at);
+  }
+  return trial;
+}
+
+/// The size of the cage that the motion ended with; `pointCount` of its
+/// vertices are part vertices, the rest Steiner points.
+void recordCage(const CDT& cage, int pointCount, CageResult& result)
+{
+  result.cageVertices = static_cast<int>(cage.number_of_vertices());
+  result.cageSteinerVertices = result.cageVertices - pointCount;
+  result.cageTriangles = 0;
+  for (auto f = cage.finite_faces_begin(); f != cage.finite_faces_end(); ++f)
+  {
+    result.cageTriangles += f->info() == 1 ? 1 : 0;
+  }
+}
+
 /// Moves the cage vertices along their paths in steps that keep every cage
 /// triangle and (while `strict`) every part triangle positive, the other
 /// part vertices following their cage coordinates. Cage vertex c is the part
@@ -605,8 +632,6 @@ double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize
   Points2 cagePositions, const std::vector<Path>& paths, const CageOptions& options,
   CageResult& result)
 {
-  const int moving = static_cast<int>(paths.size());
-  const int firstMoving = static_cast<int>(cagePositions.rows()) - moving;
   double done = 0.0;
   double step = 1.0;
   bool strict = true;
@@ -619,11 +644,7 @@ double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize
   while (done < 1.0 && result.steps < options.maxSteps)
   {
     const double next = std::min(1.0, done + step);
-    Points2 trial = cagePositions;
-    for (int m = 0; m < moving; ++m)
-    {
-      trial.row(firstMoving + m) = paths[m].at(next);
-    }
+    Points2 trial = positionsAt(cagePositions, paths, next);
     const bool cageFits = cagePositive(cage, trial);
     Points2 moved = follow(part.uv, coordinates, trial, cageOf);
     if (cageFits && strict && fresh && step < splitBelow)
@@ -665,15 +686,10 @@ double runMotion(PartRefinement& part, std::vector<int> cageOf, int boundarySize
       options.progress(done);
     }
   }
-  result.cageVertices = static_cast<int>(cage.number_of_vertices());
-  result.cageSteinerVertices = result.cageVertices - static_cast<int>(cagePositions.rows());
-  result.cageTriangles = 0;
-  for (auto f = cage.finite_faces_begin(); f != cage.finite_faces_end(); ++f)
-  {
-    result.cageTriangles += f->info() == 1 ? 1 : 0;
-  }
+  recordCage(cage, static_cast<int>(cagePositions.rows()), result);
   return done;
 }
+
 /// Where a blocked motion had to fold triangles, relax them locally with the
 /// boundary and the landmarks held.
 void repairWhatFolded(const Indices& boundary, const Indices& landmarks, CageResult& result)

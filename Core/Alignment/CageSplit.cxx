@@ -141,6 +141,8 @@ public:
   const std::vector<NewPoint>& points() const { return points_; }
 
 private:
+  /// Triangle f as a polygon with the points on its sides.
+  Polygon sidePolygon(int f) const;
   Eigen::RowVector2d before(int id) const;
   Eigen::RowVector2d after(int id) const;
   /// The point where cage edge e crosses part edge (lo, hi) of triangle f
@@ -263,7 +265,7 @@ bool SplitPlan::cut(int f)
   return true;
 }
 
-std::optional<std::vector<Piece>> SplitPlan::pieces(int f)
+Polygon SplitPlan::sidePolygon(int f) const
 {
   Polygon whole;
   const Eigen::Matrix3d& W = part_.cornerWeights[f];
@@ -291,32 +293,43 @@ std::optional<std::vector<Piece>> SplitPlan::pieces(int f)
       whole.label.push_back(k);
     }
   }
-  std::vector<Polygon> polygons{whole};
+  return whole;
+}
+
+/// Splits whichever of `polygons` has both p and q as corners along p-q;
+/// false when none has.
+bool splitAtChord(std::vector<Polygon>& polygons, int p, int q, int& freshLabel)
+{
+  for (std::size_t g = 0; g < polygons.size(); ++g)
+  {
+    const auto& corners = polygons[g].corners;
+    const auto at = [&](int id)
+    {
+      return static_cast<int>(
+        std::find_if(corners.begin(), corners.end(), [id](const Corner& c) { return c.id == id; }) -
+        corners.begin());
+    };
+    const int i = at(p);
+    const int j = at(q);
+    const int m = static_cast<int>(corners.size());
+    if (i < m && j < m)
+    {
+      auto halves = splitPolygon(polygons[g], std::min(i, j), std::max(i, j), freshLabel++);
+      polygons[g] = std::move(halves[0]);
+      polygons.push_back(std::move(halves[1]));
+      return true;
+    }
+  }
+  return false;
+}
+
+std::optional<std::vector<Piece>> SplitPlan::pieces(int f)
+{
+  std::vector<Polygon> polygons{sidePolygon(f)};
   int freshLabel = 3;
   for (const auto& [p, q] : chords_[f])
   {
-    bool split = false;
-    for (std::size_t g = 0; g < polygons.size() && !split; ++g)
-    {
-      const auto& corners = polygons[g].corners;
-      const auto at = [&](int id)
-      {
-        return static_cast<int>(std::find_if(corners.begin(), corners.end(),
-                                  [id](const Corner& c) { return c.id == id; }) -
-          corners.begin());
-      };
-      const int i = at(p);
-      const int j = at(q);
-      const int m = static_cast<int>(corners.size());
-      if (i < m && j < m)
-      {
-        auto halves = splitPolygon(polygons[g], std::min(i, j), std::max(i, j), freshLabel++);
-        polygons[g] = std::move(halves[0]);
-        polygons.push_back(std::move(halves[1]));
-        split = true;
-      }
-    }
-    if (!split)
+    if (!splitAtChord(polygons, p, q, freshLabel))
     {
       return std::nullopt;
     }
@@ -419,18 +432,47 @@ int PartRefinement::splitCount() const
   return split;
 }
 
-bool splitAlongCage(PartRefinement& part, const CageStep& cage, const Points2& moved,
-  const std::vector<int>& folding, std::vector<EdgePoint>& added)
+namespace
+{
+/// The triangle of each half-edge (tail, head), by edgeKey.
+std::unordered_map<std::int64_t, int> trianglesOfHalfEdges(const Triangles& triangles)
 {
   std::unordered_map<std::int64_t, int> triangleOfHalfEdge;
-  for (Eigen::Index f = 0; f < part.triangles.rows(); ++f)
+  for (Eigen::Index f = 0; f < triangles.rows(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      triangleOfHalfEdge[edgeKey(part.triangles(f, k), part.triangles(f, (k + 1) % 3))] =
-        static_cast<int>(f);
+      triangleOfHalfEdge[edgeKey(triangles(f, k), triangles(f, (k + 1) % 3))] = static_cast<int>(f);
     }
   }
+  return triangleOfHalfEdge;
+}
+
+/// The triangles cut through and those on either side of an edge that
+/// received points.
+std::set<int> touchedTriangles(const SplitPlan& plan, const std::set<int>& cutThrough,
+  const std::unordered_map<std::int64_t, int>& triangleOfHalfEdge)
+{
+  std::set<int> touched = cutThrough;
+  for (const auto& [lo, hi] : plan.splitEdges())
+  {
+    for (const auto key : {edgeKey(lo, hi), edgeKey(hi, lo)})
+    {
+      const auto f = triangleOfHalfEdge.find(key);
+      if (f != triangleOfHalfEdge.end())
+      {
+        touched.insert(f->second);
+      }
+    }
+  }
+  return touched;
+}
+} // namespace
+
+bool splitAlongCage(PartRefinement& part, const CageStep& cage, const Points2& moved,
+  const std::vector<int>& folding, std::vector<EdgePoint>& added)
+{
+  const auto triangleOfHalfEdge = trianglesOfHalfEdges(part.triangles);
   // Cut the folding triangles along the cage; a neighbour that folds with
   // the points it receives is cut too, ring by ring, until nothing folds.
   SplitPlan plan(part, cage, moved);
@@ -447,20 +489,8 @@ bool splitAlongCage(PartRefinement& part, const CageStep& cage, const Points2& m
       cutThrough.insert(f);
     }
     toCut.clear();
-    std::set<int> touched = cutThrough;
-    for (const auto& [lo, hi] : plan.splitEdges())
-    {
-      for (const auto key : {edgeKey(lo, hi), edgeKey(hi, lo)})
-      {
-        const auto f = triangleOfHalfEdge.find(key);
-        if (f != triangleOfHalfEdge.end())
-        {
-          touched.insert(f->second);
-        }
-      }
-    }
     std::map<int, std::vector<Piece>> pieces;
-    for (const int f : touched)
+    for (const int f : touchedTriangles(plan, cutThrough, triangleOfHalfEdge))
     {
       const auto split = plan.pieces(f);
       const bool fits = split && !part.foldedBefore[f] &&

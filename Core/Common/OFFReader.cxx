@@ -76,9 +76,16 @@ int readCounts(Tokens& tokens, long long counts[3], const OFFLines& lines)
   return read;
 }
 
-TriangleMesh parseOFF(const std::string& text, const std::string& name)
+struct OFFCounts
 {
-  OFFLines lines(text, detail::afterByteOrderMark(text), name);
+  long long vertices;
+  long long faces;
+};
+
+/// The header: the keyword and the counts, checked against the file's size
+/// before anything is allocated from them.
+OFFCounts readHeader(OFFLines& lines, std::size_t textSize)
+{
   auto header = lines.next("the OFF header");
   const std::string keyword(header.next());
   long long counts[3] = {-1, -1, 0};
@@ -110,8 +117,7 @@ TriangleMesh parseOFF(const std::string& text, const std::string& name)
   {
     lines.fail("expected non-negative vertex and face counts after OFF");
   }
-  // Checked before anything is allocated from them.
-  const long long bytes = static_cast<long long>(text.size());
+  const long long bytes = static_cast<long long>(textSize);
   if (vertexCount > detail::maxMeshElements || vertexCount > bytes / minVertexBytes ||
     faceCount > bytes / minFaceBytes ||
     vertexCount * minVertexBytes + faceCount * minFaceBytes > bytes)
@@ -120,8 +126,11 @@ TriangleMesh parseOFF(const std::string& text, const std::string& name)
       " vertices and " + std::to_string(faceCount) + " faces, more than the " +
       std::to_string(bytes) + " bytes of the file can hold");
   }
+  return {vertexCount, faceCount};
+}
 
-  TriangleMesh mesh;
+void readVertices(OFFLines& lines, long long vertexCount, TriangleMesh& mesh)
+{
   mesh.points.resize(vertexCount, 3);
   for (long long i = 0; i < vertexCount; ++i)
   {
@@ -140,36 +149,51 @@ TriangleMesh parseOFF(const std::string& text, const std::string& name)
       }
     }
   }
+}
+
+/// Face `f`'s corner indices into `polygon`, checked against the vertices.
+void readFace(OFFLines& lines, long long f, long long vertexCount, std::vector<long long>& polygon)
+{
+  auto line = lines.next("a face");
+  long long corners = 0;
+  if (!detail::parseInteger(line.next(), corners) || corners < 3)
+  {
+    lines.fail("face " + std::to_string(f) + " needs at least 3 corners");
+  }
+  // A face's corners stand on its line: a count beyond its tokens is wrong,
+  // and nothing is allocated from it.
+  if (static_cast<unsigned long long>(corners) > line.remaining())
+  {
+    lines.fail(
+      "face " + std::to_string(f) + " lists fewer than " + std::to_string(corners) + " corners");
+  }
+  polygon.resize(static_cast<std::size_t>(corners));
+  for (long long& index : polygon)
+  {
+    if (!detail::parseInteger(line.next(), index))
+    {
+      lines.fail("face " + std::to_string(f) + " has a corner that is not a vertex index");
+    }
+    if (index < 0 || index >= vertexCount)
+    {
+      lines.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
+        " of " + std::to_string(vertexCount));
+    }
+  }
+}
+
+TriangleMesh parseOFF(const std::string& text, const std::string& name)
+{
+  OFFLines lines(text, detail::afterByteOrderMark(text), name);
+  const OFFCounts counts = readHeader(lines, text.size());
+
+  TriangleMesh mesh;
+  readVertices(lines, counts.vertices, mesh);
   detail::TriangleList triangles;
   std::vector<long long> polygon;
-  for (long long f = 0; f < faceCount; ++f)
+  for (long long f = 0; f < counts.faces; ++f)
   {
-    auto line = lines.next("a face");
-    long long corners = 0;
-    if (!detail::parseInteger(line.next(), corners) || corners < 3)
-    {
-      lines.fail("face " + std::to_string(f) + " needs at least 3 corners");
-    }
-    // A face's corners stand on its line: a count beyond its tokens is wrong,
-    // and nothing is allocated from it.
-    if (static_cast<unsigned long long>(corners) > line.remaining())
-    {
-      lines.fail(
-        "face " + std::to_string(f) + " lists fewer than " + std::to_string(corners) + " corners");
-    }
-    polygon.resize(static_cast<std::size_t>(corners));
-    for (long long& index : polygon)
-    {
-      if (!detail::parseInteger(line.next(), index))
-      {
-        lines.fail("face " + std::to_string(f) + " has a corner that is not a vertex index");
-      }
-      if (index < 0 || index >= vertexCount)
-      {
-        lines.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(index) +
-          " of " + std::to_string(vertexCount));
-      }
-    }
+    readFace(lines, f, counts.vertices, polygon);
     triangles.addFan(polygon, polygon.size());
     if (static_cast<long long>(triangles.size()) > detail::maxMeshElements)
     {

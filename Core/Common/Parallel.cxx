@@ -177,133 +177,149 @@ void parallelCheckpoint()
   }
 }
 
-void parallelFor(int count, const std::function<void(int)>& task,
-  const std::function<void(int)>& finished, int threads, const std::function<void()>& poll)
+namespace
 {
-  const int workers = threadCount(threads, count);
-  Loop loop;
-  loop.outer = currentLoop;
-  if (workers == 1)
+/// The loop on one thread: exceptions go straight out, since nothing else
+/// runs and so nothing is left to stop.
+void runSerially(Loop& loop, int count, const std::function<void(int)>& task,
+  const std::function<void(int)>& finished, const std::function<void()>& poll)
+{
+  loop.poll = &poll;
+  const ScopedLoop scope(&loop);
+  for (int i = 0; i < count; ++i)
   {
-    // Exceptions go straight out: nothing else runs, so nothing is left to stop.
-    loop.poll = &poll;
-    const ScopedLoop scope(&loop);
-    for (int i = 0; i < count; ++i)
+    if (loop.outer && loop.outer->stopped())
     {
-      if (loop.outer && loop.outer->stopped())
-      {
-        throw LoopStopping();
-      }
-      task(i);
-      if (finished)
-      {
-        finished(i + 1);
-      }
+      throw LoopStopping();
     }
-    return;
+    task(i);
+    if (finished)
+    {
+      finished(i + 1);
+    }
   }
+}
 
-  struct Failure
+struct Failure
+{
+  std::exception_ptr error;
+  /// Thrown by parallelCheckpoint because the loop was stopping.
+  bool echo = false;
+};
+
+/// What the worker threads of one loop share with the calling thread.
+struct WorkQueue
+{
+  explicit WorkQueue(int count)
+    : count(count)
+    , failures(std::max(count, 0))
   {
-    std::exception_ptr error;
-    /// Thrown by parallelCheckpoint because the loop was stopping.
-    bool echo = false;
-  };
-  std::vector<Failure> failures(std::max(count, 0));
-  const ScopedSetting blas = singleThreadedBLAS();
+  }
+  const int count;
+  std::vector<Failure> failures;
   std::atomic<int> next{0};
   std::mutex mutex;
   std::condition_variable ended;
   int done = 0;
   int exited = 0;
-  auto work = [&]
+};
+
+/// The body of one worker thread: takes tasks until none is left or the
+/// loop stops, keeping each task's exception for the calling thread.
+void runWorker(Loop& loop, WorkQueue& queue, const std::function<void(int)>& task)
+{
+  const ScopedSetting openMP = singleThreadedOpenMP();
+  const ScopedLoop scope(&loop);
+  while (!loop.stopped())
   {
-    const ScopedSetting openMP = singleThreadedOpenMP();
-    const ScopedLoop scope(&loop);
-    while (!loop.stopped())
+    const int i = queue.next++;
+    if (i >= queue.count)
     {
-      const int i = next++;
-      if (i >= count)
-      {
-        break;
-      }
-      try
-      {
-        task(i);
-      }
-      catch (const LoopStopping&)
-      {
-        failures[i] = {std::current_exception(), true};
-        loop.stopping = true;
-      }
-      catch (...)
-      {
-        failures[i] = {std::current_exception(), false};
-        loop.stopping = true;
-      }
-      const std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      ended.notify_one();
+      break;
     }
-    const std::lock_guard<std::mutex> lock(mutex);
-    ++exited;
-    ended.notify_one();
-  };
+    try
+    {
+      task(i);
+    }
+    catch (const LoopStopping&)
+    {
+      queue.failures[i] = {std::current_exception(), true};
+      loop.stopping = true;
+    }
+    catch (...)
+    {
+      queue.failures[i] = {std::current_exception(), false};
+      loop.stopping = true;
+    }
+    const std::lock_guard<std::mutex> lock(queue.mutex);
+    ++queue.done;
+    queue.ended.notify_one();
+  }
+  const std::lock_guard<std::mutex> lock(queue.mutex);
+  ++queue.exited;
+  queue.ended.notify_one();
+}
+
+/// Joined however its scope ends, even if `finished` or `poll` throws; the
+/// running tasks are then told to stop first.
+struct JoiningPool
+{
+  Loop& loop;
+  std::vector<std::thread> threads;
+  ~JoiningPool()
   {
-    // Joined however this block ends, even if `finished` or `poll` throws;
-    // the running tasks are then told to stop first.
-    struct Pool
+    loop.stopping = true;
+    for (auto& thread : threads)
     {
-      Loop& loop;
-      std::vector<std::thread> threads;
-      ~Pool()
-      {
-        loop.stopping = true;
-        for (auto& thread : threads)
-        {
-          thread.join();
-        }
-      }
-    } pool{loop, {}};
-    for (int w = 0; w < workers; ++w)
-    {
-      pool.threads.emplace_back(work);
-    }
-    auto lastPoll = Clock::now();
-    for (int reported = 0;;)
-    {
-      int now = 0;
-      bool allExited = false;
-      {
-        std::unique_lock<std::mutex> lock(mutex);
-        ended.wait_until(
-          lock, lastPoll + pollInterval, [&] { return done > reported || exited == workers; });
-        now = done;
-        allExited = exited == workers;
-      }
-      while (reported < now)
-      {
-        ++reported;
-        if (finished && !loop.stopped())
-        {
-          finished(reported);
-        }
-      }
-      if (allExited)
-      {
-        break;
-      }
-      if (poll && Clock::now() - lastPoll >= pollInterval)
-      {
-        poll();
-        lastPoll = Clock::now();
-      }
-      else if (!poll)
-      {
-        lastPoll = Clock::now();
-      }
+      thread.join();
     }
   }
+};
+
+/// The calling thread's part while the workers run: `finished` for each
+/// ended task, in order, and `poll` at its interval, until all workers exit.
+void superviseWorkers(const Loop& loop, WorkQueue& queue, int workers,
+  const std::function<void(int)>& finished, const std::function<void()>& poll)
+{
+  auto lastPoll = Clock::now();
+  for (int reported = 0;;)
+  {
+    int now = 0;
+    bool allExited = false;
+    {
+      std::unique_lock<std::mutex> lock(queue.mutex);
+      queue.ended.wait_until(lock, lastPoll + pollInterval,
+        [&] { return queue.done > reported || queue.exited == workers; });
+      now = queue.done;
+      allExited = queue.exited == workers;
+    }
+    while (reported < now)
+    {
+      ++reported;
+      if (finished && !loop.stopped())
+      {
+        finished(reported);
+      }
+    }
+    if (allExited)
+    {
+      break;
+    }
+    if (poll && Clock::now() - lastPoll >= pollInterval)
+    {
+      poll();
+      lastPoll = Clock::now();
+    }
+    else if (!poll)
+    {
+      lastPoll = Clock::now();
+    }
+  }
+}
+
+/// A task's own exception wins over the echoes that it caused in the others.
+void rethrowFirstFailure(const std::vector<Failure>& failures)
+{
   for (const bool echoes : {false, true})
   {
     for (const auto& failure : failures)
@@ -314,6 +330,32 @@ void parallelFor(int count, const std::function<void(int)>& task,
       }
     }
   }
+}
+} // namespace
+
+void parallelFor(int count, const std::function<void(int)>& task,
+  const std::function<void(int)>& finished, int threads, const std::function<void()>& poll)
+{
+  const int workers = threadCount(threads, count);
+  Loop loop;
+  loop.outer = currentLoop;
+  if (workers == 1)
+  {
+    runSerially(loop, count, task, finished, poll);
+    return;
+  }
+
+  WorkQueue queue(count);
+  const ScopedSetting blas = singleThreadedBLAS();
+  {
+    JoiningPool pool{loop, {}};
+    for (int w = 0; w < workers; ++w)
+    {
+      pool.threads.emplace_back([&loop, &queue, &task] { runWorker(loop, queue, task); });
+    }
+    superviseWorkers(loop, queue, workers, finished, poll);
+  }
+  rethrowFirstFailure(queue.failures);
 }
 
 void parallelForParts(int count,

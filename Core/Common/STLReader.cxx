@@ -141,59 +141,43 @@ std::string lower(std::string_view word)
   return result;
 }
 
-TriangleMesh readAscii(const std::string& data, const std::string& name)
+/// The ascii STL grammar, fed one line at a time; its state is the record
+/// that it expects next.
+class AsciiParser
 {
-  detail::Lines lines(data, detail::afterByteOrderMark(data));
-  const auto fail = [&](const std::string& what)
+public:
+  AsciiParser(const std::string& name, const detail::Lines& lines)
+    : name_(name)
+    , lines_(lines)
   {
-    std::ostringstream message;
-    message << name << ":" << lines.number() << ": " << what;
-    throw Error(message.str());
-  };
-  enum State
-  {
-    Solid,
-    Facet,
-    Loop,
-    Vertex,
-    EndLoop,
-    EndFacet
-  };
-  static const char* const expected[] = {
-    "solid", "facet", "outer loop", "vertex", "endloop", "endfacet"};
-  State state = Solid;
-  SoupMerger merger;
-  Corner corners[3];
-  int corner = 0;
-  long long facets = 0;
-  bool anySolid = false;
-  std::string_view line;
-  while (lines.next(line))
+  }
+
+  void feed(std::string_view line)
   {
     Tokens tokens(line);
     const std::string keyword = lower(tokens.next());
     if (keyword.empty())
     {
-      continue;
+      return;
     }
-    switch (state)
+    switch (state_)
     {
       case Solid:
         if (keyword != "solid")
         {
           fail("expected 'solid', found '" + keyword + "'");
         }
-        anySolid = true;
-        state = Facet;
+        anySolid_ = true;
+        state_ = Facet;
         break;
       case Facet:
         if (keyword == "facet")
         {
-          state = Loop;
+          state_ = Loop;
         }
         else if (keyword == "endsolid")
         {
-          state = Solid;
+          state_ = Solid;
         }
         else if (keyword != "color")
         {
@@ -205,65 +189,121 @@ TriangleMesh readAscii(const std::string& data, const std::string& name)
         {
           fail("expected 'outer loop', found '" + std::string(line) + "'");
         }
-        state = Vertex;
-        corner = 0;
+        state_ = Vertex;
+        corner_ = 0;
         break;
       case Vertex:
-        if (keyword != "vertex")
-        {
-          fail("expected 'vertex', found '" + keyword + "'");
-        }
-        for (int c = 0; c < 3; ++c)
-        {
-          double& value = corners[corner][c];
-          if (!detail::parseDouble(tokens.next(), value))
-          {
-            fail("facet " + std::to_string(facets) + ": a vertex needs three coordinates");
-          }
-          if (!std::isfinite(value))
-          {
-            fail("facet " + std::to_string(facets) + " has a non-finite coordinate (" +
-              detail::describeNonFinite(value) + ")");
-          }
-        }
-        if (!tokens.atEnd())
-        {
-          fail("facet " + std::to_string(facets) + ": a vertex has more than three coordinates");
-        }
-        if (++corner == 3)
-        {
-          state = EndLoop;
-        }
+        readVertex(keyword, tokens);
         break;
       case EndLoop:
         if (keyword != "endloop")
         {
           fail("expected 'endloop' after three vertices, found '" + keyword + "'");
         }
-        state = EndFacet;
+        state_ = EndFacet;
         break;
       case EndFacet:
-        if (keyword != "endfacet")
-        {
-          fail("expected 'endfacet', found '" + keyword + "'");
-        }
-        merger.addTriangle(corners);
-        ++facets;
-        if (facets > detail::maxMeshElements)
-        {
-          fail("more triangles than densecorr can index");
-        }
-        state = Facet;
+        endFacet(keyword);
         break;
     }
   }
-  if (state != Solid || !anySolid)
+
+  TriangleMesh finish()
   {
-    throw Error(name + ": truncated: the file ends after " + std::to_string(facets) +
-      " facets, while expecting '" +
-      (state == Facet ? std::string("facet' or 'endsolid") : std::string(expected[state])) + "'");
+    static const char* const expected[] = {
+      "solid", "facet", "outer loop", "vertex", "endloop", "endfacet"};
+    if (state_ != Solid || !anySolid_)
+    {
+      throw Error(name_ + ": truncated: the file ends after " + std::to_string(facets_) +
+        " facets, while expecting '" +
+        (state_ == Facet ? std::string("facet' or 'endsolid") : std::string(expected[state_])) +
+        "'");
+    }
+    return merger_.take();
   }
-  return merger.take();
+
+private:
+  enum State
+  {
+    Solid,
+    Facet,
+    Loop,
+    Vertex,
+    EndLoop,
+    EndFacet
+  };
+
+  [[noreturn]] void fail(const std::string& what) const
+  {
+    std::ostringstream message;
+    message << name_ << ":" << lines_.number() << ": " << what;
+    throw Error(message.str());
+  }
+
+  void readVertex(const std::string& keyword, Tokens& tokens)
+  {
+    if (keyword != "vertex")
+    {
+      fail("expected 'vertex', found '" + keyword + "'");
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      double& value = corners_[corner_][c];
+      if (!detail::parseDouble(tokens.next(), value))
+      {
+        fail("facet " + std::to_string(facets_) + ": a vertex needs three coordinates");
+      }
+      if (!std::isfinite(value))
+      {
+        fail("facet " + std::to_string(facets_) + " has a non-finite coordinate (" +
+          detail::describeNonFinite(value) + ")");
+      }
+    }
+    if (!tokens.atEnd())
+    {
+      fail("facet " + std::to_string(facets_) + ": a vertex has more than three coordinates");
+    }
+    if (++corner_ == 3)
+    {
+      state_ = EndLoop;
+    }
+  }
+
+  void endFacet(const std::string& keyword)
+  {
+    if (keyword != "endfacet")
+    {
+      fail("expected 'endfacet', found '" + keyword + "'");
+    }
+    merger_.addTriangle(corners_);
+    ++facets_;
+    if (facets_ > detail::maxMeshElements)
+    {
+      fail("more triangles than densecorr can index");
+    }
+    state_ = Facet;
+  }
+
+  const std::string& name_;
+  const detail::Lines& lines_;
+  State state_ = Solid;
+  SoupMerger merger_;
+  Corner corners_[3];
+  int corner_ = 0;
+  long long facets_ = 0;
+  bool anySolid_ = false;
+};
+
+TriangleMesh readAscii(const std::string& data, const std::string& name)
+{
+  detail::Lines lines(data, detail::afterByteOrderMark(data));
+  AsciiParser parser(name, lines);
+  std::string_view line;
+  while (lines.next(line))
+  {
+    parser.feed(line);
+  }
+  return parser.finish();
 }
 
 /// Whether the file reads as text beginning with "solid": binary files whose

@@ -170,11 +170,10 @@ BoundaryPoint pointOnArc(const Part& part, const Arc& arc, double ratio)
   return {position, std::clamp(t, 0.0, 1.0)};
 }
 
-Part makePart(const SegmentedMesh& mesh, std::vector<int> triangles, int partIndex,
-  const Naming& naming, std::vector<int>& local)
+/// The part's triangles in local point ids, numbering its points in order
+/// of first use; `local` maps global points to local ones (-1 while unseen).
+Triangles localTriangles(const SegmentedMesh& mesh, Part& part, std::vector<int>& local)
 {
-  Part part;
-  part.triangles = std::move(triangles);
   const auto count = static_cast<Eigen::Index>(part.triangles.size());
   Triangles F(count, 3);
   for (Eigen::Index t = 0; t < count; ++t)
@@ -195,6 +194,39 @@ Part makePart(const SegmentedMesh& mesh, std::vector<int> triangles, int partInd
       F(t, k) = id;
     }
   }
+  return F;
+}
+
+/// Each point's loop position and each boundary edge's triangle.
+void indexBoundary(Part& part, const Triangles& F)
+{
+  part.positionOfPoint.assign(part.points.size(), -1);
+  for (int p = 0; p < part.boundary.size(); ++p)
+  {
+    part.positionOfPoint[part.boundary.loop[p]] = p;
+  }
+  // The loop runs with the triangles on its left, so each boundary edge is
+  // the half-edge tail -> head of exactly one triangle.
+  part.edgeTriangle.assign(part.boundary.size(), -1);
+  for (Eigen::Index t = 0; t < F.rows(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int position = part.positionOfPoint[F(t, k)];
+      if (position >= 0 && part.boundary.loop[part.boundary.next(position)] == F(t, (k + 1) % 3))
+      {
+        part.edgeTriangle[position] = part.triangles[t];
+      }
+    }
+  }
+}
+
+Part makePart(const SegmentedMesh& mesh, std::vector<int> triangles, int partIndex,
+  const Naming& naming, std::vector<int>& local)
+{
+  Part part;
+  part.triangles = std::move(triangles);
+  const Triangles F = localTriangles(mesh, part, local);
   const auto n = static_cast<Eigen::Index>(part.points.size());
   Points V(n, 3);
   Points2 uv(n, 2);
@@ -215,25 +247,7 @@ Part makePart(const SegmentedMesh& mesh, std::vector<int> triangles, int partInd
     throw Error(naming.part(partIndex) + ": " + error.what());
   }
   splitArcs(part);
-  part.positionOfPoint.assign(n, -1);
-  for (int p = 0; p < part.boundary.size(); ++p)
-  {
-    part.positionOfPoint[part.boundary.loop[p]] = p;
-  }
-  // The loop runs with the triangles on its left, so each boundary edge is
-  // the half-edge tail -> head of exactly one triangle.
-  part.edgeTriangle.assign(part.boundary.size(), -1);
-  for (Eigen::Index t = 0; t < count; ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int position = part.positionOfPoint[F(t, k)];
-      if (position >= 0 && part.boundary.loop[part.boundary.next(position)] == F(t, (k + 1) % 3))
-      {
-        part.edgeTriangle[position] = part.triangles[t];
-      }
-    }
-  }
+  indexBoundary(part, F);
   part.locator.emplace(uv, F);
   return part;
 }

@@ -259,6 +259,83 @@ struct SurfaceGeodesics::Impl
       throw Error(std::string("geodesic distances: the ") + what + " is not on the mesh");
     }
   }
+
+  /// The loops over the vertices report every this many.
+  static constexpr int reportEvery = 8192;
+
+  Eigen::VectorXd exactDistances(
+    const SurfacePoint& seed, const std::function<void(double)>& progress) const
+  {
+    Eigen::VectorXd distance = Eigen::VectorXd::Constant(mesh.vertexCount(), infinity);
+    ShortestPaths paths(cgal);
+    if (seed.isVertex())
+    {
+      paths.add_source_point(VertexIndex(seed.vertex));
+    }
+    else
+    {
+      paths.add_source_point(nudged(cgalLocation(
+        cgal, seed.triangle, mesh.triangles.row(seed.triangle).transpose(), seed.barycentric)));
+    }
+    progress(0.05);
+    paths.build_sequence_tree();
+    progress(0.8);
+    for (const VertexIndex v : cgal.vertices())
+    {
+      if (static_cast<int>(v) % reportEvery == 0)
+      {
+        progress(0.8 + 0.15 * static_cast<int>(v) / distance.size());
+      }
+      if (!cgal.is_isolated(v))
+      {
+        distance[static_cast<int>(v)] = paths.shortest_distance_to_source_points(v).first;
+      }
+    }
+    return distance;
+  }
+
+  Eigen::VectorXd heatDistances(
+    const SurfacePoint& seed, const std::function<void(double)>& progress) const
+  {
+    Eigen::VectorXd distance = Eigen::VectorXd::Constant(mesh.vertexCount(), infinity);
+    // The heat method starts from vertices: a face seed starts from its
+    // heaviest corner.
+    int corner = seed.vertex;
+    if (!seed.isVertex())
+    {
+      Eigen::Index k = 0;
+      seed.barycentric.maxCoeff(&k);
+      corner = mesh.triangles(seed.triangle, static_cast<int>(k));
+    }
+    // The property map is removed however this ends (a cancel included), so
+    // that the mesh is left as it was.
+    struct ScopedMap
+    {
+      CgalMesh& mesh;
+      CgalMesh::Property_map<VertexIndex, double> map;
+      ~ScopedMap() { mesh.remove_property_map(map); }
+    } scoped{cgal, cgal.add_property_map<VertexIndex, double>("v:heat", 0.0).first};
+    progress(0.05);
+    {
+      HeatMethod heat(cgal);
+      progress(0.4);
+      heat.add_source(VertexIndex(corner));
+      heat.estimate_geodesic_distances(scoped.map);
+    }
+    progress(0.9);
+    for (const VertexIndex v : cgal.vertices())
+    {
+      if (static_cast<int>(v) % reportEvery == 0)
+      {
+        progress(0.9 + 0.05 * static_cast<int>(v) / distance.size());
+      }
+      if (!cgal.is_isolated(v))
+      {
+        distance[static_cast<int>(v)] = scoped.map[v];
+      }
+    }
+    return distance;
+  }
 };
 
 SurfaceGeodesics::SurfaceGeodesics(const TriangleMesh& mesh)
@@ -327,75 +404,8 @@ Eigen::VectorXd SurfaceGeodesics::distancesFrom(const SurfacePoint& seed, Distan
 Eigen::VectorXd SurfaceGeodesics::surfaceDistances(const SurfacePoint& seed, DistanceMethod method,
   const std::function<void(double)>& progress) const
 {
-  // The loops over the vertices report every this many.
-  constexpr int reportEvery = 8192;
-  CgalMesh& cgal = impl_->cgal;
-  Eigen::VectorXd distance = Eigen::VectorXd::Constant(impl_->mesh.vertexCount(), infinity);
-  if (resolve(method) == DistanceMethod::Exact)
-  {
-    ShortestPaths paths(cgal);
-    if (seed.isVertex())
-    {
-      paths.add_source_point(VertexIndex(seed.vertex));
-    }
-    else
-    {
-      paths.add_source_point(nudged(cgalLocation(cgal, seed.triangle,
-        impl_->mesh.triangles.row(seed.triangle).transpose(), seed.barycentric)));
-    }
-    progress(0.05);
-    paths.build_sequence_tree();
-    progress(0.8);
-    for (const VertexIndex v : cgal.vertices())
-    {
-      if (static_cast<int>(v) % reportEvery == 0)
-      {
-        progress(0.8 + 0.15 * static_cast<int>(v) / distance.size());
-      }
-      if (!cgal.is_isolated(v))
-      {
-        distance[static_cast<int>(v)] = paths.shortest_distance_to_source_points(v).first;
-      }
-    }
-    return distance;
-  }
-  // The heat method starts from vertices: a face seed starts from its
-  // heaviest corner.
-  int corner = seed.vertex;
-  if (!seed.isVertex())
-  {
-    Eigen::Index k = 0;
-    seed.barycentric.maxCoeff(&k);
-    corner = impl_->mesh.triangles(seed.triangle, static_cast<int>(k));
-  }
-  // The property map is removed however this ends (a cancel included), so
-  // that the mesh is left as it was.
-  struct ScopedMap
-  {
-    CgalMesh& mesh;
-    CgalMesh::Property_map<VertexIndex, double> map;
-    ~ScopedMap() { mesh.remove_property_map(map); }
-  } scoped{cgal, cgal.add_property_map<VertexIndex, double>("v:heat", 0.0).first};
-  progress(0.05);
-  {
-    HeatMethod heat(cgal);
-    progress(0.4);
-    heat.add_source(VertexIndex(corner));
-    heat.estimate_geodesic_distances(scoped.map);
-  }
-  progress(0.9);
-  for (const VertexIndex v : cgal.vertices())
-  {
-    if (static_cast<int>(v) % reportEvery == 0)
-    {
-      progress(0.9 + 0.05 * static_cast<int>(v) / distance.size());
-    }
-    if (!cgal.is_isolated(v))
-    {
-      distance[static_cast<int>(v)] = scoped.map[v];
-    }
-  }
-  return distance;
+  return resolve(method) == DistanceMethod::Exact ? impl_->exactDistances(seed, progress)
+                                                  : impl_->heatDistances(seed, progress);
 }
 
 double SurfaceGeodesics::exactDistance(const SurfacePoint& a, const SurfacePoint& b) const

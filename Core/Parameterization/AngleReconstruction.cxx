@@ -92,6 +92,94 @@ void checkPins(const Indices& pinned, const Points2& pinnedUV, int vertexCount)
     throw Error("reconstructFromAngles: all pins are at one point, which collapses the result");
   }
 }
+
+void checkAngles(const Triangles& F, const Eigen::VectorXd& angles)
+{
+  if (F.rows() == 0 || F.minCoeff() < 0)
+  {
+    throw Error("reconstructFromAngles: no triangles, or a negative vertex index");
+  }
+  if (angles.size() != 3 * F.rows())
+  {
+    std::ostringstream message;
+    message << "reconstructFromAngles: " << angles.size() << " angles for " << F.rows()
+            << " triangles; expected 3 per triangle";
+    throw Error(message.str());
+  }
+  if (!angles.allFinite())
+  {
+    throw Error("reconstructFromAngles: an angle is not finite");
+  }
+}
+
+/// The free vertices, numbered in order; -1 for a pinned one.
+struct Unknowns
+{
+  std::vector<int> ofVertex;
+  int count = 0;
+};
+
+Unknowns numberUnknowns(const Triangles& F, const Indices& pinned, int vertexCount)
+{
+  Unknowns unknowns;
+  unknowns.ofVertex.assign(vertexCount, 0);
+  for (Eigen::Index i = 0; i < pinned.size(); ++i)
+  {
+    unknowns.ofVertex[pinned[i]] = -1;
+  }
+  std::vector<char> used(vertexCount, 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    used[F(f, 0)] = used[F(f, 1)] = used[F(f, 2)] = 1;
+  }
+  for (int v = 0; v < vertexCount; ++v)
+  {
+    if (unknowns.ofVertex[v] < 0)
+    {
+      continue;
+    }
+    if (!used[v])
+    {
+      std::ostringstream message;
+      message << "reconstructFromAngles: vertex " << v
+              << " is neither pinned nor used by a triangle";
+      throw Error(message.str());
+    }
+    unknowns.ofVertex[v] = unknowns.count++;
+  }
+  return unknowns;
+}
+
+/// Adds each triangle's conformal energy to `normal` (the normal equations
+/// of the least-squares problem); returns their right-hand side, where the
+/// pinned positions `uv` go.
+Eigen::VectorXd assembleConformalSystem(const Triangles& F, const Eigen::VectorXd& angles,
+  const Points2& uv, int unknownCount, detail::FaceBlockMatrix& normal)
+{
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * unknownCount);
+  for (int f = 0; f < static_cast<int>(F.rows()); ++f)
+  {
+    const auto rows = conformalRows(angles[3 * f], angles[3 * f + 1], angles[3 * f + 2]);
+    const Eigen::Matrix<double, 6, 6> block = rows.transpose() * rows;
+    normal.add(f, block);
+    for (int k = 0; k < 3; ++k)
+    {
+      const int row = normal.unknown(f, k);
+      if (row < 0)
+      {
+        continue;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        if (normal.unknown(f, j) < 0)
+        {
+          rhs.segment<2>(2 * row) -= block.block<2, 2>(2 * k, 2 * j) * uv.row(F(f, j)).transpose();
+        }
+      }
+    }
+  }
+  return rhs;
+}
 } // namespace
 
 Eigen::VectorXd cornerAngles(const Points& V, const Triangles& F)
@@ -131,50 +219,13 @@ Eigen::VectorXd cornerAngles(const Points& V, const Triangles& F)
 Points2 reconstructFromAngles(
   const Triangles& F, const Eigen::VectorXd& angles, const Indices& pinned, const Points2& pinnedUV)
 {
-  if (F.rows() == 0 || F.minCoeff() < 0)
-  {
-    throw Error("reconstructFromAngles: no triangles, or a negative vertex index");
-  }
-  if (angles.size() != 3 * F.rows())
-  {
-    std::ostringstream message;
-    message << "reconstructFromAngles: " << angles.size() << " angles for " << F.rows()
-            << " triangles; expected 3 per triangle";
-    throw Error(message.str());
-  }
-  if (!angles.allFinite())
-  {
-    throw Error("reconstructFromAngles: an angle is not finite");
-  }
+  checkAngles(F, angles);
   const int vertexCount = F.maxCoeff() + 1;
   checkPins(pinned, pinnedUV, vertexCount);
 
-  std::vector<int> unknownOfVertex(vertexCount, 0);
-  for (Eigen::Index i = 0; i < pinned.size(); ++i)
-  {
-    unknownOfVertex[pinned[i]] = -1;
-  }
-  std::vector<char> used(vertexCount, 0);
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-  {
-    used[F(f, 0)] = used[F(f, 1)] = used[F(f, 2)] = 1;
-  }
-  int unknownCount = 0;
-  for (int v = 0; v < vertexCount; ++v)
-  {
-    if (unknownOfVertex[v] < 0)
-    {
-      continue;
-    }
-    if (!used[v])
-    {
-      std::ostringstream message;
-      message << "reconstructFromAngles: vertex " << v
-              << " is neither pinned nor used by a triangle";
-      throw Error(message.str());
-    }
-    unknownOfVertex[v] = unknownCount++;
-  }
+  const Unknowns unknowns = numberUnknowns(F, pinned, vertexCount);
+  const std::vector<int>& unknownOfVertex = unknowns.ofVertex;
+  const int unknownCount = unknowns.count;
   Points2 uv = Points2::Zero(vertexCount, 2);
   for (Eigen::Index i = 0; i < pinned.size(); ++i)
   {
@@ -186,29 +237,7 @@ Points2 reconstructFromAngles(
   }
 
   detail::FaceBlockMatrix normal(F, unknownOfVertex, unknownCount);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * unknownCount);
-  for (int f = 0; f < static_cast<int>(F.rows()); ++f)
-  {
-    const auto rows = conformalRows(angles[3 * f], angles[3 * f + 1], angles[3 * f + 2]);
-    const Eigen::Matrix<double, 6, 6> block = rows.transpose() * rows;
-    normal.add(f, block);
-    for (int k = 0; k < 3; ++k)
-    {
-      const int row = normal.unknown(f, k);
-      if (row < 0)
-      {
-        continue;
-      }
-      for (int j = 0; j < 3; ++j)
-      {
-        if (normal.unknown(f, j) < 0)
-        {
-          rhs.segment<2>(2 * row) -= block.block<2, 2>(2 * k, 2 * j) * uv.row(F(f, j)).transpose();
-        }
-      }
-    }
-  }
-
+  const Eigen::VectorXd rhs = assembleConformalSystem(F, angles, uv, unknownCount, normal);
   const detail::SparseCholesky solver(normal.matrix());
   if (solver.info() != Eigen::Success)
   {

@@ -43,33 +43,26 @@ double halfAngleTangent(const Eigen::RowVector3d& along, const Eigen::RowVector3
   const double angle = std::clamp(std::atan2(cross, along.dot(other)), 1e-8, pi - 1e-8);
   return std::tan(0.5 * angle);
 }
-} // namespace
 
-Points2 convexCombinationMap(
-  const Points& V, const Triangles& F, const Indices& boundary, const Points2& boundaryUV)
+/// Row of free vertex i: sum_j w_ij (u_i - u_j) = 0, with the fixed
+/// boundary positions moved to the right-hand side.
+struct MeanValueSystem
+{
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX2d rhs;
+};
+
+/// Each corner at a free vertex adds its half-angle tangent to the weights
+/// of both edges that leave it. `unknown` numbers the free vertices.
+MeanValueSystem assembleMeanValueSystem(const Points& V, const Triangles& F,
+  const Points2& boundaryUV, const std::vector<int>& boundaryRow, const std::vector<int>& unknown,
+  int unknowns)
 {
   const int vertexCount = static_cast<int>(V.rows());
-  if (boundary.size() != boundaryUV.rows() || boundary.size() < 3)
-  {
-    std::ostringstream message;
-    message << "convexCombinationMap: " << boundary.size() << " boundary vertices and "
-            << boundaryUV.rows()
-            << " positions (at least 3 of each, as many positions as vertices)";
-    throw Error(message.str());
-  }
-  const std::vector<int> boundaryRow = boundaryRows(boundary, vertexCount);
-  std::vector<int> unknown(vertexCount, -1);
-  int unknowns = 0;
-  for (int v = 0; v < vertexCount; ++v)
-  {
-    unknown[v] = boundaryRow[v] < 0 ? unknowns++ : -1;
-  }
-
-  // Row of free vertex i: sum_j w_ij (u_i - u_j) = 0; each corner at i adds
-  // its half-angle tangent to the weights of both edges that leave it.
-  std::vector<Eigen::Triplet<double>> entries;
+  MeanValueSystem system;
+  auto& entries = system.entries;
   entries.reserve(12 * F.rows());
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
+  system.rhs = Eigen::MatrixX2d::Zero(unknowns, 2);
   std::vector<char> reached(vertexCount, 0);
   for (int f = 0; f < F.rows(); ++f)
   {
@@ -97,7 +90,7 @@ Points2 convexCombinationMap(
         }
         else
         {
-          rhs.row(row) += w * boundaryUV.row(boundaryRow[j]);
+          system.rhs.row(row) += w * boundaryUV.row(boundaryRow[j]);
         }
       }
     }
@@ -110,18 +103,13 @@ Points2 convexCombinationMap(
         " belongs to no triangle, so nothing places it");
     }
   }
+  return system;
+}
 
-  Points2 uv(vertexCount, 2);
-  for (Eigen::Index i = 0; i < boundary.size(); ++i)
-  {
-    uv.row(boundary[i]) = boundaryUV.row(i);
-  }
-  if (unknowns == 0)
-  {
-    return uv;
-  }
+Eigen::MatrixX2d solveMeanValueSystem(const MeanValueSystem& assembled, int unknowns)
+{
   Eigen::SparseMatrix<double> system(unknowns, unknowns);
-  system.setFromTriplets(entries.begin(), entries.end());
+  system.setFromTriplets(assembled.entries.begin(), assembled.entries.end());
   // The weights are not symmetric (mean value weights differ at the two ends
   // of an edge), so Cholesky does not apply; the matrix is an M-matrix, which
   // LU factorises stably.
@@ -132,7 +120,42 @@ Points2 convexCombinationMap(
     throw Error(
       "convexCombinationMap: the sparse LU factorisation failed: " + solver.lastErrorMessage());
   }
-  const Eigen::MatrixX2d free = solver.solve(rhs);
+  return solver.solve(assembled.rhs);
+}
+} // namespace
+
+Points2 convexCombinationMap(
+  const Points& V, const Triangles& F, const Indices& boundary, const Points2& boundaryUV)
+{
+  const int vertexCount = static_cast<int>(V.rows());
+  if (boundary.size() != boundaryUV.rows() || boundary.size() < 3)
+  {
+    std::ostringstream message;
+    message << "convexCombinationMap: " << boundary.size() << " boundary vertices and "
+            << boundaryUV.rows()
+            << " positions (at least 3 of each, as many positions as vertices)";
+    throw Error(message.str());
+  }
+  const std::vector<int> boundaryRow = boundaryRows(boundary, vertexCount);
+  std::vector<int> unknown(vertexCount, -1);
+  int unknowns = 0;
+  for (int v = 0; v < vertexCount; ++v)
+  {
+    unknown[v] = boundaryRow[v] < 0 ? unknowns++ : -1;
+  }
+  const MeanValueSystem system =
+    assembleMeanValueSystem(V, F, boundaryUV, boundaryRow, unknown, unknowns);
+
+  Points2 uv(vertexCount, 2);
+  for (Eigen::Index i = 0; i < boundary.size(); ++i)
+  {
+    uv.row(boundary[i]) = boundaryUV.row(i);
+  }
+  if (unknowns == 0)
+  {
+    return uv;
+  }
+  const Eigen::MatrixX2d free = solveMeanValueSystem(system, unknowns);
   for (int v = 0; v < vertexCount; ++v)
   {
     if (unknown[v] >= 0)

@@ -73,6 +73,40 @@ void checkManifoldVertices(const HalfedgeTopology& topology, const Triangles& F)
     }
   }
 }
+
+/// For the message only: the loops that `boundaryOut` (per vertex, its
+/// outgoing boundary half-edge) strings the boundary into.
+int boundaryLoopCount(const HalfedgeTopology& topology, const std::vector<int>& boundaryOut)
+{
+  std::vector<char> seen(topology.vertexCount(), 0);
+  int loops = 0;
+  for (int h = 0; h < topology.halfedgeCount(); ++h)
+  {
+    if (topology.isBoundary(h) && !seen[topology.tail(h)])
+    {
+      ++loops;
+      for (int u = topology.tail(h); !seen[u]; u = topology.head(boundaryOut[u]))
+      {
+        seen[u] = 1;
+      }
+    }
+  }
+  return loops;
+}
+
+/// With one boundary loop, a disk is what has Euler characteristic 1.
+void requireNoHandles(const HalfedgeTopology& topology, int boundaryHalfedges)
+{
+  const int edgeCount = (topology.halfedgeCount() + boundaryHalfedges) / 2;
+  const int euler = topology.vertexCount() - edgeCount + topology.faceCount();
+  if (euler != 1)
+  {
+    std::ostringstream message;
+    message << "the part has one boundary loop but " << (1 - euler) / 2
+            << " handle(s) (Euler characteristic " << euler << "); a disk has none";
+    throw Error(message.str());
+  }
+}
 } // namespace
 
 Indices diskBoundaryLoop(const Triangles& F, int vertexCount)
@@ -115,34 +149,13 @@ Indices diskBoundaryLoop(const Triangles& F, int vertexCount)
   } while (v != start);
   if (static_cast<int>(loop.size()) != boundaryHalfedges)
   {
-    // Count the loops for the message.
-    std::vector<char> seen(vertexCount, 0);
-    int loops = 0;
-    for (int h = 0; h < topology.halfedgeCount(); ++h)
-    {
-      if (topology.isBoundary(h) && !seen[topology.tail(h)])
-      {
-        ++loops;
-        for (int u = topology.tail(h); !seen[u]; u = topology.head(boundaryOut[u]))
-        {
-          seen[u] = 1;
-        }
-      }
-    }
     std::ostringstream message;
-    message << "the part has " << loops << " boundary loops; a disk has exactly one";
+    message << "the part has " << boundaryLoopCount(topology, boundaryOut)
+            << " boundary loops; a disk has exactly one";
     throw Error(message.str());
   }
 
-  const int edgeCount = (topology.halfedgeCount() + boundaryHalfedges) / 2;
-  const int euler = vertexCount - edgeCount + topology.faceCount();
-  if (euler != 1)
-  {
-    std::ostringstream message;
-    message << "the part has one boundary loop but " << (1 - euler) / 2
-            << " handle(s) (Euler characteristic " << euler << "); a disk has none";
-    throw Error(message.str());
-  }
+  requireNoHandles(topology, boundaryHalfedges);
   return Eigen::Map<const Indices>(loop.data(), static_cast<Eigen::Index>(loop.size()));
 }
 

@@ -16,27 +16,20 @@ std::uint64_t pairKey(int column, int row)
 {
   return (static_cast<std::uint64_t>(column) << 32) | static_cast<std::uint32_t>(row);
 }
-} // namespace
 
-FaceBlockMatrix::FaceBlockMatrix(
-  const Triangles& F, const std::vector<int>& unknownOfVertex, int unknownCount)
-  : matrix_(2 * unknownCount, 2 * unknownCount)
-  , cornerUnknown_(3 * F.rows())
-  , offsets_(F.rows())
+/// The distinct pairs of different unknowns that share a triangle, sorted by
+/// column (the smaller unknown), then row.
+std::vector<std::uint64_t> neighbourPairs(const std::vector<int>& cornerUnknown)
 {
-  const int faceCount = static_cast<int>(F.rows());
+  const int faceCount = static_cast<int>(cornerUnknown.size() / 3);
   std::vector<std::uint64_t> keys;
   keys.reserve(3 * faceCount);
   for (int f = 0; f < faceCount; ++f)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      cornerUnknown_[3 * f + k] = unknownOfVertex[F(f, k)];
-    }
     for (int p = 3; p < 6; ++p)
     {
-      const int a = unknown(f, cornerPairs[p][0]);
-      const int b = unknown(f, cornerPairs[p][1]);
+      const int a = cornerUnknown[3 * f + cornerPairs[p][0]];
+      const int b = cornerUnknown[3 * f + cornerPairs[p][1]];
       if (a >= 0 && b >= 0)
       {
         keys.push_back(pairKey(std::min(a, b), std::max(a, b)));
@@ -45,9 +38,12 @@ FaceBlockMatrix::FaceBlockMatrix(
   }
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  return keys;
+}
 
-  // Column 2c holds the diagonal block's two lower entries, then two rows per
-  // neighbour r > c; column 2c + 1 holds one diagonal entry, then the same.
+/// Per unknown c, where its pairs begin in `keys` (and, at c + 1, end).
+std::vector<int> firstPairOfColumn(const std::vector<std::uint64_t>& keys, int unknownCount)
+{
   std::vector<int> firstKey(unknownCount + 1, 0);
   for (const auto key : keys)
   {
@@ -57,10 +53,18 @@ FaceBlockMatrix::FaceBlockMatrix(
   {
     firstKey[c + 1] += firstKey[c];
   }
+  return firstKey;
+}
+
+/// Column 2c holds the diagonal block's two lower entries, then two rows per
+/// neighbour r > c; column 2c + 1 holds one diagonal entry, then the same.
+void buildPattern(Eigen::SparseMatrix<double>& matrix, const std::vector<std::uint64_t>& keys,
+  const std::vector<int>& firstKey, int unknownCount)
+{
   const int nonZeros = 3 * unknownCount + 4 * static_cast<int>(keys.size());
-  matrix_.resizeNonZeros(nonZeros);
-  int* outer = matrix_.outerIndexPtr();
-  int* inner = matrix_.innerIndexPtr();
+  matrix.resizeNonZeros(nonZeros);
+  int* outer = matrix.outerIndexPtr();
+  int* inner = matrix.innerIndexPtr();
   int position = 0;
   for (int c = 0; c < unknownCount; ++c)
   {
@@ -80,8 +84,29 @@ FaceBlockMatrix::FaceBlockMatrix(
     }
   }
   outer[2 * unknownCount] = position;
+}
+} // namespace
+
+FaceBlockMatrix::FaceBlockMatrix(
+  const Triangles& F, const std::vector<int>& unknownOfVertex, int unknownCount)
+  : matrix_(2 * unknownCount, 2 * unknownCount)
+  , cornerUnknown_(3 * F.rows())
+  , offsets_(F.rows())
+{
+  const int faceCount = static_cast<int>(F.rows());
+  for (int f = 0; f < faceCount; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      cornerUnknown_[3 * f + k] = unknownOfVertex[F(f, k)];
+    }
+  }
+  const std::vector<std::uint64_t> keys = neighbourPairs(cornerUnknown_);
+  const std::vector<int> firstKey = firstPairOfColumn(keys, unknownCount);
+  buildPattern(matrix_, keys, firstKey, unknownCount);
   setZero();
 
+  const int* outer = matrix_.outerIndexPtr();
   for (int f = 0; f < faceCount; ++f)
   {
     for (int p = 0; p < 6; ++p)

@@ -322,6 +322,74 @@ void requireDisks(
     result.warnings.push_back(message.str());
   }
 }
+
+/// Traces the segments' geodesics on the mesh with the landmarks in it and
+/// inserts them as edge chains, one per segment.
+std::vector<std::vector<int>> insertSegmentPaths(RefinedMesh& refined, CutResult& result,
+  const CutInput& input, const std::vector<int>& vertexOfLandmark, const CutOptions& options,
+  const std::string& meshName)
+{
+  const TriangleMesh withLandmarks = refined.mesh();
+  const HalfedgeTopology topology(withLandmarks.triangles, withLandmarks.vertexCount());
+  const TraceContext context{withLandmarks, topology, input, vertexOfLandmark, meshName};
+  const auto geodesics = traceSegments(result.segments, context, options, result.warnings);
+  std::vector<std::vector<PathPoint>> paths;
+  for (const auto& geodesic : geodesics)
+  {
+    paths.push_back(geodesic.points);
+  }
+  return refined.insertPaths(paths, topology);
+}
+
+/// Gives each segment its chain's points on the uncut mesh; returns the
+/// chains' edges, which the cut opens.
+std::set<std::uint64_t> recordSegmentPoints(
+  CutResult& result, const std::vector<std::vector<int>>& chains)
+{
+  std::set<std::uint64_t> cutEdges;
+  for (std::size_t s = 0; s < chains.size(); ++s)
+  {
+    auto& segment = result.segments[s];
+    segment.uncutPoints = chains[s];
+    segment.points.resize(static_cast<Eigen::Index>(chains[s].size()), 3);
+    for (std::size_t k = 0; k < chains[s].size(); ++k)
+    {
+      segment.points.row(static_cast<Eigen::Index>(k)) = result.mesh.points.row(chains[s][k]);
+      if (k > 0)
+      {
+        cutEdges.insert(edgeKey(chains[s][k - 1], chains[s][k]));
+      }
+    }
+  }
+  return cutEdges;
+}
+
+/// Ties each vertex of the cut mesh to the uncut vertex it copies, the input
+/// vertex (if any) and triangle it lies in, and its landmark.
+void mapCutPoints(CutResult& result, const RefinedMesh& refined, int inputVertexCount,
+  int uncutCount, const std::vector<int>& vertexOfLandmark, const std::vector<int>& copied)
+{
+  const int vertices = result.mesh.vertexCount();
+  result.originalPoint.resize(vertices);
+  result.inputTriangle.resize(vertices);
+  result.inputBarycentric.resize(vertices, 3);
+  result.uncutPoint.resize(vertices);
+  result.landmarkOfPoint.setConstant(vertices, -1);
+  std::vector<int> landmarkAtUncut(uncutCount, -1);
+  for (int l = 0; l < static_cast<int>(vertexOfLandmark.size()); ++l)
+  {
+    landmarkAtUncut[vertexOfLandmark[l]] = l;
+  }
+  for (int v = 0; v < vertices; ++v)
+  {
+    const int uncut = v < uncutCount ? v : copied[v - uncutCount];
+    result.uncutPoint[v] = uncut;
+    result.originalPoint[v] = uncut < inputVertexCount ? uncut : -1;
+    result.inputTriangle[v] = refined.inputTriangle(uncut);
+    result.inputBarycentric.row(v) = refined.inputBarycentric(uncut).transpose();
+    result.landmarkOfPoint[v] = landmarkAtUncut[uncut];
+  }
+}
 } // namespace
 
 CutInput makeCutInput(
@@ -351,19 +419,8 @@ CutResult cutAlongPaths(const TriangleMesh& mesh, const CutInput& input, const C
 
   CutResult result;
   result.segments = segmentsOf(input);
-  std::vector<std::vector<int>> chains;
-  {
-    const TriangleMesh withLandmarks = refined.mesh();
-    const HalfedgeTopology topology(withLandmarks.triangles, withLandmarks.vertexCount());
-    const TraceContext context{withLandmarks, topology, input, vertexOfLandmark, meshName};
-    const auto geodesics = traceSegments(result.segments, context, options, result.warnings);
-    std::vector<std::vector<PathPoint>> paths;
-    for (const auto& geodesic : geodesics)
-    {
-      paths.push_back(geodesic.points);
-    }
-    chains = refined.insertPaths(paths, topology);
-  }
+  const std::vector<std::vector<int>> chains =
+    insertSegmentPaths(refined, result, input, vertexOfLandmark, options, meshName);
   report(options, 0.75);
 
   result.mesh = refined.mesh();
@@ -373,44 +430,11 @@ CutResult cutAlongPaths(const TriangleMesh& mesh, const CutInput& input, const C
     result.inputTriangleOfTriangle[f] = refined.parentTriangle(f);
   }
   const int uncutCount = result.mesh.vertexCount();
-  std::set<std::uint64_t> cutEdges;
-  for (std::size_t s = 0; s < chains.size(); ++s)
-  {
-    auto& segment = result.segments[s];
-    segment.uncutPoints = chains[s];
-    segment.points.resize(static_cast<Eigen::Index>(chains[s].size()), 3);
-    for (std::size_t k = 0; k < chains[s].size(); ++k)
-    {
-      segment.points.row(static_cast<Eigen::Index>(k)) = result.mesh.points.row(chains[s][k]);
-      if (k > 0)
-      {
-        cutEdges.insert(edgeKey(chains[s][k - 1], chains[s][k]));
-      }
-    }
-  }
+  const std::set<std::uint64_t> cutEdges = recordSegmentPoints(result, chains);
   const std::vector<int> copied = duplicateAlongCuts(result.mesh, cutEdges);
   report(options, 0.9);
 
-  const int vertices = result.mesh.vertexCount();
-  result.originalPoint.resize(vertices);
-  result.inputTriangle.resize(vertices);
-  result.inputBarycentric.resize(vertices, 3);
-  result.uncutPoint.resize(vertices);
-  result.landmarkOfPoint.setConstant(vertices, -1);
-  std::vector<int> landmarkAtUncut(uncutCount, -1);
-  for (int l = 0; l < static_cast<int>(vertexOfLandmark.size()); ++l)
-  {
-    landmarkAtUncut[vertexOfLandmark[l]] = l;
-  }
-  for (int v = 0; v < vertices; ++v)
-  {
-    const int uncut = v < uncutCount ? v : copied[v - uncutCount];
-    result.uncutPoint[v] = uncut;
-    result.originalPoint[v] = uncut < mesh.vertexCount() ? uncut : -1;
-    result.inputTriangle[v] = refined.inputTriangle(uncut);
-    result.inputBarycentric.row(v) = refined.inputBarycentric(uncut).transpose();
-    result.landmarkOfPoint[v] = landmarkAtUncut[uncut];
-  }
+  mapCutPoints(result, refined, mesh.vertexCount(), uncutCount, vertexOfLandmark, copied);
   result.parts = findParts(result.mesh, result.landmarkOfPoint, result.partOfTriangle);
   requireDisks(result, input, options, meshName);
   report(options, 1.0);

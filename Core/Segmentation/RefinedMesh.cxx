@@ -481,10 +481,74 @@ void RefinedMesh::retriangulate(
   }
 }
 
+namespace
+{
+/// Per edge key, the points inserted on it: (parameter from the smaller
+/// vertex, vertex id).
+using EdgeSplits = std::unordered_map<std::uint64_t, std::vector<std::pair<double, int>>>;
+
+/// The triangles that a chord crosses or whose edges gained points.
+std::map<int, bool> affectedTriangles(
+  const std::map<int, std::vector<std::pair<int, int>>>& chordsOfTriangle, const EdgeSplits& splits,
+  const HalfedgeTopology& topology)
+{
+  std::map<int, bool> affected;
+  for (const auto& entry : chordsOfTriangle)
+  {
+    affected[entry.first] = true;
+  }
+  for (const auto& entry : splits)
+  {
+    const int a = static_cast<int>(entry.first & 0xffffffffu);
+    const int b = static_cast<int>(entry.first >> 32);
+    for (const int h : {topology.findHalfedge(a, b), topology.findHalfedge(b, a)})
+    {
+      if (h >= 0)
+      {
+        affected[HalfedgeTopology::face(h)] = true;
+      }
+    }
+  }
+  return affected;
+}
+
+/// Triangle f's boundary with the points inserted on its edges, in order.
+std::vector<int> splitPolygon(int f, const EdgeSplits& splits, const HalfedgeTopology& topology)
+{
+  std::vector<int> polygon;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int from = topology.triangles()(f, k);
+    const int to = topology.triangles()(f, (k + 1) % 3);
+    polygon.push_back(from);
+    const auto split = splits.find(edgeKey(from, to));
+    if (split == splits.end())
+    {
+      continue;
+    }
+    if (from < to)
+    {
+      for (const auto& s : split->second)
+      {
+        polygon.push_back(s.second);
+      }
+    }
+    else
+    {
+      for (auto s = split->second.rbegin(); s != split->second.rend(); ++s)
+      {
+        polygon.push_back(s->second);
+      }
+    }
+  }
+  return polygon;
+}
+} // namespace
+
 std::vector<std::vector<int>> RefinedMesh::insertPaths(
   const std::vector<std::vector<PathPoint>>& paths, const HalfedgeTopology& topology)
 {
-  std::unordered_map<std::uint64_t, std::vector<std::pair<double, int>>> splits;
+  EdgeSplits splits;
   std::map<int, std::vector<std::pair<int, int>>> chordsOfTriangle;
   std::vector<std::vector<int>> chains;
   for (const auto& path : paths)
@@ -508,52 +572,10 @@ std::vector<std::vector<int>> RefinedMesh::insertPaths(
   {
     std::sort(entry.second.begin(), entry.second.end());
   }
-  std::map<int, bool> affected;
-  for (const auto& entry : chordsOfTriangle)
-  {
-    affected[entry.first] = true;
-  }
-  for (const auto& entry : splits)
-  {
-    const int a = static_cast<int>(entry.first & 0xffffffffu);
-    const int b = static_cast<int>(entry.first >> 32);
-    for (const int h : {topology.findHalfedge(a, b), topology.findHalfedge(b, a)})
-    {
-      if (h >= 0)
-      {
-        affected[HalfedgeTopology::face(h)] = true;
-      }
-    }
-  }
-  for (const auto& entry : affected)
+  for (const auto& entry : affectedTriangles(chordsOfTriangle, splits, topology))
   {
     const int f = entry.first;
-    std::vector<int> polygon;
-    for (int k = 0; k < 3; ++k)
-    {
-      const int from = topology.triangles()(f, k);
-      const int to = topology.triangles()(f, (k + 1) % 3);
-      polygon.push_back(from);
-      const auto split = splits.find(edgeKey(from, to));
-      if (split == splits.end())
-      {
-        continue;
-      }
-      if (from < to)
-      {
-        for (const auto& s : split->second)
-        {
-          polygon.push_back(s.second);
-        }
-      }
-      else
-      {
-        for (auto s = split->second.rbegin(); s != split->second.rend(); ++s)
-        {
-          polygon.push_back(s->second);
-        }
-      }
-    }
+    const std::vector<int> polygon = splitPolygon(f, splits, topology);
     const auto chords = chordsOfTriangle.find(f);
     retriangulate(f, polygon,
       chords == chordsOfTriangle.end() ? std::vector<std::pair<int, int>>{} : chords->second);

@@ -321,53 +321,51 @@ private:
   bool Binary;
 };
 
-/// Checks a legacy cell section (VERTICES, POLYGONS, ...) before VTK reads
-/// it: VTK trusts each cell's point count and read far past the section on
-/// a damaged one (a SIGSEGV found by fuzzing). Handles the classic layout
-/// (count, ids, count, ids ...: `size` values in all) and the 5.1 one
-/// (OFFSETS then CONNECTIVITY arrays). Returns where the section ends.
-std::size_t checkLegacyCells(const std::string& data, std::size_t start, bool binary,
-  long long count, long long size, const std::function<void(const std::string&)>& fail)
+using Failure = std::function<void(const std::string&)>;
+
+/// VTK 5.1's layout: `count` offsets, the last of which is `size`, then the
+/// connectivity's `size` ids. `values` is at the OFFSETS keyword.
+std::size_t checkOffsetCells(
+  LegacyIntegers& values, long long count, long long size, const Failure& fail)
 {
-  LegacyIntegers values(data, start, binary);
-  const std::size_t keywordAt = values.Position;
-  if (upper(values.Word()) == "OFFSETS")
+  const int bytes = upper(values.Word()) == "VTKTYPEINT32" ? 4 : 8;
+  values.SkipLine();
+  long long previous = 0;
+  for (long long k = 0; k < count; ++k)
   {
-    // 5.1: `count` offsets, the last of which is `size`, the connectivity's length.
-    const int bytes = upper(values.Word()) == "VTKTYPEINT32" ? 4 : 8;
-    values.SkipLine();
-    long long previous = 0;
-    for (long long k = 0; k < count; ++k)
+    long long offset = 0;
+    if (!values.Next(bytes, offset) || offset < previous || (k == 0 && offset != 0))
     {
-      long long offset = 0;
-      if (!values.Next(bytes, offset) || offset < previous || (k == 0 && offset != 0))
-      {
-        fail("has damaged cell offsets (offset " + std::to_string(k) + ")");
-      }
-      previous = offset;
+      fail("has damaged cell offsets (offset " + std::to_string(k) + ")");
     }
-    if (count > 0 && previous != size)
-    {
-      fail("has offsets that end at " + std::to_string(previous) + ", not at the " +
-        std::to_string(size) + " connectivity entries it declares");
-    }
-    if (upper(values.Word()) != "CONNECTIVITY")
-    {
-      fail("has no CONNECTIVITY array after its offsets");
-    }
-    const int connectivityBytes = upper(values.Word()) == "VTKTYPEINT32" ? 4 : 8;
-    values.SkipLine();
-    long long id = 0;
-    for (long long k = 0; k < size; ++k)
-    {
-      if (!values.Next(connectivityBytes, id))
-      {
-        fail("ends before its " + std::to_string(size) + " connectivity entries");
-      }
-    }
-    return values.Position;
+    previous = offset;
   }
-  values.Position = keywordAt;
+  if (count > 0 && previous != size)
+  {
+    fail("has offsets that end at " + std::to_string(previous) + ", not at the " +
+      std::to_string(size) + " connectivity entries it declares");
+  }
+  if (upper(values.Word()) != "CONNECTIVITY")
+  {
+    fail("has no CONNECTIVITY array after its offsets");
+  }
+  const int connectivityBytes = upper(values.Word()) == "VTKTYPEINT32" ? 4 : 8;
+  values.SkipLine();
+  long long id = 0;
+  for (long long k = 0; k < size; ++k)
+  {
+    if (!values.Next(connectivityBytes, id))
+    {
+      fail("ends before its " + std::to_string(size) + " connectivity entries");
+    }
+  }
+  return values.Position;
+}
+
+/// The classic layout: count, ids, count, ids ...: `size` values in all.
+std::size_t checkCountedCells(
+  LegacyIntegers& values, long long count, long long size, const Failure& fail)
+{
   long long used = 0;
   for (long long cell = 0; cell < count; ++cell)
   {
@@ -394,6 +392,24 @@ std::size_t checkLegacyCells(const std::string& data, std::size_t start, bool bi
       "declares " + std::to_string(size) + " entries but its cells hold " + std::to_string(used));
   }
   return values.Position;
+}
+
+/// Checks a legacy cell section (VERTICES, POLYGONS, ...) before VTK reads
+/// it: VTK trusts each cell's point count and read far past the section on
+/// a damaged one (a SIGSEGV found by fuzzing). Handles the classic layout
+/// and the 5.1 one (OFFSETS then CONNECTIVITY arrays). Returns where the
+/// section ends.
+std::size_t checkLegacyCells(const std::string& data, std::size_t start, bool binary,
+  long long count, long long size, const Failure& fail)
+{
+  LegacyIntegers values(data, start, binary);
+  const std::size_t keywordAt = values.Position;
+  if (upper(values.Word()) == "OFFSETS")
+  {
+    return checkOffsetCells(values, count, size, fail);
+  }
+  values.Position = keywordAt;
+  return checkCountedCells(values, count, size, fail);
 }
 
 /// Walks a legacy VTK file's sections as vtkPolyDataReader reads them,

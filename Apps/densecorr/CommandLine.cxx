@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace densecorr::app
@@ -39,8 +40,8 @@ CommandLine::CommandLine(const std::vector<std::string>& args, const std::set<st
     if (!flags.count(name) && !options.count(name))
     {
       const auto now = renamed.find(name);
-      if (now != renamed.end() && (flags.count(now->second.substr(2)) ||
-                                    options.count(now->second.substr(2))))
+      if (now != renamed.end() &&
+        (flags.count(now->second.substr(2)) || options.count(now->second.substr(2))))
       {
         throw UsageError{"unknown option " + arg + ": it is spelled " + now->second + " now"};
       }
@@ -85,6 +86,25 @@ std::string CommandLine::value(const std::string& name, const std::string& fallb
   return it == values_.end() ? fallback : it->second;
 }
 
+namespace
+{
+/// `text` read whole by `parse` (std::stoi, std::stod), or nothing.
+template <typename Number, typename Parse>
+std::optional<Number> parseWhole(const std::string& text, Parse parse)
+{
+  std::size_t used = 0;
+  try
+  {
+    const Number number = parse(text, &used);
+    return used == text.size() && !text.empty() ? std::optional<Number>(number) : std::nullopt;
+  }
+  catch (const std::exception&)
+  {
+    return std::nullopt;
+  }
+}
+} // namespace
+
 int CommandLine::integer(const std::string& name, int fallback, int low, int high) const
 {
   if (!has(name))
@@ -92,22 +112,14 @@ int CommandLine::integer(const std::string& name, int fallback, int low, int hig
     return fallback;
   }
   const std::string text = value(name, "");
-  std::size_t used = 0;
-  int number = 0;
-  try
-  {
-    number = std::stoi(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || number < low || number > high)
+  const auto number = parseWhole<int>(
+    text, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); });
+  if (!number || *number < low || *number > high)
   {
     throw UsageError{"--" + name + " must be an integer from " + std::to_string(low) + " to " +
       std::to_string(high) + ", not '" + text + "'"};
   }
-  return number;
+  return *number;
 }
 
 double CommandLine::real(const std::string& name, double fallback, double low, double high) const
@@ -117,25 +129,16 @@ double CommandLine::real(const std::string& name, double fallback, double low, d
     return fallback;
   }
   const std::string text = value(name, "");
-  std::size_t used = 0;
-  double number = 0.0;
-  try
-  {
-    number = std::stod(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(number) || number < low ||
-    number > high)
+  const auto number = parseWhole<double>(
+    text, [](const std::string& t, std::size_t* used) { return std::stod(t, used); });
+  if (!number || !std::isfinite(*number) || *number < low || *number > high)
   {
     const std::string range = high >= std::numeric_limits<double>::max()
       ? "of at least " + shown(low)
       : "from " + shown(low) + " to " + shown(high);
     throw UsageError{"--" + name + " must be a number " + range + ", not '" + text + "'"};
   }
-  return number;
+  return *number;
 }
 
 bool CommandLine::toggle(const std::string& name, bool fallback) const

@@ -3,8 +3,10 @@
 
 #include "vtkDCABFFlattener.h"
 #include "vtkDCBoundaryTransfer.h"
+#include "vtkDCCageDeformer.h"
 #include "vtkDCPathCutter.h"
 
+#include <vtkNew.h>
 #include <vtkType.h>
 
 namespace densecorr::app
@@ -13,14 +15,19 @@ namespace densecorr::app
 const std::set<std::string> CutOptions::options = {"geodesic-method", "snap"};
 const std::set<std::string> CutOptions::flags = {
   "allow-non-disk-parts", "fill-holes", "no-fill-holes"};
+// The defaults and ranges are the filters' own, read off a new one.
 CutOptions::CutOptions(const CommandLine& line)
-  : geodesicMethod(line.choice("geodesic-method", {"smooth", "edge-dijkstra"}, "smooth") == "smooth"
-        ? vtkDCPathCutter::SMOOTH
-        : vtkDCPathCutter::EDGE_DIJKSTRA)
-  , allowNonDiskParts(line.has("allow-non-disk-parts"))
-  , fillHoles(line.toggle("fill-holes", true))
-  , snap(line.real("snap", 1e-3, 0.0, 0.3))
 {
+  vtkNew<vtkDCPathCutter> defaults;
+  const bool smooth = defaults->GetGeodesicMethod() == vtkDCPathCutter::SMOOTH;
+  this->geodesicMethod = line.choice("geodesic-method", {"smooth", "edge-dijkstra"},
+                           smooth ? "smooth" : "edge-dijkstra") == "smooth"
+    ? vtkDCPathCutter::SMOOTH
+    : vtkDCPathCutter::EDGE_DIJKSTRA;
+  this->allowNonDiskParts = line.has("allow-non-disk-parts");
+  this->fillHoles = line.toggle("fill-holes", defaults->GetFillHoles());
+  this->snap = line.real(
+    "snap", defaults->GetSnap(), defaults->GetSnapMinValue(), defaults->GetSnapMaxValue());
 }
 
 void CutOptions::applyTo(vtkDCPathCutter* cutter) const
@@ -34,10 +41,14 @@ void CutOptions::applyTo(vtkDCPathCutter* cutter) const
 const std::set<std::string> FlattenOptions::options = {
   "maximum-iterations", "minimum-angle", "maximum-angle"};
 FlattenOptions::FlattenOptions(const CommandLine& line)
-  : maximumIterations(line.integer("maximum-iterations", 20, 0, 1000))
-  , minimumAngle(line.real("minimum-angle", 1.0, 0.0, 60.0))
-  , maximumAngle(line.real("maximum-angle", 179.0, 60.0, 180.0))
 {
+  vtkNew<vtkDCABFFlattener> defaults;
+  this->maximumIterations = line.integer("maximum-iterations", defaults->GetMaximumIterations(),
+    defaults->GetMaximumIterationsMinValue(), defaults->GetMaximumIterationsMaxValue());
+  this->minimumAngle = line.real("minimum-angle", defaults->GetMinimumAngle(),
+    defaults->GetMinimumAngleMinValue(), defaults->GetMinimumAngleMaxValue());
+  this->maximumAngle = line.real("maximum-angle", defaults->GetMaximumAngle(),
+    defaults->GetMaximumAngleMinValue(), defaults->GetMaximumAngleMaxValue());
 }
 
 void FlattenOptions::applyTo(vtkDCABFFlattener* flattener) const
@@ -50,9 +61,11 @@ void FlattenOptions::applyTo(vtkDCABFFlattener* flattener) const
 const std::set<std::string> AlignOptions::options = {
   "reference", "maximum-steps", "outside-tolerance"};
 AlignOptions::AlignOptions(const CommandLine& line)
-  : maximumSteps(line.integer("maximum-steps", 2000, 1, 1000000))
-  , outsideTolerance(VTK_DOUBLE_MAX)
+  : outsideTolerance(VTK_DOUBLE_MAX)
 {
+  vtkNew<vtkDCCageDeformer> defaults;
+  this->maximumSteps = line.integer("maximum-steps", defaults->GetMaximumSteps(),
+    defaults->GetMaximumStepsMinValue(), defaults->GetMaximumStepsMaxValue());
   const std::string reference =
     line.choice("reference", {"lower-distortion", "source", "target"}, "lower-distortion");
   this->reference = reference == "source" ? vtkDCBoundaryTransfer::SOURCE

@@ -16,37 +16,37 @@ class vtkDCABFFlattener;
 class vtkDCPathCutter;
 
 // The options' help, string literals for the commands' usage texts.
-#define DENSECORR_CUT_OPTIONS_HELP \
-  "cut options (vtkDCPathCutter):\n" \
-  "  --geodesic-method smooth|edge-dijkstra\n" \
-  "                         smooth geodesics across triangles (default) or shortest\n" \
-  "                         paths along edges\n" \
-  "  --allow-non-disk-parts keep parts that are not disks, with a warning\n" \
-  "  --fill-holes, --no-fill-holes\n" \
-  "                         close the meshes' holes (boundary loops) first (default):\n" \
-  "                         all when the file has closed paths, all but the longest\n" \
-  "                         when it has none; or leave them\n" \
-  "  --snap X               barycentric distance in [0, 0.3] below which a landmark\n" \
+#define DENSECORR_CUT_OPTIONS_HELP                                                                 \
+  "cut options (vtkDCPathCutter):\n"                                                               \
+  "  --geodesic-method smooth|edge-dijkstra\n"                                                     \
+  "                         smooth geodesics across triangles (default) or shortest\n"             \
+  "                         paths along edges\n"                                                   \
+  "  --allow-non-disk-parts keep parts that are not disks, with a warning\n"                       \
+  "  --fill-holes, --no-fill-holes\n"                                                              \
+  "                         close the meshes' holes (boundary loops) first (default):\n"           \
+  "                         all when the file has closed paths, all but the longest\n"             \
+  "                         when it has none; or leave them\n"                                     \
+  "  --snap X               barycentric distance in [0, 0.3] below which a landmark\n"             \
   "                         reuses a vertex or an edge (default 0.001)\n"
-#define DENSECORR_FLATTEN_OPTIONS_HELP \
-  "flatten options (vtkDCABFFlattener):\n" \
-  "  --maximum-iterations N Newton iterations of ABF++ at most, 0 to 1000 (default\n" \
-  "                         20); with 0 the initial angles are reconstructed, or\n" \
-  "                         LSCM where that stretches less\n" \
-  "  --minimum-angle DEG    smallest optimal angle ABF++ aims at, 0 to 60 (default 1)\n" \
+#define DENSECORR_FLATTEN_OPTIONS_HELP                                                             \
+  "flatten options (vtkDCABFFlattener):\n"                                                         \
+  "  --maximum-iterations N Newton iterations of ABF++ at most, 0 to 1000 (default\n"              \
+  "                         20); with 0 the initial angles are reconstructed, or\n"                \
+  "                         LSCM where that stretches less\n"                                      \
+  "  --minimum-angle DEG    smallest optimal angle ABF++ aims at, 0 to 60 (default 1)\n"           \
   "  --maximum-angle DEG    largest optimal angle, 60 to 180 (default 179)\n"
-#define DENSECORR_ALIGN_OPTIONS_HELP \
-  "align options (vtkDCBoundaryTransfer, vtkDCCageDeformer):\n" \
-  "  --reference lower-distortion|source|target\n" \
-  "                         which flattening of each pair of parts gives the\n" \
-  "                         boundary (default lower-distortion)\n" \
-  "  --maximum-steps N      most steps of the cage deformation per part, 1 to\n" \
-  "                         1000000 (default 2000)\n" \
-  "correspondence options (vtkDCCorrespondenceExtractor):\n" \
-  "  --outside-tolerance X|off\n" \
-  "                         fail when an interior point falls more than X (relative\n" \
-  "                         to its part's planar diagonal) outside its partner part;\n" \
-  "                         off (default): such points, which only a reported fold\n" \
+#define DENSECORR_ALIGN_OPTIONS_HELP                                                               \
+  "align options (vtkDCBoundaryTransfer, vtkDCCageDeformer):\n"                                    \
+  "  --reference lower-distortion|source|target\n"                                                 \
+  "                         which flattening of each pair of parts gives the\n"                    \
+  "                         boundary (default lower-distortion)\n"                                 \
+  "  --maximum-steps N      most steps of the cage deformation per part, 1 to\n"                   \
+  "                         1000000 (default 2000)\n"                                              \
+  "correspondence options (vtkDCCorrespondenceExtractor):\n"                                       \
+  "  --outside-tolerance X|off\n"                                                                  \
+  "                         fail when an interior point falls more than X (relative\n"             \
+  "                         to its part's planar diagonal) outside its partner part;\n"            \
+  "                         off (default): such points, which only a reported fold\n"              \
   "                         leaves, map to the closest triangle\n"
 
 namespace densecorr::app
@@ -55,10 +55,10 @@ namespace densecorr::app
 /// vtkDCPathCutter's parameters (Side and LandmarkFileName aside).
 struct CutOptions
 {
-  int geodesicMethod = 1;
-  bool allowNonDiskParts = false;
-  bool fillHoles = true;
-  double snap = 1e-3;
+  int geodesicMethod;
+  bool allowNonDiskParts;
+  bool fillHoles;
+  double snap;
 
   static const std::set<std::string> options;
   static const std::set<std::string> flags;
@@ -70,9 +70,9 @@ struct CutOptions
 /// vtkDCABFFlattener's parameters.
 struct FlattenOptions
 {
-  int maximumIterations = 20;
-  double minimumAngle = 1.0;
-  double maximumAngle = 179.0;
+  int maximumIterations;
+  double minimumAngle;
+  double maximumAngle;
 
   static const std::set<std::string> options;
   explicit FlattenOptions(const CommandLine& line);
@@ -84,10 +84,10 @@ struct FlattenOptions
 /// takes them.
 struct AlignOptions
 {
-  int reference = 0;
-  int maximumSteps = 2000;
-  /// VTK_DOUBLE_MAX, the composite's default: off.
-  double outsideTolerance = 0.0;
+  int reference;
+  int maximumSteps;
+  /// VTK_DOUBLE_MAX, the composite's default, is off.
+  double outsideTolerance;
 
   static const std::set<std::string> options;
   explicit AlignOptions(const CommandLine& line);

@@ -228,11 +228,8 @@ DeformByCagesResult deformByCages(SegmentedMesh& source, const SegmentedMesh& ta
   const PartPairing& pairing, const CageOptions& options)
 {
   const auto partTriangles = trianglesOfParts(source.partOfTriangle, "source");
-  std::vector<PartIndex> sourceParts;
-  for (const auto& rows : partTriangles)
-  {
-    sourceParts.push_back(indexPart(source.triangles, source.pointCount(), rows));
-  }
+  const std::vector<PartIndex> sourceParts =
+    indexParts(source.triangles, source.pointCount(), partTriangles);
   const auto targetParts = indexParts(target, "target");
   const int parts = static_cast<int>(sourceParts.size());
   DeformByCagesResult outcome{CageTable(parts), {}, {}};

@@ -107,14 +107,20 @@ PartIndex indexPart(const Triangles& whole, int pointCount, const std::vector<in
   return part;
 }
 
-std::vector<PartIndex> indexParts(const SegmentedMesh& mesh, const std::string& what)
+std::vector<PartIndex> indexParts(
+  const Triangles& whole, int pointCount, const std::vector<std::vector<int>>& partTriangles)
 {
   std::vector<PartIndex> parts;
-  for (const auto& triangles : trianglesOfParts(mesh.partOfTriangle, what))
+  for (const auto& triangles : partTriangles)
   {
-    parts.push_back(indexPart(mesh.triangles, mesh.pointCount(), triangles));
+    parts.push_back(indexPart(whole, pointCount, triangles));
   }
   return parts;
+}
+
+std::vector<PartIndex> indexParts(const SegmentedMesh& mesh, const std::string& what)
+{
+  return indexParts(mesh.triangles, mesh.pointCount(), trianglesOfParts(mesh.partOfTriangle, what));
 }
 
 std::vector<std::vector<int>> partLandmarkSets(const SegmentedMesh& mesh)

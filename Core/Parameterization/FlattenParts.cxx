@@ -40,11 +40,7 @@ FlattenedParts flattenParts(const Points& position, const Triangles& triangles,
   const Indices& partOfTriangle, const ABFOptions& options)
 {
   const auto partTriangles = trianglesOfParts(partOfTriangle, "flattener input");
-  std::vector<PartIndex> parts;
-  for (const auto& rows : partTriangles)
-  {
-    parts.push_back(indexPart(triangles, static_cast<int>(position.rows()), rows));
-  }
+  const auto parts = indexParts(triangles, static_cast<int>(position.rows()), partTriangles);
   FlattenedParts result;
   result.parts = flattenEach(position, parts, options);
   result.uv = Points2::Zero(position.rows(), 2);

@@ -295,9 +295,10 @@ vtkDataArray* mapArray(
   return array;
 }
 
+/// Stage 2's fields, over `mesh` as read from the points: those are planar.
 void readFlattening(vtkPolyData* polyData, const std::string& what, SegmentedMesh& mesh)
 {
-  mesh.planar = planarPoints(polyData);
+  mesh.planar = mesh.position.leftCols<2>();
   mesh.position = rows3(required(
     {polyData->GetPointData(), "point", mesh.pointCount()}, Position3D, 3, what, flattener));
   vtkFieldData* field = polyData->GetFieldData();

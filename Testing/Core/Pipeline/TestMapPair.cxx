@@ -19,12 +19,6 @@ double diagonal(const TriangleMesh& mesh)
   return (mesh.points.colwise().maxCoeff() - mesh.points.colwise().minCoeff()).norm();
 }
 
-/// The point of `map` at cut-mesh point v of the side it maps.
-Eigen::RowVector3d image(const PointMap& map, int v)
-{
-  return map.point.row(v);
-}
-
 struct BearPair
 {
   TriangleMesh source = dt::cgalMesh("bear");
@@ -80,7 +74,7 @@ TEST(MapPair, LandmarksLandOnTheirPartners)
       target.landmarkOfPoint.data(), target.landmarkOfPoint.data() + target.pointCount(), landmark);
     ASSERT_NE(partner, target.landmarkOfPoint.data() + target.pointCount());
     const auto t = static_cast<int>(partner - target.landmarkOfPoint.data());
-    EXPECT_LT((image(result.source.map, v) - target.position.row(t)).norm(), tolerance)
+    EXPECT_LT((result.source.map.point.row(v) - target.position.row(t)).norm(), tolerance)
       << source.landmarkNames[landmark];
     ++checked;
   }
@@ -101,7 +95,7 @@ TEST(MapPair, TheMapAndItsInverseComposeToNearlyTheIdentity)
     Eigen::RowVector3d back = Eigen::RowVector3d::Zero();
     for (int k = 0; k < 3; ++k)
     {
-      back += forward.inputBarycentric(v, k) * image(backward, pair.target.triangles(t, k));
+      back += forward.inputBarycentric(v, k) * backward.point.row(pair.target.triangles(t, k));
     }
     roundTrip.push_back((back - pair.source.points.row(v)).norm() / diagonal(pair.source));
   }

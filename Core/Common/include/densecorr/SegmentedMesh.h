@@ -110,6 +110,11 @@ struct PartIndex
 /// The part made of rows `triangles` of `whole` (a mesh of `pointCount` points).
 PartIndex indexPart(const Triangles& whole, int pointCount, const std::vector<int>& triangles);
 
+/// Every part of `whole` (a mesh of `pointCount` points), given each part's
+/// rows (trianglesOfParts), in part order.
+std::vector<PartIndex> indexParts(
+  const Triangles& whole, int pointCount, const std::vector<std::vector<int>>& partTriangles);
+
 /// Every part of `mesh`, in part order.
 std::vector<PartIndex> indexParts(const SegmentedMesh& mesh, const std::string& what);
 

@@ -30,7 +30,7 @@ namespace densecorr::app
 
 const char* const benchmarkUsage =
   "usage: densecorr benchmark [--size small|full] [--output DIR] [--table FILE.md|FILE.csv]\n"
-  "                           [--sample 1000] [--verbose]\n"
+  "                           [--sample 1000] [--refine] [--verbose]\n"
   "\n"
   "Runs the suite of 'densecorr suite': writes each case, maps it as 'densecorr map'\n"
   "does, evaluates the mapping as 'densecorr evaluate --ground-truth' does, and prints\n"
@@ -40,7 +40,8 @@ const char* const benchmarkUsage =
   "area)). The target: a mean ground-truth error under 0.02 and no flipped triangle.\n"
   "--output DIR keeps every case (DIR/CASE/ as 'densecorr suite' writes it, with map/\n"
   "and evaluation/); without it the cases go to a temporary directory, removed at the\n"
-  "end. --table also writes the table, as Markdown (.md) or CSV (.csv). --verbose shows\n"
+  "end. --refine maps with 'densecorr map --refine'. --table also writes the table, as Markdown "
+  "(.md) or CSV (.csv). --verbose shows\n"
   "map's and evaluate's own summaries. A case that fails is reported in the table and\n"
   "the others still run; the exit status is then 1.\n";
 
@@ -49,8 +50,8 @@ namespace
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-constexpr std::array<const char*, 5> stageColumns = {
-  "cut", "flatten", "boundary", "cage", "extract"};
+constexpr std::array<const char*, 6> stageColumns = {
+  "cut", "flatten", "boundary", "cage", "refine", "extract"};
 
 /// What the table shows of one case.
 struct CaseResult
@@ -91,8 +92,10 @@ int stageColumn(int stage)
       return 2;
     case vtkDCDenseCorrespondence::CAGE_DEFORMATION:
       return 3;
-    default:
+    case vtkDCDenseCorrespondence::MAP_REFINEMENT:
       return 4;
+    default:
+      return 5;
   }
 }
 
@@ -141,6 +144,7 @@ struct BenchmarkOptions
 {
   /// --sample, as evaluate takes it.
   std::string sample;
+  bool refine = false;
   bool verbose = false;
 };
 
@@ -152,9 +156,13 @@ void measure(const SuiteCaseFiles& files, const std::filesystem::path& directory
   const QuietOutput quiet(!options.verbose);
   const std::filesystem::path map = directory / "map";
   const std::filesystem::path evaluation = directory / "evaluation";
-  result.mapSeconds = timed(runMap,
-    {files.source.string(), files.target.string(), "--landmarks", files.landmarks.string(),
-      "--output", map.string()});
+  std::vector<std::string> mapArguments = {files.source.string(), files.target.string(),
+    "--landmarks", files.landmarks.string(), "--output", map.string()};
+  if (options.refine)
+  {
+    mapArguments.push_back("--refine");
+  }
+  result.mapSeconds = timed(runMap, mapArguments);
   result.evaluateSeconds = timed(runEvaluate,
     {"--mapping", map.string(), "--landmarks", files.landmarks.string(), "--ground-truth",
       files.groundTruth.string(), "--sample", options.sample, "--output", evaluation.string()});
@@ -222,7 +230,7 @@ std::string markdownTable(const std::vector<CaseResult>& results)
 {
   std::ostringstream out;
   out << "| case | vertices (source / target) | genus | landmarks (paths) | map s: cut / flatten "
-         "/ boundary / cage / extract | evaluate s | flipped | isopoint error (mean) | "
+         "/ boundary / cage / refine / extract | evaluate s | flipped | isopoint error (mean) | "
          "ground-truth error (mean / p90) | target met |\n"
       << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CaseResult& r : results)
@@ -357,14 +365,14 @@ private:
 
 int runBenchmark(const std::vector<std::string>& args)
 {
-  const CommandLine line(args, {"size", "output", "table", "sample"}, {"verbose"});
+  const CommandLine line(args, {"size", "output", "table", "sample"}, {"refine", "verbose"});
   if (!line.positional().empty())
   {
     throw UsageError{"unexpected argument '" + line.positional().front() + "'"};
   }
   const BenchmarkOptions options{
     std::to_string(line.integer("sample", 1000, 0, std::numeric_limits<int>::max())),
-    line.has("verbose")};
+    line.has("refine"), line.has("verbose")};
   const std::string table = line.value("table", "");
   const std::string extension = std::filesystem::path(table).extension().string();
   if (!table.empty() && extension != ".md" && extension != ".csv")

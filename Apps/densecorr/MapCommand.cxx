@@ -84,6 +84,37 @@ int flippedTriangles(vtkPolyData* planar)
     densecorr::vtk::planarPoints(planar));
 }
 
+/// The map refinement's distortion figures of tuple p of the arrays named
+/// `prefix` + figure + `suffix` (vtkDCSchema.h), keyed in snake case.
+json distortionReport(vtkFieldData* field, const std::string& prefix, const char* suffix, int p)
+{
+  static const char* const keys[] = {"energy", "area_distortion_mean", "area_distortion_p90",
+    "conformal_distortion_mean", "conformal_distortion_p90"};
+  json figures = json::object();
+  int k = 0;
+  for (const auto& figure : schema::distortionFigures)
+  {
+    figures[keys[k++]] =
+      field->GetArray((prefix + figure.name + suffix).c_str())->GetComponent(p, 0);
+  }
+  return figures;
+}
+
+/// Before and after the refinement: of part p, or of the whole mesh (p < 0).
+json refinementReport(vtkPolyData* refined, int p)
+{
+  vtkFieldData* field = refined->GetFieldData();
+  const std::string prefix = p < 0 ? "" : schema::PartPrefix;
+  json figures = p < 0
+    ? json::object()
+    : partFigures(refined, p,
+        {{schema::PartRefined, "refined"}, {schema::PartRefinementIterations, "iterations"},
+          {schema::PartRefinementSeconds, "seconds"}});
+  figures["before"] = distortionReport(field, prefix, schema::BeforeSuffix, std::max(p, 0));
+  figures["after"] = distortionReport(field, prefix, schema::AfterSuffix, std::max(p, 0));
+  return figures;
+}
+
 json partsReport(vtkDCDenseCorrespondence* job)
 {
   vtkPolyData* segmented = job->GetSegmentedSource();
@@ -125,6 +156,8 @@ json partsReport(vtkDCDenseCorrespondence* job)
         {schema::PartCageFlipped, "flipped"}, {schema::PartCageConverged, "converged"},
         {schema::PartLandmarkResidualBefore, "landmark_residual_before"},
         {schema::PartLandmarkResidualAfter, "landmark_residual_after"}});
+    part["refinement"] =
+      job->GetRefine() ? refinementReport(aligned, static_cast<int>(p)) : json(nullptr);
     parts.push_back(part);
   }
   return parts;
@@ -156,6 +189,9 @@ json parametersReport(vtkDCDenseCorrespondence* job)
     {"snap", job->GetSnap()}, {"maximum_iterations", job->GetMaximumIterations()},
     {"minimum_angle", job->GetMinimumAngle()}, {"maximum_angle", job->GetMaximumAngle()},
     {"reference", references[job->GetReference()]}, {"maximum_steps", job->GetMaximumSteps()},
+    {"refine", job->GetRefine()},
+    {"refinement_maximum_iterations", job->GetRefinementMaximumIterations()},
+    {"refinement_relative_decrease", job->GetRefinementRelativeDecrease()},
     {"outside_tolerance",
       job->GetOutsideTolerance() == VTK_DOUBLE_MAX ? json("off")
                                                    : json(job->GetOutsideTolerance())}};
@@ -187,6 +223,8 @@ json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double secon
     {"target", meshReport(line.positional()[1], job->GetTargetOutput(), job->GetAlignedTarget())},
     {"landmarks", line.required("landmarks")}, {"parameters", parametersReport(job)},
     {"stages", stages}, {"total_seconds", seconds}, {"parts", partsReport(job)},
+    {"map_refinement",
+      job->GetRefine() ? refinementReport(job->GetAlignedSource(), -1) : json(nullptr)},
     {"flipped_triangles",
       {{"source", flippedTriangles(job->GetAlignedSource())},
         {"target", flippedTriangles(job->GetAlignedTarget())}}},
@@ -223,7 +261,7 @@ int runMap(const std::vector<std::string>& args)
   const CommandLine line(args,
     join({{"landmarks", "output"}, CutOptions::options, FlattenOptions::options,
       AlignOptions::options}),
-    join({{"pictures"}, CutOptions::flags}));
+    join({{"pictures"}, CutOptions::flags, AlignOptions::flags}));
   // Every option is checked before any work.
   const CutOptions cut(line);
   const FlattenOptions flatten(line);
@@ -256,6 +294,9 @@ int runMap(const std::vector<std::string>& args)
   job->SetMaximumAngle(flatten.maximumAngle);
   job->SetReference(align.reference);
   job->SetMaximumSteps(align.maximumSteps);
+  job->SetRefine(align.refine);
+  job->SetRefinementMaximumIterations(align.refinementMaximumIterations);
+  job->SetRefinementRelativeDecrease(align.refinementRelativeDecrease);
   job->SetOutsideTolerance(align.outsideTolerance);
   Progress progress;
   progress.watch(job, "mapping");

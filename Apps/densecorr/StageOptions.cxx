@@ -4,6 +4,8 @@
 #include "vtkDCABFFlattener.h"
 #include "vtkDCBoundaryTransfer.h"
 #include "vtkDCCageDeformer.h"
+#include "vtkDCDenseCorrespondence.h"
+#include "vtkDCMapRefiner.h"
 #include "vtkDCPathCutter.h"
 
 #include <vtkNew.h>
@@ -58,14 +60,24 @@ void FlattenOptions::applyTo(vtkDCABFFlattener* flattener) const
   flattener->SetMaximumAngle(this->maximumAngle);
 }
 
-const std::set<std::string> AlignOptions::options = {
-  "reference", "maximum-steps", "outside-tolerance"};
+const std::set<std::string> AlignOptions::options = {"reference", "maximum-steps",
+  "refinement-maximum-iterations", "refinement-relative-decrease", "outside-tolerance"};
+const std::set<std::string> AlignOptions::flags = {"refine", "no-refine"};
 AlignOptions::AlignOptions(const CommandLine& line)
   : outsideTolerance(VTK_DOUBLE_MAX)
 {
   vtkNew<vtkDCCageDeformer> defaults;
   this->maximumSteps = line.integer("maximum-steps", defaults->GetMaximumSteps(),
     defaults->GetMaximumStepsMinValue(), defaults->GetMaximumStepsMaxValue());
+  vtkNew<vtkDCDenseCorrespondence> job;
+  this->refine = line.toggle("refine", job->GetRefine());
+  vtkNew<vtkDCMapRefiner> refiner;
+  this->refinementMaximumIterations =
+    line.integer("refinement-maximum-iterations", refiner->GetMaximumIterations(),
+      refiner->GetMaximumIterationsMinValue(), refiner->GetMaximumIterationsMaxValue());
+  this->refinementRelativeDecrease =
+    line.real("refinement-relative-decrease", refiner->GetRelativeDecrease(),
+      refiner->GetRelativeDecreaseMinValue(), refiner->GetRelativeDecreaseMaxValue());
   const std::string reference =
     line.choice("reference", {"lower-distortion", "source", "target"}, "lower-distortion");
   this->reference = reference == "source" ? vtkDCBoundaryTransfer::SOURCE

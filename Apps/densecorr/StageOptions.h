@@ -36,12 +36,20 @@ class vtkDCPathCutter;
   "  --minimum-angle DEG    smallest optimal angle ABF++ aims at, 0 to 60 (default 1)\n"           \
   "  --maximum-angle DEG    largest optimal angle, 60 to 180 (default 179)\n"
 #define DENSECORR_ALIGN_OPTIONS_HELP                                                               \
-  "align options (vtkDCBoundaryTransfer, vtkDCCageDeformer):\n"                                    \
+  "align options (vtkDCBoundaryTransfer, vtkDCCageDeformer, vtkDCMapRefiner):\n"                   \
   "  --reference lower-distortion|source|target\n"                                                 \
   "                         which flattening of each pair of parts gives the\n"                    \
   "                         boundary (default lower-distortion)\n"                                 \
   "  --maximum-steps N      most steps of the cage deformation per part, 1 to\n"                   \
   "                         1000000 (default 2000)\n"                                              \
+  "  --refine, --no-refine  lower each part's isometric distortion after the cage,\n"              \
+  "                         fold-free, boundaries and landmarks fixed; or not\n"                   \
+  "                         (default: not)\n"                                                      \
+  "  --refinement-maximum-iterations N\n"                                                          \
+  "                         Newton steps per part, 1 to 1000 (default 20)\n"                       \
+  "  --refinement-relative-decrease X\n"                                                           \
+  "                         stop a part once a step removes less than this fraction\n"             \
+  "                         of its energy, 0 to 1 (default 0.001)\n"                               \
   "correspondence options (vtkDCCorrespondenceExtractor):\n"                                       \
   "  --outside-tolerance X|off\n"                                                                  \
   "                         fail when an interior point falls more than X (relative\n"             \
@@ -80,16 +88,20 @@ struct FlattenOptions
 };
 
 /// The alignment's and the extraction's parameters (vtkDCBoundaryTransfer,
-/// vtkDCCageDeformer, vtkDCCorrespondenceExtractor), as `densecorr map`
-/// takes them.
+/// vtkDCCageDeformer, vtkDCMapRefiner, vtkDCCorrespondenceExtractor), as
+/// `densecorr map` takes them.
 struct AlignOptions
 {
   int reference;
   int maximumSteps;
+  bool refine;
+  int refinementMaximumIterations;
+  double refinementRelativeDecrease;
   /// VTK_DOUBLE_MAX, the composite's default, is off.
   double outsideTolerance;
 
   static const std::set<std::string> options;
+  static const std::set<std::string> flags;
   explicit AlignOptions(const CommandLine& line);
 };
 

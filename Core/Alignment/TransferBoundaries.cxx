@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/TransferBoundaries.h"
 
+#include "GatheredPart.h"
+
 #include "densecorr/BoundaryTransfer.h"
 #include "densecorr/Parallel.h"
 
@@ -51,24 +53,6 @@ bool targetIsReference(ReferenceRule rule, const Side& source, int p, const Side
   }
   return target.mesh.partStretchLinf[q] < source.mesh.partStretchLinf[p];
 }
-
-/// One part's points, gathered from its side, for a densecorr::FlatPart.
-struct GatheredPart
-{
-  GatheredPart(const Side& side, int part)
-    : positions(side.parts[part].gather(side.mesh.position))
-    , uv(side.parts[part].gather(side.mesh.planar))
-    , landmark(side.parts[part].gather(side.mesh.landmarkOfPoint))
-    , triangles(side.parts[part].triangles)
-  {
-  }
-  FlatPart view() const { return {positions, uv, triangles, landmark}; }
-
-  const Points positions;
-  const Points2 uv;
-  const Indices landmark;
-  const Triangles& triangles;
-};
 
 /// Writes pair p's result into both sides and their tables.
 void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result, Side& source,
@@ -121,8 +105,10 @@ TransferBoundariesResult transferBoundaries(SegmentedMesh& source, SegmentedMesh
     {
       const int q = pairing.targetOfSource[p];
       fromTarget[p] = targetIsReference(rule, sourceSide, p, targetSide, q);
-      const GatheredPart reference(fromTarget[p] ? targetSide : sourceSide, fromTarget[p] ? q : p);
-      const GatheredPart moving(fromTarget[p] ? sourceSide : targetSide, fromTarget[p] ? p : q);
+      const Side& referenceSide = fromTarget[p] ? targetSide : sourceSide;
+      const Side& movingSide = fromTarget[p] ? sourceSide : targetSide;
+      const GatheredPart reference(referenceSide.mesh, referenceSide.parts[fromTarget[p] ? q : p]);
+      const GatheredPart moving(movingSide.mesh, movingSide.parts[fromTarget[p] ? p : q]);
       try
       {
         results[p] = transferBoundary(reference.view(), moving.view(), source.landmarkNames);

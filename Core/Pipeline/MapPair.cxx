@@ -9,13 +9,14 @@ namespace densecorr
 const char* mapStageName(MapStage stage)
 {
   static const char* const names[mapStageCount] = {"cut source", "cut target", "flatten source",
-    "flatten target", "boundary transfer", "cage deformation", "correspondence extraction"};
+    "flatten target", "boundary transfer", "cage deformation", "map refinement",
+    "correspondence extraction"};
   return names[static_cast<int>(stage)];
 }
 
 double mapStageWeight(MapStage stage)
 {
-  static const double weights[mapStageCount] = {0.08, 0.08, 0.3, 0.3, 0.08, 0.08, 0.08};
+  static const double weights[mapStageCount] = {0.07, 0.07, 0.28, 0.28, 0.07, 0.07, 0.1, 0.06};
   return weights[static_cast<int>(stage)];
 }
 
@@ -137,6 +138,17 @@ MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
       return deformByCages(from, to, result.pairing, cage);
     });
   stages.warn(MapStage::CageDeformation, result.cages.warnings);
+  if (options.refine)
+  {
+    result.refinement = stages.run(MapStage::MapRefinement,
+      [&](const auto& progress)
+      {
+        MapRefinementOptions refinement = options.refinement;
+        refinement.progress = progress;
+        return refineMaps(from, to, result.pairing, refinement);
+      });
+    stages.warn(MapStage::MapRefinement, result.refinement.warnings);
+  }
   auto correspondence = stages.run(MapStage::CorrespondenceExtraction,
     [&](const auto& progress)
     {

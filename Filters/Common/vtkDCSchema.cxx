@@ -492,6 +492,54 @@ void writeCageTable(const CageTable& table, vtkFieldData* field)
   field->AddArray(doubleArray(PartLandmarkResidualAfter, table.residualAfter));
 }
 
+namespace
+{
+/// The distortion figures of `before` and `after` (one per tuple) as field
+/// arrays named `prefix` + figure + Before or After.
+void addDistortionFigures(const std::vector<MapDistortion>& before,
+  const std::vector<MapDistortion>& after, const std::string& prefix, vtkFieldData* field)
+{
+  for (const auto& [name, value] : distortionFigures)
+  {
+    for (const auto* figures : {&before, &after})
+    {
+      Eigen::VectorXd values(static_cast<Eigen::Index>(figures->size()));
+      for (std::size_t p = 0; p < figures->size(); ++p)
+      {
+        values[static_cast<Eigen::Index>(p)] = (*figures)[p].*value;
+      }
+      const char* suffix = figures == &before ? BeforeSuffix : AfterSuffix;
+      field->AddArray(doubleArray((prefix + name + suffix).c_str(), values));
+    }
+  }
+}
+} // namespace
+
+void writeMapRefinement(const RefineMapsResult& result, vtkPolyData* output)
+{
+  output->GetCellData()->AddArray(doubleArray(MapEnergy, result.after.energy));
+  output->GetCellData()->AddArray(doubleArray(MapLogAreaScale, result.after.logAreaScale));
+  output->GetCellData()->AddArray(doubleArray(MapConformalDistortion, result.after.conformal));
+  const auto parts = static_cast<Eigen::Index>(result.parts.size());
+  Indices refined(parts), iterations(parts);
+  Eigen::VectorXd seconds(parts);
+  std::vector<MapDistortion> before, after;
+  for (Eigen::Index p = 0; p < parts; ++p)
+  {
+    refined[p] = result.parts[p].refined ? 1 : 0;
+    iterations[p] = result.parts[p].iterations;
+    seconds[p] = result.parts[p].seconds;
+    before.push_back(result.parts[p].before);
+    after.push_back(result.parts[p].after);
+  }
+  vtkFieldData* field = output->GetFieldData();
+  field->AddArray(intArray(PartRefined, refined));
+  field->AddArray(intArray(PartRefinementIterations, iterations));
+  field->AddArray(doubleArray(PartRefinementSeconds, seconds));
+  addDistortionFigures(before, after, PartPrefix, field);
+  addDistortionFigures({result.before.summary()}, {result.after.summary()}, "", field);
+}
+
 void writeSegmentedMesh(const SegmentedMesh& mesh, vtkPolyData* output, bool withStageArrays)
 {
   setPlanarPoints(output, mesh.planar);

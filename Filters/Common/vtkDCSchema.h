@@ -16,6 +16,7 @@
 #include "densecorr/FlattenParts.h"
 #include "densecorr/Isopoints.h"
 #include "densecorr/PartPairing.h"
+#include "densecorr/RefineMaps.h"
 #include "densecorr/SegmentMesh.h"
 #include "densecorr/TransferBoundaries.h"
 
@@ -99,6 +100,25 @@ inline constexpr char PartLandmarkResidualBefore[] = "PartLandmarkResidualBefore
 inline constexpr char PartLandmarkResidualAfter[] = "PartLandmarkResidualAfter";
 ///@}
 ///@{
+/// Stage 4b, the map refinement (source only): cell arrays, per part field
+/// arrays, and the distortion figures per part (`Part` prefix, one tuple per
+/// part) and for the whole mesh (no prefix, one tuple), each with a Before
+/// and an After suffix.
+inline constexpr char MapEnergy[] = "MapEnergy";
+inline constexpr char MapLogAreaScale[] = "MapLogAreaScale";
+inline constexpr char MapConformalDistortion[] = "MapConformalDistortion";
+inline constexpr char PartRefined[] = "PartRefined";
+inline constexpr char PartRefinementIterations[] = "PartRefinementIterations";
+inline constexpr char PartRefinementSeconds[] = "PartRefinementSeconds";
+inline constexpr char PartPrefix[] = "Part";
+inline constexpr char MapAreaDistortionMean[] = "MapAreaDistortionMean";
+inline constexpr char MapAreaDistortionP90[] = "MapAreaDistortionP90";
+inline constexpr char MapConformalDistortionMean[] = "MapConformalDistortionMean";
+inline constexpr char MapConformalDistortionP90[] = "MapConformalDistortionP90";
+inline constexpr char BeforeSuffix[] = "Before";
+inline constexpr char AfterSuffix[] = "After";
+///@}
+///@{
 /// Stage 5, the public map (docs/FORMATS.md): point arrays named after the
 /// other side ("Target" on the source's output, "Source" on the target's),
 /// and the extraction's counts.
@@ -157,6 +177,21 @@ DENSECORRCOMMON_EXPORT void writeBoundaryTransfer(
 
 /// Stage 4's table on the source.
 DENSECORRCOMMON_EXPORT void writeCageTable(const CageTable& table, vtkFieldData* field);
+
+/// The names of the figures of densecorr::MapDistortion, as above.
+struct DistortionFigure
+{
+  const char* name;
+  double MapDistortion::*value;
+};
+inline constexpr DistortionFigure distortionFigures[] = {{MapEnergy, &MapDistortion::energy},
+  {MapAreaDistortionMean, &MapDistortion::areaMean},
+  {MapAreaDistortionP90, &MapDistortion::areaP90},
+  {MapConformalDistortionMean, &MapDistortion::conformalMean},
+  {MapConformalDistortionP90, &MapDistortion::conformalP90}};
+
+/// Stage 4b's arrays on the source.
+DENSECORRCOMMON_EXPORT void writeMapRefinement(const RefineMapsResult& result, vtkPolyData* output);
 
 /// The planar points of `mesh` on `output`, and, when `withStageArrays`,
 /// every array of stages 1 and 2 that a point or triangle has (for a mesh

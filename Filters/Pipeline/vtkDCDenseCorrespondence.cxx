@@ -5,6 +5,7 @@
 #include "vtkDCBoundaryTransfer.h"
 #include "vtkDCCageDeformer.h"
 #include "vtkDCCorrespondenceExtractor.h"
+#include "vtkDCMapRefiner.h"
 #include "vtkDCPathCutter.h"
 
 #include "densecorr/MapPair.h"
@@ -31,6 +32,7 @@ struct vtkDCDenseCorrespondence::Internals
   vtkNew<vtkDCABFFlattener> FlattenTarget;
   vtkNew<vtkDCBoundaryTransfer> Transfer;
   vtkNew<vtkDCCageDeformer> Cage;
+  vtkNew<vtkDCMapRefiner> Refiner;
   vtkNew<vtkDCCorrespondenceExtractor> Extractor;
   vtkNew<vtkCallbackCommand> Progress;
   vtkNew<vtkCallbackCommand> Warnings;
@@ -47,8 +49,23 @@ struct vtkDCDenseCorrespondence::Internals
     this->Transfer->SetTargetConnection(this->FlattenTarget->GetOutputPort());
     this->Cage->SetSourceConnection(this->Transfer->GetOutputPort(0));
     this->Cage->SetTargetConnection(this->Transfer->GetOutputPort(1));
-    this->Extractor->SetInputConnection(0, this->Cage->GetOutputPort(0));
-    this->Extractor->SetInputConnection(1, this->Cage->GetOutputPort(1));
+    this->Refiner->SetSourceConnection(this->Cage->GetOutputPort(0));
+    this->Refiner->SetTargetConnection(this->Cage->GetOutputPort(1));
+  }
+
+  /// The stage whose outputs the extractor reads.
+  vtkDCPairAlgorithm* aligned(bool refine) const
+  {
+    return refine ? static_cast<vtkDCPairAlgorithm*>(this->Refiner)
+                  : static_cast<vtkDCPairAlgorithm*>(this->Cage);
+  }
+
+  void connectExtractor(bool refine)
+  {
+    for (int port = 0; port < 2; ++port)
+    {
+      this->Extractor->SetInputConnection(port, this->aligned(refine)->GetOutputPort(port));
+    }
   }
 
   /// Updates stage s and times it.
@@ -63,7 +80,8 @@ struct vtkDCDenseCorrespondence::Internals
   vtkDCAlgorithm* stage(int s) const
   {
     const std::array<vtkDCAlgorithm*, NUMBER_OF_STAGES> stages = {this->CutSource, this->CutTarget,
-      this->FlattenSource, this->FlattenTarget, this->Transfer, this->Cage, this->Extractor};
+      this->FlattenSource, this->FlattenTarget, this->Transfer, this->Cage, this->Refiner,
+      this->Extractor};
     return stages[s];
   }
 };
@@ -145,11 +163,11 @@ vtkPolyData* vtkDCDenseCorrespondence::GetFlatTarget()
 }
 vtkPolyData* vtkDCDenseCorrespondence::GetAlignedSource()
 {
-  return this->Stages->Cage->GetOutput(0);
+  return this->Stages->aligned(this->Refine)->GetOutput(0);
 }
 vtkPolyData* vtkDCDenseCorrespondence::GetAlignedTarget()
 {
-  return this->Stages->Cage->GetOutput(1);
+  return this->Stages->aligned(this->Refine)->GetOutput(1);
 }
 
 void vtkDCDenseCorrespondence::ExecuteData(
@@ -186,12 +204,19 @@ void vtkDCDenseCorrespondence::ExecuteData(
   }
   stages.Transfer->SetReference(this->Reference);
   stages.Cage->SetMaximumSteps(this->MaximumSteps);
+  stages.Refiner->SetMaximumIterations(this->RefinementMaximumIterations);
+  stages.Refiner->SetRelativeDecrease(this->RefinementRelativeDecrease);
+  stages.connectExtractor(this->Refine);
   stages.Extractor->SetOutsideTolerance(this->OutsideTolerance);
   stages.Seconds.fill(0.0);
   // One stage at a time: the flattener's sparse Cholesky already keeps the
   // cores busy (OpenBLAS), and two side by side were measured slower.
   for (int s = 0; s < NUMBER_OF_STAGES; ++s)
   {
+    if (s == MAP_REFINEMENT && !this->Refine)
+    {
+      continue;
+    }
     this->CheckAbortOrThrow();
     stages.Running = s;
     stages.stage(s)->SetAbortExecute(0);
@@ -272,6 +297,9 @@ void vtkDCDenseCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
   static const char* const references[] = {"lower distortion", "source", "target"};
   os << indent << "Reference: " << references[this->Reference] << "\n";
   os << indent << "MaximumSteps: " << this->MaximumSteps << "\n";
+  os << indent << "Refine: " << (this->Refine ? "on" : "off") << "\n";
+  os << indent << "RefinementMaximumIterations: " << this->RefinementMaximumIterations << "\n";
+  os << indent << "RefinementRelativeDecrease: " << this->RefinementRelativeDecrease << "\n";
   os << indent << "OutsideTolerance: ";
   if (this->OutsideTolerance == VTK_DOUBLE_MAX)
   {

@@ -6,7 +6,8 @@
  * Runs stages 1-5 on the source (input 0) and the target (input 1) with the
  * landmarks and closed paths of LandmarkFileName: vtkDCPathCutter on each
  * side, vtkDCABFFlattener on each side, vtkDCBoundaryTransfer,
- * vtkDCCageDeformer and vtkDCCorrespondenceExtractor. Output 0 is the source
+ * vtkDCCageDeformer, vtkDCMapRefiner (when Refine is on) and
+ * vtkDCCorrespondenceExtractor. Output 0 is the source
  * mapped to the target and output 1 the target mapped to the source, exactly
  * as FORMATS.md describes `source_to_target.vtp` and `target_to_source.vtp`.
  * Progress runs across the stages; GetStageSeconds() tells where the time
@@ -116,6 +117,24 @@ public:
   ///@}
 
   ///@{
+  /// Refine (vtkDCMapRefiner): lower each part's isometric distortion after
+  /// the cage (default off: on the suite it raises the ground-truth error of
+  /// more pairs than it lowers; docs/METHOD.md, stage 4b).
+  vtkSetMacro(Refine, bool);
+  vtkGetMacro(Refine, bool);
+  vtkBooleanMacro(Refine, bool);
+  ///@}
+
+  ///@{
+  /// Refine: most Newton steps per part (default 20), and the fraction of
+  /// energy a step must remove to go on (default 1e-3).
+  vtkSetClampMacro(RefinementMaximumIterations, int, 1, 1000);
+  vtkGetMacro(RefinementMaximumIterations, int);
+  vtkSetClampMacro(RefinementRelativeDecrease, double, 0.0, 1.0);
+  vtkGetMacro(RefinementRelativeDecrease, double);
+  ///@}
+
+  ///@{
   /// Correspondence (vtkDCCorrespondenceExtractor): how far outside its
   /// partner part an interior point may fall, relative to the part's planar
   /// bounding-box diagonal, before the update fails. The default here is
@@ -129,9 +148,9 @@ public:
   ///@}
 
   /// The steps the job runs and times, in order (densecorr::MapStage's):
-  /// stages 1 and 2 of docs/ARCHITECTURE.md once per side, then stages 3, 4
-  /// and 5. These are slots for GetStageSeconds() and GetStage(), not the
-  /// stage numbers.
+  /// stages 1 and 2 of docs/ARCHITECTURE.md once per side, then stages 3, 4,
+  /// 4b (0 seconds when Refine is off) and 5. These are slots for GetStageSeconds() and GetStage(),
+  /// not the stage numbers.
   enum Stage
   {
     CUT_SOURCE = 0,
@@ -140,6 +159,7 @@ public:
     FLATTEN_TARGET,
     BOUNDARY_TRANSFER,
     CAGE_DEFORMATION,
+    MAP_REFINEMENT,
     EXTRACTION,
     NUMBER_OF_STAGES
   };
@@ -154,7 +174,8 @@ public:
 
   ///@{
   /// Intermediate results of the last update (empty before one): the
-  /// segmented meshes, the flattenings, the aligned flattenings.
+  /// segmented meshes, the flattenings, the aligned flattenings (the
+  /// refiner's output when Refine is on, else the cage deformer's).
   vtkPolyData* GetSegmentedSource();
   vtkPolyData* GetSegmentedTarget();
   vtkPolyData* GetSourcePaths();
@@ -192,6 +213,9 @@ private:
   double MaximumAngle = 179.0;
   int Reference = vtkDCBoundaryTransfer::LOWER_DISTORTION;
   int MaximumSteps = 2000;
+  bool Refine = false;
+  int RefinementMaximumIterations = 20;
+  double RefinementRelativeDecrease = 1e-3;
   double OutsideTolerance = VTK_DOUBLE_MAX;
 };
 

@@ -79,7 +79,8 @@ class StageOptionsTest(ScratchTest):
                        "--fill-holes, --no-fill-holes", "--snap X", "--maximum-iterations N",
                        "--minimum-angle DEG", "--maximum-angle DEG",
                        "--reference lower-distortion|source|target", "--maximum-steps N",
-                       "--outside-tolerance X|off"):
+                       "--refine, --no-refine", "--refinement-maximum-iterations N",
+                       "--refinement-relative-decrease X", "--outside-tolerance X|off"):
             self.assertIn(option, usage)
         self.assertIn("--snap X", run("cut", "--help").stdout)
         self.assertIn("--maximum-angle DEG", run("flatten", "--help").stdout)
@@ -90,7 +91,10 @@ class StageOptionsTest(ScratchTest):
                              "--allow-non-disk-parts", "--no-fill-holes", "--snap", "0.05",
                              "--maximum-iterations", "0", "--minimum-angle", "5",
                              "--maximum-angle", "170", "--reference", "source",
-                             "--maximum-steps", "777", "--outside-tolerance", "0.5")
+                             "--maximum-steps", "777", "--refine",
+                             "--refinement-maximum-iterations", "7",
+                             "--refinement-relative-decrease", "0.25",
+                             "--outside-tolerance", "0.5")
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(os.path.join(output, "report.json")) as f:
             report = json.load(f)
@@ -98,7 +102,8 @@ class StageOptionsTest(ScratchTest):
             "geodesic_method": "edge-dijkstra", "allow_non_disk_parts": True,
             "fill_holes": False, "snap": 0.05, "maximum_iterations": 0, "minimum_angle": 5.0,
             "maximum_angle": 170.0, "reference": "source", "maximum_steps": 777,
-            "outside_tolerance": 0.5})
+            "refine": True, "refinement_maximum_iterations": 7,
+            "refinement_relative_decrease": 0.25, "outside_tolerance": 0.5})
         # What the stages did with them: no ABF++ iteration (so no part
         # converged), every boundary from the source.
         for part in report["parts"]:
@@ -106,6 +111,11 @@ class StageOptionsTest(ScratchTest):
                 self.assertEqual(part[side]["iterations"], 0)
                 self.assertFalse(part[side]["converged"])
             self.assertEqual(part["boundary_from"], "source")
+            self.assertLessEqual(part["refinement"]["iterations"], 7)
+            self.assertLessEqual(part["refinement"]["after"]["energy"],
+                                 part["refinement"]["before"]["energy"])
+        self.assertLessEqual(report["map_refinement"]["after"]["energy"],
+                             report["map_refinement"]["before"]["energy"])
 
     def test_map_defaults_in_the_report(self):
         output = self.path("map")
@@ -117,7 +127,8 @@ class StageOptionsTest(ScratchTest):
             "geodesic_method": "smooth", "allow_non_disk_parts": False, "fill_holes": True,
             "snap": 0.001, "maximum_iterations": 20, "minimum_angle": 1.0,
             "maximum_angle": 179.0, "reference": "lower-distortion", "maximum_steps": 2000,
-            "outside_tolerance": "off"})
+            "refine": False, "refinement_maximum_iterations": 20,
+            "refinement_relative_decrease": 0.001, "outside_tolerance": "off"})
         for part in report["parts"]:
             self.assertEqual(part["source_flattening"]["method"], "ABF++")
             self.assertTrue(part["source_flattening"]["converged"])

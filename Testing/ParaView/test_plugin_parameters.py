@@ -41,11 +41,12 @@ cutter = DCPathCutter(Input=source)
 flattener = DCABFFlattener(Input=cutter)
 transfer = DCBoundaryTransfer(Source=flattener, Target=flattener)
 cage = DCCageDeformer(Source=transfer, Target=transfer)
-extractor = DCCorrespondenceExtractor(Source=cage, Target=cage)
+refiner = DCMapRefiner(Source=cage, Target=cage)
+extractor = DCCorrespondenceExtractor(Source=refiner, Target=refiner)
 evaluator = DCIsopointEvaluator(SourceToTarget=extractor, TargetToSource=extractor)
 job = DCDenseCorrespondence(Source=source, Target=target)
 
-for proxy in (source, cutter, flattener, transfer, cage, extractor, evaluator, job):
+for proxy in (source, cutter, flattener, transfer, cage, refiner, extractor, evaluator, job):
     sm = proxy.SMProxy
     obj = proxy.GetClientSideObject()
     fresh = obj.NewInstance()  # the class's own defaults, not the XML's
@@ -92,15 +93,17 @@ check(groups == {
     "Cut": ["GeodesicMethod", "FillHoles", "AllowNonDiskParts", "Snap"],
     "Flatten": ["MaximumIterations", "MinimumAngle", "MaximumAngle"],
     "Align": ["Reference", "MaximumSteps"],
+    "Refine": ["Refine", "RefinementMaximumIterations", "RefinementRelativeDecrease"],
     "Correspondence": ["OutsideTolerance"]}, "composite's property groups: %s" % groups)
 for name in ("GeodesicMethod", "Reference"):
     check(sm.GetProperty(name).FindDomain("vtkSMEnumerationDomain") is not None,
           "composite %s is not an enumeration" % name)
 for name in ("AllowNonDiskParts", "Snap", "MaximumIterations", "MinimumAngle", "MaximumAngle",
-             "MaximumSteps", "OutsideTolerance"):
+             "MaximumSteps", "RefinementMaximumIterations", "RefinementRelativeDecrease",
+             "OutsideTolerance"):
     check(sm.GetProperty(name).GetPanelVisibility() == "advanced",
           "composite %s is not advanced" % name)
-for name in ("GeodesicMethod", "FillHoles", "Reference"):
+for name in ("GeodesicMethod", "FillHoles", "Reference", "Refine"):
     check(sm.GetProperty(name).GetPanelVisibility() != "advanced",
           "composite %s is advanced" % name)
 from vtkmodules.vtkCommonCore import VTK_DOUBLE_MAX  # noqa: E402
@@ -119,6 +122,9 @@ job.MinimumAngle = 5
 job.MaximumAngle = 170
 job.Reference = "Source"
 job.MaximumSteps = 777
+job.Refine = 1
+job.RefinementMaximumIterations = 7
+job.RefinementRelativeDecrease = 0.25
 job.OutsideTolerance = 0.5
 job.UpdatePipeline()
 composite = job.GetClientSideObject()
@@ -128,12 +134,18 @@ stages = {
     "GetFillHoles": (False, (0, 1)), "GetSnap": (0.05, (0, 1)),
     "GetMaximumIterations": (0, (2, 3)), "GetMinimumAngle": (5.0, (2, 3)),
     "GetMaximumAngle": (170.0, (2, 3)), "GetReference": (1, (4,)),
-    "GetMaximumSteps": (777, (5,)), "GetOutsideTolerance": (0.5, (6,))}
+    "GetMaximumSteps": (777, (5,)), "GetOutsideTolerance": (0.5, (7,))}
+refinement = {"GetMaximumIterations": 7, "GetRelativeDecrease": 0.25}
 for getter, (expected, indices) in stages.items():
     for s in indices:
         value = getattr(composite.GetStage(s), getter)()
         check(value == expected, "%s of %s: %r, expected %r"
               % (getter, composite.GetStageName(s), value, expected))
+for getter, expected in refinement.items():
+    value = getattr(composite.GetStage(composite.MAP_REFINEMENT), getter)()
+    check(value == expected, "%s of the map refinement: %r, expected %r" % (getter, value, expected))
+check(composite.GetAlignedSource().GetFieldData().GetArray("PartRefined") is not None,
+      "Refine on did not run the map refiner")
 iterations = composite.GetFlatSource().GetFieldData().GetArray("PartIterations")
 check(iterations is not None and iterations.GetRange() == (0.0, 0.0),
       "MaximumIterations 0 did not stop ABF++")

@@ -64,7 +64,8 @@ class MapTest(unittest.TestCase):
         with open(os.path.join(output, "report.json")) as f:
             report = json.load(f)
         self.assertEqual(report["format"], "densecorr-report")
-        self.assertEqual(len(report["stages"]), 7)
+        self.assertEqual(len(report["stages"]), 8)
+        self.assertIsNone(report["map_refinement"])
         self.assertEqual(len(report["parts"]), 2)
         self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
         for part in report["parts"]:

@@ -30,6 +30,9 @@ CHANGED = {
     "maximum_angle": (170.0, "GetMaximumAngle", 170.0, (Job.FLATTEN_SOURCE, Job.FLATTEN_TARGET)),
     "reference": ("source", "GetReference", Transfer.SOURCE, (Job.BOUNDARY_TRANSFER,)),
     "maximum_steps": (777, "GetMaximumSteps", 777, (Job.CAGE_DEFORMATION,)),
+    "refine": (True, "GetRefine", True, ()),
+    "refinement_maximum_iterations": (7, "GetRefinementMaximumIterations", 7, ()),
+    "refinement_relative_decrease": (0.25, "GetRefinementRelativeDecrease", 0.25, ()),
     "outside_tolerance": (0.5, "GetOutsideTolerance", 0.5, (Job.EXTRACTION,)),
 }
 
@@ -65,6 +68,13 @@ class ParametersTest(unittest.TestCase):
             self.assertEqual(vtk_to_numpy(field.GetArray("PartConverged")).tolist(), [0, 0])
         gave = vtk_to_numpy(job.GetAlignedSource().GetFieldData().GetArray("PartGaveBoundary"))
         self.assertEqual(gave.tolist(), [1, 1])
+        # The refinement's keywords reach the refiner under its own names, and it ran.
+        refiner = job.GetStage(Job.MAP_REFINEMENT)
+        self.assertEqual(refiner.GetMaximumIterations(), 7)
+        self.assertEqual(refiner.GetRelativeDecrease(), 0.25)
+        refined = job.GetAlignedSource().GetFieldData().GetArray("PartRefinementIterations")
+        self.assertIsNotNone(refined)
+        self.assertLessEqual(max(vtk_to_numpy(refined).tolist()), 7)
 
     def test_enum_values_as_constants_and_underscores(self):
         job = densecorr.dense_correspondence(*spheres(), PAIR_LANDMARKS,
@@ -85,7 +95,10 @@ class ParametersTest(unittest.TestCase):
                 ("reference", 7, "not 7"),
                 ("snap", 0.5, "from 0.0 to 0.3"),
                 ("maximum_iterations", -1, "from 0 to 1000"),
-                ("maximum_iterations", 2.5, "integers"),
+                ("maximum_iterations", 2.5, "an integer"),
+                ("refinement_maximum_iterations", 0, "from 1 to 1000"),
+                ("refinement_maximum_iterations", 2.5, "an integer"),
+                ("refinement_relative_decrease", 1.5, "from 0.0 to 1.0"),
                 ("minimum_angle", 61, "from 0.0 to 60.0"),
                 ("maximum_angle", 59, "from 60.0 to 180.0"),
                 ("maximum_steps", 0, "from 1 to 1000000"),

@@ -120,9 +120,17 @@ TEST(MapPair, TheAlignmentLeavesNoFoldAndEveryStageIsTimed)
   EXPECT_EQ(result.cages.table.flipped.sum(), 0);
   EXPECT_EQ(result.cages.table.interiorLandmarks.sum(), 1);
   EXPECT_EQ(result.source.map.closestCount, 0);
+  // Every stage that ran; the refinement is off by default.
   for (int s = 0; s < mapStageCount; ++s)
   {
-    EXPECT_GT(result.seconds[s], 0.0) << mapStageName(static_cast<MapStage>(s));
+    const auto stage = static_cast<MapStage>(s);
+    if (stage == MapStage::MapRefinement)
+    {
+      EXPECT_EQ(result.seconds[s], 0.0);
+      EXPECT_TRUE(result.refinement.parts.empty());
+      continue;
+    }
+    EXPECT_GT(result.seconds[s], 0.0) << mapStageName(stage);
   }
 }
 

@@ -7,6 +7,7 @@ paraview_add_plugin(DenseCorrespondence
     vtkDCABFFlattener.xml
     vtkDCBoundaryTransfer.xml
     vtkDCCageDeformer.xml
+    vtkDCMapRefiner.xml
     vtkDCCorrespondenceExtractor.xml
     vtkDCDenseCorrespondence.xml
     vtkDCIsopointEvaluator.xml)

@@ -5,7 +5,8 @@
                      long_help="Cuts both meshes along the closed paths of a landmark file, flattens every part with ABF++, aligns the flattenings and reads the map off them, both ways.">
         Runs every stage of densecorr on a source and a target mesh with the landmarks and closed
         paths of a landmark file: the path cutter on both, the ABF++ flattener on both, the
-        boundary transfer, the cage deformer and the correspondence extractor. The first output is
+        boundary transfer, the cage deformer, the map refiner (when Refine is on) and the
+        correspondence extractor. The first output is
         the source mesh with the point arrays TargetCellId, TargetBarycentric and TargetPoint (its
         image on the target); the second is the target with SourceCellId, SourceBarycentric and
         SourcePoint. Use the single filters instead to look at the intermediate results.
@@ -108,6 +109,28 @@
           deformer's MaximumSteps) before it gives up and reports what it could not do.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Refine" command="SetRefine" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          After the cage, lower each part's isometric distortion (the map refiner): the interior
+          vertices move to lower the map's symmetric Dirichlet energy, never folding, boundaries
+          and landmarks fixed. Off by default: on the benchmark suite's pairs it lowers the
+          distortion but raises the ground-truth error of more pairs than it lowers.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RefinementMaximumIterations" command="SetRefinementMaximumIterations" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="1000"/>
+        <Documentation>
+          Most Newton steps per part of the refinement (the map refiner's MaximumIterations).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RefinementRelativeDecrease" command="SetRefinementRelativeDecrease" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The refinement stops a part once a step lowers its energy by less than this fraction
+          (the map refiner's RelativeDecrease).
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="OutsideTolerance" command="SetOutsideTolerance" number_of_elements="1" default_values="1e+299" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
@@ -133,6 +156,11 @@
       <PropertyGroup label="Align">
         <Property name="Reference"/>
         <Property name="MaximumSteps"/>
+      </PropertyGroup>
+      <PropertyGroup label="Refine">
+        <Property name="Refine"/>
+        <Property name="RefinementMaximumIterations"/>
+        <Property name="RefinementRelativeDecrease"/>
       </PropertyGroup>
       <PropertyGroup label="Correspondence">
         <Property name="OutsideTolerance"/>

@@ -6,6 +6,7 @@
 #include "densecorr/DeformByCages.h"
 #include "densecorr/FlattenParts.h"
 #include "densecorr/Landmarks.h"
+#include "densecorr/RefineMaps.h"
 #include "densecorr/SegmentMesh.h"
 #include "densecorr/TransferBoundaries.h"
 
@@ -19,7 +20,7 @@ namespace densecorr
 {
 
 /// The stages that mapPair runs, in order (docs/ARCHITECTURE.md numbers
-/// them 1-5; cutting and flattening run once per side).
+/// them 1-5, the refinement 4b; cutting and flattening run once per side).
 enum class MapStage
 {
   CutSource,
@@ -28,9 +29,10 @@ enum class MapStage
   FlattenTarget,
   BoundaryTransfer,
   CageDeformation,
+  MapRefinement,
   CorrespondenceExtraction
 };
-constexpr int mapStageCount = 7;
+constexpr int mapStageCount = 8;
 
 /// The name of a stage, e.g. "cut source".
 const char* mapStageName(MapStage stage);
@@ -58,6 +60,12 @@ struct MapOptions
   ReferenceRule reference = ReferenceRule::LowerDistortion;
   /// Stage 4.
   CageOptions cage;
+  /// Stage 4b: whether to run it, and how (its progress is ignored). Off by
+  /// default: on the suite's pairs it lowers the map's isometric distortion
+  /// but raises the ground-truth error on more cases than it lowers it
+  /// (docs/METHOD.md, stage 4b).
+  bool refine = false;
+  MapRefinementOptions refinement;
   /// Stage 5. The stages before it align every part, so a point outside its
   /// partner can only come from a fold they reported: its closest triangle
   /// is then the best image there is, not a reason to lose the whole map.
@@ -88,6 +96,8 @@ struct MapResult
   PartPairing pairing;
   TransferBoundariesResult boundaryTransfer;
   DeformByCagesResult cages;
+  /// Empty parts when the refinement did not run.
+  RefineMapsResult refinement;
   std::vector<StageWarning> warnings;
   /// Wall time of each stage, in MapStage order.
   std::array<double, mapStageCount> seconds{};

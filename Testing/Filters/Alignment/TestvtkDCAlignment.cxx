@@ -1,14 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Stages 3 and 4 on CGAL's sphere and ellipsoid (the sphere scaled by 0.4,
+// Stages 3, 4 and 4b on CGAL's sphere and ellipsoid (the sphere scaled by 0.4,
 // 0.6, 1: a non-isometric pair), and the sphere mapped to itself.
 #include "CageSplitPair.h"
 #include "DenseCorrTestData.h"
 #include "vtkDCABFFlattener.h"
 #include "vtkDCBoundaryTransfer.h"
 #include "vtkDCCageDeformer.h"
+#include "vtkDCMapRefiner.h"
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
 
+#include "densecorr/Geometry.h"
+
+#include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -245,3 +249,77 @@ TEST(vtkDCCageDeformer, QuarterTurnedLandmarksSplitTrianglesIntoSoundNewPoints)
             << " triangles, adding " << added << " points to " << input->GetNumberOfPoints()
             << "\n";
 }
+
+namespace
+{
+TEST(vtkDCMapRefiner, SphereAndEllipsoidMapsLoseDistortionNotLandmarksNorFolds)
+{
+  const Pair pair = sphereAndEllipsoid();
+  vtkNew<vtkDCBoundaryTransfer> transfer;
+  transfer->SetSourceData(pair.source);
+  transfer->SetTargetData(pair.target);
+  vtkNew<vtkDCCageDeformer> cage;
+  cage->SetSourceConnection(transfer->GetOutputPort(0));
+  cage->SetTargetConnection(transfer->GetOutputPort(1));
+  vtkNew<vtkDCMapRefiner> refiner;
+  refiner->SetSourceConnection(cage->GetOutputPort(0));
+  refiner->SetTargetConnection(cage->GetOutputPort(1));
+  refiner->SetMaximumIterations(3);
+  refiner->Update();
+  ASSERT_STREQ(refiner->GetLastError(), "");
+  vtkPolyData* aligned = cage->GetSourceOutput();
+  vtkPolyData* source = refiner->GetSourceOutput();
+  ASSERT_EQ(source->GetNumberOfPoints(), aligned->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < 2; ++p)
+  {
+    EXPECT_EQ(fieldValue(source, "PartRefined", p), 1.0);
+    EXPECT_GE(fieldValue(source, "PartRefinementIterations", p), 1.0);
+    EXPECT_LE(fieldValue(source, "PartRefinementIterations", p), 3.0);
+    EXPECT_LT(
+      fieldValue(source, "PartMapEnergyAfter", p), fieldValue(source, "PartMapEnergyBefore", p));
+  }
+  EXPECT_LT(fieldValue(source, "MapEnergyAfter", 0), fieldValue(source, "MapEnergyBefore", 0));
+  for (const char* name : {"MapEnergy", "MapLogAreaScale", "MapConformalDistortion"})
+  {
+    vtkDataArray* array = source->GetCellData()->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    EXPECT_EQ(array->GetNumberOfTuples(), source->GetNumberOfCells()) << name;
+  }
+  EXPECT_GE(source->GetCellData()->GetArray("MapEnergy")->GetRange()[0], 4.0 - 1e-9);
+  // The landmarks stay where the cage put them; most other points move.
+  vtkDataArray* landmark = source->GetPointData()->GetArray("LandmarkId");
+  ASSERT_NE(landmark, nullptr);
+  vtkIdType moved = 0;
+  for (vtkIdType i = 0; i < source->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    source->GetPoint(i, a);
+    aligned->GetPoint(i, b);
+    const bool same = a[0] == b[0] && a[1] == b[1];
+    if (landmark->GetComponent(i, 0) >= 0)
+    {
+      EXPECT_TRUE(same) << "landmark point " << i;
+    }
+    moved += same ? 0 : 1;
+  }
+  EXPECT_GT(moved, source->GetNumberOfPoints() / 2);
+  EXPECT_EQ(densecorr::countFlipped(densecorr::vtk::toTriangleMesh(source, "source").triangles,
+              densecorr::vtk::planarPoints(source)),
+    0);
+  EXPECT_EQ(refiner->GetTargetOutput()->GetNumberOfPoints(), pair.target->GetNumberOfPoints());
+  std::ostringstream print;
+  refiner->Print(print);
+  EXPECT_NE(print.str().find("MaximumIterations: 3"), std::string::npos);
+  EXPECT_NE(print.str().find("RelativeDecrease: 0.001"), std::string::npos);
+}
+
+TEST(vtkDCMapRefiner, UnflattenedInputFailsNamingTheStageToRunFirst)
+{
+  vtkNew<vtkDCMapRefiner> refiner;
+  refiner->SetSourceData(densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath("sphere")));
+  refiner->SetTargetData(densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath("sphere")));
+  refiner->Update();
+  EXPECT_NE(std::string(refiner->GetLastError()).find("PartId"), std::string::npos)
+    << refiner->GetLastError();
+}
+} // namespace

@@ -10,6 +10,7 @@
 #include "vtkDCCageDeformer.h"
 #include "vtkDCCorrespondenceExtractor.h"
 #include "vtkDCDenseCorrespondence.h"
+#include "vtkDCMapRefiner.h"
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
 
@@ -61,7 +62,9 @@ void expectSameMap(vtkPolyData* output, const std::string& other, const densecor
   }
 }
 
-TEST(vtkDCDenseCorrespondence, MapsAPairExactlyAsCoreDoes)
+/// The composite against Core's mapPair on the bear pair, with and without
+/// the refinement: the same map to the last bit.
+void expectTheMapOfCore(bool refine)
 {
   const std::string landmarks = dt::testingDataPath("bear_bear_bis.landmarks.json");
   auto source = densecorr::vtk::readMesh(dt::cgalMeshPath("bear"));
@@ -70,15 +73,29 @@ TEST(vtkDCDenseCorrespondence, MapsAPairExactlyAsCoreDoes)
   job->SetSourceData(source);
   job->SetTargetData(target);
   job->SetLandmarkFileName(landmarks.c_str());
+  job->SetRefine(refine);
   job->Update();
   ASSERT_STREQ(job->GetLastError(), "");
 
+  densecorr::MapOptions options;
+  options.refine = refine;
   const auto core = densecorr::mapPair(densecorr::vtk::toTriangleMesh(source, "source"),
-    densecorr::vtk::toTriangleMesh(target, "target"), densecorr::readLandmarks(landmarks));
+    densecorr::vtk::toTriangleMesh(target, "target"), densecorr::readLandmarks(landmarks), options);
   ASSERT_EQ(job->GetOutput(0)->GetNumberOfPoints(), source->GetNumberOfPoints());
   ASSERT_EQ(job->GetOutput(1)->GetNumberOfPoints(), target->GetNumberOfPoints());
   expectSameMap(job->GetOutput(0), "Target", core.source.map);
   expectSameMap(job->GetOutput(1), "Source", core.target.map);
+  EXPECT_EQ(job->GetStageSeconds(Job::MAP_REFINEMENT) > 0.0, refine);
+}
+
+TEST(vtkDCDenseCorrespondence, MapsAPairExactlyAsCoreDoes)
+{
+  expectTheMapOfCore(false);
+}
+
+TEST(vtkDCDenseCorrespondence, RefinesAPairExactlyAsCoreDoes)
+{
+  expectTheMapOfCore(true);
 }
 
 } // namespace
@@ -90,6 +107,7 @@ TEST(vtkDCDenseCorrespondence, DefaultsAreTheStagesDefaults)
   vtkNew<vtkDCABFFlattener> flatten;
   vtkNew<vtkDCBoundaryTransfer> transfer;
   vtkNew<vtkDCCageDeformer> cage;
+  vtkNew<vtkDCMapRefiner> refine;
   EXPECT_EQ(job->GetGeodesicMethod(), cut->GetGeodesicMethod());
   EXPECT_EQ(job->GetAllowNonDiskParts(), cut->GetAllowNonDiskParts());
   EXPECT_EQ(job->GetFillHoles(), cut->GetFillHoles());
@@ -99,6 +117,9 @@ TEST(vtkDCDenseCorrespondence, DefaultsAreTheStagesDefaults)
   EXPECT_EQ(job->GetMaximumAngle(), flatten->GetMaximumAngle());
   EXPECT_EQ(job->GetReference(), transfer->GetReference());
   EXPECT_EQ(job->GetMaximumSteps(), cage->GetMaximumSteps());
+  EXPECT_EQ(job->GetRefinementMaximumIterations(), refine->GetMaximumIterations());
+  EXPECT_EQ(job->GetRefinementRelativeDecrease(), refine->GetRelativeDecrease());
+  EXPECT_FALSE(job->GetRefine());
   // The one default that differs, on purpose: the check is off.
   EXPECT_EQ(job->GetOutsideTolerance(), VTK_DOUBLE_MAX);
 }
@@ -111,6 +132,11 @@ TEST(vtkDCDenseCorrespondence, RangesAreTheStagesRanges)
   vtkNew<vtkDCBoundaryTransfer> transfer;
   vtkNew<vtkDCCageDeformer> cage;
   vtkNew<vtkDCCorrespondenceExtractor> extract;
+  vtkNew<vtkDCMapRefiner> refine;
+  EXPECT_EQ(job->GetRefinementMaximumIterationsMinValue(), refine->GetMaximumIterationsMinValue());
+  EXPECT_EQ(job->GetRefinementMaximumIterationsMaxValue(), refine->GetMaximumIterationsMaxValue());
+  EXPECT_EQ(job->GetRefinementRelativeDecreaseMinValue(), refine->GetRelativeDecreaseMinValue());
+  EXPECT_EQ(job->GetRefinementRelativeDecreaseMaxValue(), refine->GetRelativeDecreaseMaxValue());
   EXPECT_EQ(job->GetGeodesicMethodMinValue(), cut->GetGeodesicMethodMinValue());
   EXPECT_EQ(job->GetGeodesicMethodMaxValue(), cut->GetGeodesicMethodMaxValue());
   EXPECT_EQ(job->GetSnapMinValue(), cut->GetSnapMinValue());
@@ -155,6 +181,9 @@ TEST(vtkDCDenseCorrespondence, EveryParameterReachesItsStages)
   job->SetMaximumAngle(170.0);
   job->SetReferenceToSource();
   job->SetMaximumSteps(777);
+  job->RefineOn();
+  job->SetRefinementMaximumIterations(7);
+  job->SetRefinementRelativeDecrease(0.25);
   job->SetOutsideTolerance(0.5);
   job->Update();
   EXPECT_STREQ(job->GetLastError(), "");
@@ -181,6 +210,10 @@ TEST(vtkDCDenseCorrespondence, EveryParameterReachesItsStages)
   auto* cage = vtkDCCageDeformer::SafeDownCast(job->GetStage(Job::CAGE_DEFORMATION));
   ASSERT_NE(cage, nullptr);
   EXPECT_EQ(cage->GetMaximumSteps(), 777);
+  auto* refine = vtkDCMapRefiner::SafeDownCast(job->GetStage(Job::MAP_REFINEMENT));
+  ASSERT_NE(refine, nullptr);
+  EXPECT_EQ(refine->GetMaximumIterations(), 7);
+  EXPECT_EQ(refine->GetRelativeDecrease(), 0.25);
   auto* extract = vtkDCCorrespondenceExtractor::SafeDownCast(job->GetStage(Job::EXTRACTION));
   ASSERT_NE(extract, nullptr);
   EXPECT_EQ(extract->GetOutsideTolerance(), 0.5);
@@ -197,12 +230,19 @@ TEST(vtkDCDenseCorrespondence, EveryParameterReachesItsStages)
   vtkDataArray* gave = job->GetAlignedSource()->GetFieldData()->GetArray("PartGaveBoundary");
   ASSERT_NE(gave, nullptr);
   EXPECT_EQ(gave->GetRange()[0], 1.0);
+  // The extractor read the refiner's output.
+  vtkDataArray* refined = job->GetAlignedSource()->GetFieldData()->GetArray("PartRefined");
+  ASSERT_NE(refined, nullptr);
+  EXPECT_EQ(refined->GetRange()[0], 1.0);
+  EXPECT_GT(job->GetStageSeconds(Job::MAP_REFINEMENT), 0.0);
 
   std::ostringstream print;
   job->Print(print);
-  for (const char* line : {"GeodesicMethod: edge Dijkstra", "AllowNonDiskParts: on",
-         "FillHoles: off", "Snap: 0.05", "MaximumIterations: 0", "MinimumAngle: 5",
-         "MaximumAngle: 170", "Reference: source", "MaximumSteps: 777", "OutsideTolerance: 0.5"})
+  for (const char* line :
+    {"GeodesicMethod: edge Dijkstra", "AllowNonDiskParts: on", "FillHoles: off", "Snap: 0.05",
+      "MaximumIterations: 0", "MinimumAngle: 5", "MaximumAngle: 170", "Reference: source",
+      "MaximumSteps: 777", "Refine: on", "RefinementMaximumIterations: 7",
+      "RefinementRelativeDecrease: 0.25", "OutsideTolerance: 0.5"})
   {
     EXPECT_NE(print.str().find(line), std::string::npos) << line << " in\n" << print.str();
   }

@@ -49,7 +49,7 @@ class vtkDCPathCutter;
   "                         Newton steps per part, 1 to 1000 (default 20)\n"                       \
   "  --refinement-relative-decrease X\n"                                                           \
   "                         stop a part once a step removes less than this fraction\n"             \
-  "                         of its energy, 0 to 1 (default 0.001)\n"                               \
+  "                         of its energy above an isometry's, 0 to 1 (default 0.01)\n"            \
   "correspondence options (vtkDCCorrespondenceExtractor):\n"                                       \
   "  --outside-tolerance X|off\n"                                                                  \
   "                         fail when an interior point falls more than X (relative\n"             \

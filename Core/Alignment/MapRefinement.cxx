@@ -269,6 +269,9 @@ public:
 
   int freeCount() const { return FreeCount; }
 
+  /// The energy of an isometry, the least there is: 4 times the area.
+  double isometryEnergy() const { return 4.0 * Frames.area.sum(); }
+
   /// The energy (sum of area times symmetricDirichlet) at uv; `lifted` gets the images.
   double energy(const Points2& uv, Lifted& lifted) const
   {
@@ -558,7 +561,8 @@ MapRefinementResult refineMap(
       break;
     }
     ++result.iterations;
-    if (previous - energy < options.relativeDecrease * previous)
+    const double excess = std::max(0.0, previous - refiner.isometryEnergy());
+    if (previous - energy <= options.relativeDecrease * excess)
     {
       break;
     }

@@ -43,7 +43,7 @@ public:
 
   ///@{
   /// A part stops once a step lowers its energy by less than this fraction
-  /// (default 1e-3).
+  /// of what it has above an isometry's, 4 per unit area (default 0.01).
   vtkSetClampMacro(RelativeDecrease, double, 0.0, 1.0);
   vtkGetMacro(RelativeDecrease, double);
   ///@}
@@ -59,7 +59,7 @@ protected:
 
 private:
   int MaximumIterations = 20;
-  double RelativeDecrease = 1e-3;
+  double RelativeDecrease = 0.01;
 };
 
 #endif

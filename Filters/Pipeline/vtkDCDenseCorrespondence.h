@@ -127,7 +127,8 @@ public:
 
   ///@{
   /// Refine: most Newton steps per part (default 20), and the fraction of
-  /// energy a step must remove to go on (default 1e-3).
+  /// the energy above an isometry's that a step must remove to go on
+  /// (default 0.01).
   vtkSetClampMacro(RefinementMaximumIterations, int, 1, 1000);
   vtkGetMacro(RefinementMaximumIterations, int);
   vtkSetClampMacro(RefinementRelativeDecrease, double, 0.0, 1.0);
@@ -215,7 +216,7 @@ private:
   int MaximumSteps = 2000;
   bool Refine = false;
   int RefinementMaximumIterations = 20;
-  double RefinementRelativeDecrease = 1e-3;
+  double RefinementRelativeDecrease = 0.01;
   double OutsideTolerance = VTK_DOUBLE_MAX;
 };
 

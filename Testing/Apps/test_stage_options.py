@@ -128,7 +128,7 @@ class StageOptionsTest(ScratchTest):
             "snap": 0.001, "maximum_iterations": 20, "minimum_angle": 1.0,
             "maximum_angle": 179.0, "reference": "lower-distortion", "maximum_steps": 2000,
             "refine": False, "refinement_maximum_iterations": 20,
-            "refinement_relative_decrease": 0.001, "outside_tolerance": "off"})
+            "refinement_relative_decrease": 0.01, "outside_tolerance": "off"})
         for part in report["parts"]:
             self.assertEqual(part["source_flattening"]["method"], "ABF++")
             self.assertTrue(part["source_flattening"]["converged"])

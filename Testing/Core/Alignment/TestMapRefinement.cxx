@@ -82,7 +82,7 @@ TEST(MapRefinement, ASwirledMapRelaxesBackToTheIdentity)
     ASSERT_EQ(countFlipped(field.mesh.triangles, start), 0);
     MapRefinementOptions options;
     options.maximumIterations = 50;
-    options.relativeDecrease = 1e-12;
+    options.relativeDecrease = 1e-4;
     const auto result = refineMap(field.part(start), field.part(field.uv), options);
     ASSERT_TRUE(result.skipped.empty()) << result.skipped;
     const MapDistortion before = result.before.summary(), after = result.after.summary();

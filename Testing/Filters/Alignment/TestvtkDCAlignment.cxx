@@ -310,7 +310,7 @@ TEST(vtkDCMapRefiner, SphereAndEllipsoidMapsLoseDistortionNotLandmarksNorFolds)
   std::ostringstream print;
   refiner->Print(print);
   EXPECT_NE(print.str().find("MaximumIterations: 3"), std::string::npos);
-  EXPECT_NE(print.str().find("RelativeDecrease: 0.001"), std::string::npos);
+  EXPECT_NE(print.str().find("RelativeDecrease: 0.01"), std::string::npos);
 }
 
 TEST(vtkDCMapRefiner, UnflattenedInputFailsNamingTheStageToRunFirst)

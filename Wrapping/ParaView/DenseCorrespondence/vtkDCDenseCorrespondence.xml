@@ -124,11 +124,11 @@
           Most Newton steps per part of the refinement (the map refiner's MaximumIterations).
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="RefinementRelativeDecrease" command="SetRefinementRelativeDecrease" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+      <DoubleVectorProperty name="RefinementRelativeDecrease" command="SetRefinementRelativeDecrease" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          The refinement stops a part once a step lowers its energy by less than this fraction
-          (the map refiner's RelativeDecrease).
+          The refinement stops a part once a step lowers its energy by less than this fraction of
+          what it has above an isometry's (the map refiner's RelativeDecrease).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="OutsideTolerance" command="SetOutsideTolerance" number_of_elements="1" default_values="1e+299" panel_visibility="advanced">

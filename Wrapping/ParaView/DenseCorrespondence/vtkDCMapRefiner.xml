@@ -41,10 +41,11 @@
           Most Newton steps per part.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="RelativeDecrease" command="SetRelativeDecrease" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
+      <DoubleVectorProperty name="RelativeDecrease" command="SetRelativeDecrease" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          A part stops once a Newton step lowers its energy by less than this fraction of it.
+          A part stops once a Newton step lowers its energy by less than this fraction of what it
+          has above an isometry's (4 per unit area): a fraction of the distortion left.
         </Documentation>
       </DoubleVectorProperty>
       <OutputPort name="Source" index="0"/>

@@ -52,8 +52,10 @@ struct MapRefinementOptions
 {
   /// Most Newton steps per part.
   int maximumIterations = 20;
-  /// A part stops once a step lowers its energy by less than this fraction.
-  double relativeDecrease = 1e-3;
+  /// A part stops once a step lowers its energy by less than this fraction
+  /// of what it has above an isometry's (4 per unit area): a fraction of the
+  /// distortion left, whatever the pair's distortion is.
+  double relativeDecrease = 1e-2;
   /// Called with the fraction of the most steps taken, in [0, 1].
   std::function<void(double)> progress;
 };

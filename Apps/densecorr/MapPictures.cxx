@@ -8,6 +8,8 @@
 
 #include "densecorr/Mesh.h"
 
+#include <Eigen/Geometry>
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellData.h>
@@ -20,11 +22,16 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
+#include <sstream>
 
 namespace densecorr::app
 {
@@ -123,10 +130,93 @@ struct Checkerboard
   double size;
 };
 
-/// Renders source and target side by side, each from the same direction.
+/// Per point of `mesh`, the log of the map's area scale round it: the area
+/// of its triangles' images (point array `images`) over their own, relative
+/// to that ratio over the whole mesh, so that a map that keeps proportions
+/// gives 0 everywhere whatever the two meshes' sizes. Area-weighted over the
+/// point's triangles.
+Eigen::VectorXd logAreaScale(vtkPolyData* mesh, const char* images)
+{
+  const vtkIdType cells = mesh->GetNumberOfCells();
+  Eigen::VectorXd own(cells), image(cells);
+  for (vtkIdType f = 0; f < cells; ++f)
+  {
+    const vtkIdType* ids;
+    vtkIdType count;
+    mesh->GetCellPoints(f, count, ids);
+    own[f] = 0.5 *
+      (point(mesh, ids[1]) - point(mesh, ids[0]))
+        .cross(point(mesh, ids[2]) - point(mesh, ids[0]))
+        .norm();
+    image[f] = 0.5 *
+      (mappedPoint(mesh, images, ids[1]) - mappedPoint(mesh, images, ids[0]))
+        .cross(mappedPoint(mesh, images, ids[2]) - mappedPoint(mesh, images, ids[0]))
+        .norm();
+  }
+  const double overall = std::log(image.sum() / own.sum());
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(mesh->GetNumberOfPoints());
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(mesh->GetNumberOfPoints());
+  for (vtkIdType f = 0; f < cells; ++f)
+  {
+    if (own[f] <= 0.0 || image[f] <= 0.0)
+    {
+      continue;
+    }
+    const vtkIdType* ids;
+    vtkIdType count;
+    mesh->GetCellPoints(f, count, ids);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      sum[ids[k]] += own[f] * (std::log(image[f] / own[f]) - overall);
+      weight[ids[k]] += own[f];
+    }
+  }
+  return sum.cwiseQuotient(weight.cwiseMax(1e-300));
+}
+
+/// Blue where the map shrinks (-range and below), white where it keeps
+/// area, red where it grows (range and above).
+Eigen::Vector3d divergingColour(double value, double range)
+{
+  const double t = std::clamp(value / range, -1.0, 1.0);
+  const Eigen::Vector3d white(0.97, 0.97, 0.97);
+  const Eigen::Vector3d end =
+    t < 0.0 ? Eigen::Vector3d(0.15, 0.3, 0.8) : Eigen::Vector3d(0.8, 0.15, 0.1);
+  return white + std::abs(t) * (end - white);
+}
+
+/// The 95th percentile of |values|, at least `floor`.
+double colourRange(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double floor)
+{
+  std::vector<double> magnitudes;
+  for (const Eigen::VectorXd* values : {&a, &b})
+  {
+    for (Eigen::Index i = 0; i < values->size(); ++i)
+    {
+      magnitudes.push_back(std::abs((*values)[i]));
+    }
+  }
+  const auto rank = magnitudes.begin() + static_cast<std::ptrdiff_t>(magnitudes.size() * 95 / 100);
+  std::nth_element(magnitudes.begin(), rank, magnitudes.end());
+  return std::max(floor, rank == magnitudes.end() ? 0.0 : *rank);
+}
+
+void addCaption(vtkRenderer* renderer, const std::string& caption)
+{
+  vtkNew<vtkTextActor> text;
+  text->SetInput(caption.c_str());
+  text->GetTextProperty()->SetFontSize(18);
+  text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  text->SetDisplayPosition(12, 12);
+  renderer->AddActor2D(text);
+}
+
+/// Renders source and target side by side, each from the same direction,
+/// with `caption` under the source.
 void sideBySide(vtkPolyData* source, vtkPolyData* target, const std::filesystem::path& file,
   const std::vector<vtkSmartPointer<vtkPolyData>>& sourceExtras = {},
-  const std::vector<vtkSmartPointer<vtkPolyData>>& targetExtras = {})
+  const std::vector<vtkSmartPointer<vtkPolyData>>& targetExtras = {},
+  const std::string& caption = "")
 {
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -142,6 +232,10 @@ void sideBySide(vtkPolyData* source, vtkPolyData* target, const std::filesystem:
   for (const auto& extra : targetExtras)
   {
     addMesh(right, extra);
+  }
+  if (!caption.empty())
+  {
+    addCaption(left, caption);
   }
   for (vtkRenderer* renderer : {left.Get(), right.Get()})
   {
@@ -239,6 +333,21 @@ void overlaidFlattenings(
   window->AddRenderer(renderer);
   writeWindowPNG(window, file.string());
 }
+/// The map's area distortion on both meshes (each through its own map), on
+/// one colour scale.
+void distortionPicture(vtkPolyData* source, vtkPolyData* target, const std::filesystem::path& file)
+{
+  const Eigen::VectorXd forward = logAreaScale(source, "TargetPoint");
+  const Eigen::VectorXd backward = logAreaScale(target, "SourcePoint");
+  const double range = colourRange(forward, backward, 0.05);
+  std::ostringstream caption;
+  caption << std::fixed << std::setprecision(2)
+          << "the map's area scale, relative: blue <= " << std::exp(-range)
+          << ", red >= " << std::exp(range);
+  sideBySide(coloured(source, [&](vtkIdType i) { return divergingColour(forward[i], range); }),
+    coloured(target, [&](vtkIdType i) { return divergingColour(backward[i], range); }), file, {},
+    {}, caption.str());
+}
 } // namespace
 
 nlohmann::json drawPictures(vtkDCDenseCorrespondence* job, const std::filesystem::path& directory)
@@ -276,7 +385,9 @@ nlohmann::json drawPictures(vtkDCDenseCorrespondence* job, const std::filesystem
 
   overlaidFlattenings(
     job->GetAlignedSource(), job->GetAlignedTarget(), directory / "flattened.png");
-  return nlohmann::json::array({"parts.png", "checkerboard.png", "colours.png", "flattened.png"});
+  distortionPicture(source, target, directory / "distortion.png");
+  return nlohmann::json::array(
+    {"parts.png", "checkerboard.png", "colours.png", "flattened.png", "distortion.png"});
 }
 
 } // namespace densecorr::app

@@ -399,16 +399,30 @@ TriangleMesh compiledMesh(const char* text, const std::string& name)
   return readOFF(in, name);
 }
 
-/// CGAL's blobby (genus 0, about 0.8 x 0.46 x 0.4), stretched 1.3 x 0.8 and
-/// sheared, its thickness tapered along its length. Seen from above it is a
-/// rounded rhombus with four side tips (front +x, left +y, back -x, right
-/// -y); from the side, a hump in the middle between a blunt front end (the
-/// snout) and a long thin back end (the tail). One path round its rim
-/// through the four tips and the rim's middle between each two of them
-/// (probes 0.3 outside the middle of the chord between the two tips); the
-/// hump's top and bottom and the upper and lower sides of the snout and of
-/// the tail are interior landmarks, three in each half. The taper thins the
-/// tail and thickens the snout, which the hump's landmarks alone cannot pin.
+/// The landmarks of CGAL's blobby (genus 0, about 0.8 x 0.46 x 0.4), on c
+/// made from it. Seen from above it is a rounded rhombus with four side tips
+/// (front +x, left +y, back -x, right -y); from the side, a hump in the
+/// middle between a blunt front end (the snout) and a long thin back end
+/// (the tail). One path round its rim through the four tips and the rim's
+/// middle between each two of them (probes 0.3 outside the middle of the
+/// chord between the two tips); the hump's top and bottom and the upper and
+/// lower sides of the snout and of the tail are interior landmarks, three in
+/// each half.
+LandmarkFile blobbyLandmarks(const SuiteCase& c, const TriangleMesh& blobby)
+{
+  return probedLandmarks(c, blobby,
+    {{"front", {1.5, 0.0, 0.0}}, {"left", {-0.1, 1.5, 0.0}}, {"back", {-1.5, 0.0, 0.0}},
+      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}},
+      {"front_left", {0.25, 0.45, 0.0}}, {"back_left", {-0.4, 0.4, 0.0}},
+      {"back_right", {-0.45, -0.4, 0.0}}, {"front_right", {0.3, -0.3, 0.0}},
+      {"snout_top", {0.25, 0.09, 0.2}}, {"snout_bottom", {0.25, 0.09, -0.2}},
+      {"tail_top", {-0.38, 0.0, 0.2}}, {"tail_bottom", {-0.38, 0.0, -0.2}}},
+    {{"front", "front_left", "left", "back_left", "back", "back_right", "right", "front_right"}});
+}
+
+/// CGAL's blobby stretched 1.3 x 0.8 and sheared, its thickness tapered
+/// along its length; blobbyLandmarks(). The taper thins the tail and
+/// thickens the snout, which the hump's landmarks alone cannot pin.
 SuiteCase blobbyCase(SuiteSize size)
 {
   const bool small = size == SuiteSize::Small;
@@ -419,14 +433,7 @@ SuiteCase blobbyCase(SuiteSize size)
   };
   const TriangleMesh surface = compiledMesh(suitemeshes::blobby, "blobby.off");
   SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, stretch);
-  c.landmarks = probedLandmarks(c, surface,
-    {{"front", {1.5, 0.0, 0.0}}, {"left", {-0.1, 1.5, 0.0}}, {"back", {-1.5, 0.0, 0.0}},
-      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}},
-      {"front_left", {0.25, 0.45, 0.0}}, {"back_left", {-0.4, 0.4, 0.0}},
-      {"back_right", {-0.45, -0.4, 0.0}}, {"front_right", {0.3, -0.3, 0.0}},
-      {"snout_top", {0.25, 0.09, 0.2}}, {"snout_bottom", {0.25, 0.09, -0.2}},
-      {"tail_top", {-0.38, 0.0, 0.2}}, {"tail_bottom", {-0.38, 0.0, -0.2}}},
-    {{"front", "front_left", "left", "back_left", "back", "back_right", "right", "front_right"}});
+  c.landmarks = blobbyLandmarks(c, surface);
   c.name = "blobby";
   c.description = "CGAL's blobby.off remeshed twice, the target stretched 1.3 x 0.8, sheared "
                   "and tapered; one path round the rim through its tips and their middles";

@@ -26,11 +26,12 @@ const char* const suiteUsage =
   "format of 'densecorr map --output', for 'densecorr evaluate --mapping'). Cases:\n"
   "torus (genus 1, non-isometric warp, 4 closed paths), sheet_bend (a disk, bent and\n"
   "stretched), blobby (genus 0, CGAL's blobby remeshed twice and warped), eight (genus 2,\n"
-  "CGAL's eight remeshed twice and warped, 4 closed paths) and limb_bend (a capsule limb\n"
-  "bent at the elbow: a pose). small: a few thousand vertices per mesh; full: 4 to 16\n"
-  "times more. 'densecorr benchmark' maps and measures them. The listing's truth\n"
-  "deviation bounds how far the ground truth may be from the correspondence of the\n"
-  "shared surface (over sqrt(area); 0: exact).\n";
+  "CGAL's eight remeshed twice and warped, 4 closed paths), limb_bend (a capsule limb\n"
+  "bent at the elbow: a pose) and bulges (the blobby with three local bulges: its\n"
+  "proportions changed). small: a few thousand vertices per mesh; full: 4 to 16 times more.\n"
+  "'densecorr benchmark' maps and measures them. The listing's truth deviation bounds\n"
+  "how far the ground truth may be from the correspondence of the shared surface (over\n"
+  "sqrt(area); 0: exact).\n";
 
 SuiteCaseFiles writeSuiteCase(const SuiteCase& c, const std::filesystem::path& directory)
 {

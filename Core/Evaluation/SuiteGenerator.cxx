@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -441,6 +442,62 @@ SuiteCase blobbyCase(SuiteSize size)
   return c;
 }
 
+/// A bulge: the points round `peak` pushed away from `centre`, a point
+/// inside the shape under the peak at depth D, by up to `height`, windowed
+/// by a Gaussian of standard deviation `width` round the peak; the surface
+/// there grows by ((D + height) / D)^2 in area. Each ray from the centre
+/// goes onto itself, monotonically while height < e^(1/2) width (the
+/// window's steepest slope is e^(-1/2) / width): a smooth injective map of
+/// space but at the centre, which is deep inside.
+struct Bulge
+{
+  Eigen::Vector3d centre;
+  Eigen::Vector3d peak;
+  double width;
+  double height;
+
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const
+  {
+    const double window = std::exp(-(p - peak).squaredNorm() / (2.0 * width * width));
+    return p + height * window * (p - centre).normalized();
+  }
+};
+
+/// Proportions: CGAL's blobby with three bulges, each about a fifth of its
+/// length across at half height, off the rim so that the cut path's
+/// geodesics keep their place: on the hump's top, under the snout and on
+/// the tail's top; each doubles the area round its peak, which no smooth
+/// global warp does. Then a mild stretch, 1.1 x 0.9. blobbyLandmarks(), at
+/// the blobby's places: none is of the bulges, whose peaks are 0.03 to 0.09
+/// from the nearest ones (the top, the snout's bottom, the tail's top).
+SuiteCase bulgesCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  // Each height under 1.65 width; the peaks are vertices of blobby.off,
+  // rounded, and each centre is about half the shape's thickness under its
+  // peak, so that each grows the area there 2.2 to 2.7 times.
+  const std::array<Bulge, 3> bulges = {Bulge{{0.0, 0.0, 0.0}, {0.002, 0.078, 0.188}, 0.07, 0.1},
+    Bulge{{0.2, 0.07, 0.0}, {0.21, 0.056, -0.091}, 0.05, 0.06},
+    Bulge{{-0.3, 0.0, 0.0}, {-0.307, 0.007, 0.119}, 0.055, 0.07}};
+  const SpaceMap bulge = [bulges](const Eigen::Vector3d& p)
+  {
+    Eigen::Vector3d q = p;
+    for (const Bulge& b : bulges)
+    {
+      q = b(q);
+    }
+    return Eigen::Vector3d(1.1 * q.x(), 0.9 * q.y(), q.z());
+  };
+  const TriangleMesh surface = compiledMesh(suitemeshes::blobby, "blobby.off");
+  SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, bulge);
+  c.landmarks = blobbyLandmarks(c, surface);
+  c.name = "bulges";
+  c.description = "CGAL's blobby.off remeshed twice, the target with three bulges that double "
+                  "the area round them, and stretched 1.1 x 0.9; blobby's landmarks and path";
+  c.genus = 0;
+  return c;
+}
+
 /// CGAL's eight (genus 2, 0.49 x 0.21 x 1, holes round z = +-0.256),
 /// stretched, bent sideways and tapered. The paper's genus-two cut graph:
 /// 4 closed paths, the outer rim, the holes' rims and the front and back
@@ -589,7 +646,8 @@ SuiteCase limbCase(SuiteSize size)
 
 std::vector<SuiteCase> generateSuite(SuiteSize size)
 {
-  return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size)};
+  return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size),
+    bulgesCase(size)};
 }
 
 } // namespace densecorr

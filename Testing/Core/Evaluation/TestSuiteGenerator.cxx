@@ -6,10 +6,12 @@
 #include "densecorr/PathCutter.h"
 #include "densecorr/SuiteGenerator.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <set>
 #include <utility>
 
@@ -56,9 +58,36 @@ double sqrtArea(const densecorr::TriangleMesh& mesh)
   return std::sqrt(densecorr::surfaceArea(mesh));
 }
 
+/// The area of the target's part that is the true image of the source
+/// triangles whose centroid is `inside`, over theirs: each triangle against
+/// the one its corners' true images span.
+double trueAreaRatio(const SuiteCase& c, const std::function<bool(const Eigen::Vector3d&)>& inside)
+{
+  double source = 0.0;
+  double target = 0.0;
+  for (int f = 0; f < c.source.triangleCount(); ++f)
+  {
+    Eigen::Matrix3d corners;
+    Eigen::Matrix3d images;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = c.source.triangles(f, k);
+      corners.col(k) = c.source.points.row(v).transpose();
+      images.col(k) = densecorr::position(c.target, c.truth.truth[v]);
+    }
+    if (inside(corners.rowwise().mean()))
+    {
+      source += (corners.col(1) - corners.col(0)).cross(corners.col(2) - corners.col(0)).norm();
+      target += (images.col(1) - images.col(0)).cross(images.col(2) - images.col(0)).norm();
+    }
+  }
+  return target / source;
+}
+
 TEST(SuiteGenerator, CasesAreValidWithGroundTruth)
 {
-  const std::vector<std::string> names = {"torus", "sheet_bend", "blobby", "eight", "limb_bend"};
+  const std::vector<std::string> names = {
+    "torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges"};
   ASSERT_EQ(smallSuite().size(), names.size());
   for (std::size_t k = 0; k < names.size(); ++k)
   {
@@ -119,7 +148,7 @@ TEST(SuiteGenerator, GroundTruthIsTheKnownDeformation)
     // Each source vertex's true image is where the known map takes it, up
     // to the target tessellation's distance from the smooth surface (the
     // torus: 0.0024) or from the source's (the remeshed cases: about the
-    // deviation, times the maps' stretch of at most 1.3).
+    // deviation times the map's stretch there: up to 1.2 times it).
     double worst = 0.0;
     for (int v = 0; v < c.source.vertexCount(); ++v)
     {
@@ -257,6 +286,35 @@ TEST(SuiteGenerator, SemanticLandmarksSitAtTheTips)
   }
   EXPECT_EQ(above, 3);
   EXPECT_EQ(below, 3);
+}
+
+TEST(SuiteGenerator, BulgesDoubleTheAreaLocally)
+{
+  // Within 0.05 of each of the three bulges' peaks (as SuiteGenerator.cxx
+  // places them) the target has about twice the source's area (2.1 to 2.2);
+  // round the blobby's front and back tips, only what the mild stretch,
+  // 1.1 x 0.9, makes of it (1.04 and 0.97).
+  const SuiteCase& bulges = suiteCase("bulges");
+  const auto near = [](const Eigen::Vector3d& centre, double radius)
+  { return [=](const Eigen::Vector3d& p) { return (p - centre).norm() < radius; }; };
+  for (const Eigen::Vector3d& peak : {Eigen::Vector3d(0.002, 0.078, 0.188),
+         Eigen::Vector3d(0.21, 0.056, -0.091), Eigen::Vector3d(-0.307, 0.007, 0.119)})
+  {
+    EXPECT_GT(trueAreaRatio(bulges, near(peak, 0.05)), 1.8) << peak.transpose();
+  }
+  for (const Eigen::Vector3d& tip :
+    {Eigen::Vector3d(0.32, 0.117, -0.022), Eigen::Vector3d(-0.491, -0.007, -0.068)})
+  {
+    EXPECT_NEAR(trueAreaRatio(bulges, near(tip, 0.1)), 1.0, 0.08) << tip.transpose();
+  }
+  // The blobby's landmarks and path: nothing there marks the bulges.
+  const SuiteCase& blobby = suiteCase("blobby");
+  ASSERT_EQ(bulges.landmarks.landmarks.size(), blobby.landmarks.landmarks.size());
+  for (std::size_t k = 0; k < blobby.landmarks.landmarks.size(); ++k)
+  {
+    EXPECT_EQ(bulges.landmarks.landmarks[k].name, blobby.landmarks.landmarks[k].name);
+  }
+  EXPECT_EQ(bulges.landmarks.closedPaths, blobby.landmarks.closedPaths);
 }
 
 TEST(SuiteGenerator, RemeshingKeepsTheSurface)

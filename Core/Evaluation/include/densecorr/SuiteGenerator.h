@@ -119,7 +119,13 @@ enum class SuiteSize
 /// - "eight" (genus 2: CGAL's eight.off remeshed twice, the target stretched
 ///   and tapered; 4 closed paths round the holes, as in the paper);
 /// - "limb_bend" (genus 0: a capsule with an elbow, remeshed twice, the
-///   target's forearm bent through 90 degrees at the elbow: a pose).
+///   target's forearm bent through 90 degrees at the elbow: a pose);
+/// - "bulges" (genus 0: CGAL's blobby.off remeshed twice, the target with
+///   three local bulges that double the area round their peaks, and mildly
+///   stretched; blobby's landmarks, none on a bulge).
+/// The bulges change the shape's proportions locally, beyond what a smooth
+/// global warp does: the true map's area distortion varies from place to
+/// place.
 /// The meshes of CGAL are compiled in (Data/suite/): nothing is read.
 std::vector<SuiteCase> generateSuite(SuiteSize size);
 

@@ -27,8 +27,9 @@ const char* const suiteUsage =
   "torus (genus 1, non-isometric warp, 4 closed paths), sheet_bend (a disk, bent and\n"
   "stretched), blobby (genus 0, CGAL's blobby remeshed twice and warped), eight (genus 2,\n"
   "CGAL's eight remeshed twice and warped, 4 closed paths), limb_bend (a capsule limb\n"
-  "bent at the elbow: a pose) and bulges (the blobby with three local bulges: its\n"
-  "proportions changed). small: a few thousand vertices per mesh; full: 4 to 16 times more.\n"
+  "bent at the elbow: a pose), bulges (the blobby with three local bulges: its\n"
+  "proportions changed) and limb_thick (the limb's upper arm stretched, its forearm\n"
+  "thickened). small: a few thousand vertices per mesh; full: 4 to 16 times more.\n"
   "'densecorr benchmark' maps and measures them. The listing's truth deviation bounds\n"
   "how far the ground truth may be from the correspondence of the shared surface (over\n"
   "sqrt(area); 0: exact).\n";

@@ -642,12 +642,79 @@ SuiteCase limbCase(SuiteSize size)
   c.genus = 0;
   return c;
 }
+
+/// The C2 step that bendElbow() spreads its turn with: 0 up to t = 0, 1
+/// from t = 1.
+double smoothStep(double t)
+{
+  const double s = std::clamp(t, 0.0, 1.0);
+  return s * s * s * (10.0 + s * (6.0 * s - 15.0));
+}
+
+/// The integral of smoothStep() from 0 to t.
+double smoothStepIntegral(double t)
+{
+  if (t >= 1.0)
+  {
+    return t - 0.5;
+  }
+  const double s = std::max(t, 0.0);
+  return s * s * s * s * (2.5 + s * (s - 3.0));
+}
+
+/// The limb's proportions changed: its upper arm stretched 1.4 times along
+/// x over [-0.85, -0.45], ramped to 1 over 0.25 on either side, the
+/// shoulder's end moved out by the 0.26 the stretch adds (the elbow and the
+/// forearm stay); its forearm thickened 1.6 times over [0.45, 0.85], ramped
+/// over [0.15, 0.45] and [0.85, 1.1]. x goes through an increasing map and
+/// each ring is scaled about the axis: a smooth (C2) bijection of space.
+Eigen::Vector3d thickenLimb(const Eigen::Vector3d& p)
+{
+  const double ramp = 0.25;
+  const double start = -1.1;
+  const double end = -0.45;
+  // The stretch's rate, 0.4 over [start + ramp, end], integrated up to x;
+  // less the whole of it, so that it is 0 from the elbow on.
+  const double stretch = 0.4 * ramp *
+    (smoothStepIntegral((p.x() - start) / ramp) - smoothStepIntegral((p.x() - end) / ramp) -
+      (end - start) / ramp);
+  const double thick = smoothStep((p.x() - 0.15) / 0.3) * smoothStep((1.1 - p.x()) / 0.25);
+  const double scale = 1.0 + 0.6 * thick;
+  return {p.x() + stretch, scale * p.y(), scale * p.z()};
+}
+
+/// Proportions: the limb against itself with a stretched upper arm and a
+/// thickened forearm (thickenLimb()), no pose; the target is still a
+/// surface of revolution, so the path along its top and bottom is made of
+/// shortest paths. limbCase()'s landmarks and path, and the top and bottom
+/// of the shoulder's ring where its round end meets the upper arm, as the
+/// wrist's: without them the stretch would be spread over the path from
+/// the shoulder's tip to the elbow, round end and all.
+SuiteCase limbThickCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  SuiteCase c = remeshedCase(limbSurface(), small ? 1500 : 8000, small ? 2200 : 12000, thickenLimb);
+  c.landmarks = probedLandmarks(c, limbSurface(),
+    {{"shoulder", {-2.0, 0.0, 0.0}}, {"shoulder_top", {-1.2, 0.0, 0.4}},
+      {"elbow_top", {0.0, 0.0, 0.3}}, {"wrist_top", {1.2, 0.0, 0.4}}, {"hand", {2.0, 0.0, 0.0}},
+      {"wrist_bottom", {1.2, 0.0, -0.4}}, {"elbow_bottom", {0.0, 0.0, -0.3}},
+      {"shoulder_bottom", {-1.2, 0.0, -0.4}}, {"elbow_inside", {0.0, 0.3, 0.0}},
+      {"elbow_outside", {0.0, -0.3, 0.0}}},
+    {{"shoulder", "shoulder_top", "elbow_top", "wrist_top", "hand", "wrist_bottom", "elbow_bottom",
+      "shoulder_bottom"}});
+  c.name = "limb_thick";
+  c.description = "a capsule limb remeshed twice, the target's upper arm stretched 1.4 times "
+                  "and its forearm thickened 1.6 times; limb_bend's landmarks and the "
+                  "shoulder's ring";
+  c.genus = 0;
+  return c;
+}
 } // namespace
 
 std::vector<SuiteCase> generateSuite(SuiteSize size)
 {
   return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size),
-    bulgesCase(size)};
+    bulgesCase(size), limbThickCase(size)};
 }
 
 } // namespace densecorr

@@ -8,7 +8,8 @@ import unittest
 
 APP = os.environ["DENSECORR_APP"]
 OUTPUT = os.path.join(os.environ["DENSECORR_TEST_OUTPUT"], "benchmark_small")
-CASES = ["torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges"]
+CASES = ["torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges",
+         "limb_thick"]
 
 
 class BenchmarkTest(unittest.TestCase):
@@ -39,7 +40,7 @@ class BenchmarkTest(unittest.TestCase):
 
     def test_figures(self):
         genus = {"torus": "1", "sheet_bend": "disk", "blobby": "0", "eight": "2",
-                 "limb_bend": "0", "bulges": "0"}
+                 "limb_bend": "0", "bulges": "0", "limb_thick": "0"}
         for name, row in self.rows.items():
             self.assertEqual(row["genus"], genus[name], name)
             # Errors over sqrt(area): the isopoints land close to their
@@ -51,9 +52,10 @@ class BenchmarkTest(unittest.TestCase):
         # The cases that meet the target (mean under 0.02, no fold) at this
         # size; limb_bend's mean is under 0.02 too, but at this size its
         # boundary transfer leaves 2 triangles folded (README, the suite).
-        # The bulges, whose proportions differ locally, meet it too (about
-        # 0.005).
-        for name in ["torus", "sheet_bend", "blobby", "eight", "bulges"]:
+        # The two whose proportions differ locally meet it too (bulges
+        # about 0.005, limb_thick about 0.012).
+        for name in ["torus", "sheet_bend", "blobby", "eight", "bulges",
+                     "limb_thick"]:
             self.assertEqual(self.rows[name]["target_met"], "1", name)
             self.assertEqual(self.rows[name]["flipped"], "0", name)
         self.assertLess(float(self.rows["limb_bend"]["ground_truth_error_mean"]), 0.02)

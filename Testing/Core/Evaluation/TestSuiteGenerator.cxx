@@ -87,7 +87,7 @@ double trueAreaRatio(const SuiteCase& c, const std::function<bool(const Eigen::V
 TEST(SuiteGenerator, CasesAreValidWithGroundTruth)
 {
   const std::vector<std::string> names = {
-    "torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges"};
+    "torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges", "limb_thick"};
   ASSERT_EQ(smallSuite().size(), names.size());
   for (std::size_t k = 0; k < names.size(); ++k)
   {
@@ -148,7 +148,8 @@ TEST(SuiteGenerator, GroundTruthIsTheKnownDeformation)
     // Each source vertex's true image is where the known map takes it, up
     // to the target tessellation's distance from the smooth surface (the
     // torus: 0.0024) or from the source's (the remeshed cases: about the
-    // deviation times the map's stretch there: up to 1.2 times it).
+    // deviation times the map's stretch there: up to 1.2 times it, but 1.8
+    // times on limb_thick's forearm, thickened 1.6 times).
     double worst = 0.0;
     for (int v = 0; v < c.source.vertexCount(); ++v)
     {
@@ -315,6 +316,39 @@ TEST(SuiteGenerator, BulgesDoubleTheAreaLocally)
     EXPECT_EQ(bulges.landmarks.landmarks[k].name, blobby.landmarks.landmarks[k].name);
   }
   EXPECT_EQ(bulges.landmarks.closedPaths, blobby.landmarks.closedPaths);
+}
+
+TEST(SuiteGenerator, LimbThickChangesItsProportions)
+{
+  // The limb's forearm is 1.6 times as thick over x in [0.45, 0.85] (its
+  // radius 0.25 becomes 0.4), its upper arm 1.4 times as long over
+  // [-0.85, -0.45]; its elbow and hand stay as they are, its shoulder's tip
+  // moves out by the 0.26 the stretch adds.
+  const SuiteCase& limb = suiteCase("limb_thick");
+  const auto band = [](double from, double to)
+  { return [=](const Eigen::Vector3d& p) { return p.x() > from && p.x() < to; }; };
+  EXPECT_NEAR(trueAreaRatio(limb, band(0.45, 0.85)), 1.6, 0.05);
+  EXPECT_NEAR(trueAreaRatio(limb, band(-0.85, -0.45)), 1.4, 0.05);
+  EXPECT_NEAR(trueAreaRatio(limb, band(-0.1, 0.1)), 1.0, 0.02);
+  EXPECT_NEAR(trueAreaRatio(limb, band(1.2, 2.0)), 1.0, 0.02);
+  EXPECT_NEAR(limb.source.points.col(0).minCoeff(), -1.45, 0.01);
+  EXPECT_NEAR(limb.target.points.col(0).minCoeff(), -1.45 - 0.26, 0.01);
+  EXPECT_NEAR(limb.target.points.col(0).maxCoeff(), 1.45, 0.01);
+  EXPECT_NEAR(limb.target.points.rightCols(2).rowwise().norm().maxCoeff(), 0.4, 0.01);
+  // limb_bend's landmarks and path, and the shoulder's ring's top and
+  // bottom on the path, where its round end meets the upper arm (x = -1.2).
+  ASSERT_EQ(limb.landmarks.closedPaths.size(), 1u);
+  EXPECT_EQ(limb.landmarks.closedPaths[0].size(), 8u);
+  EXPECT_EQ(limb.landmarks.landmarks.size(), 10u);
+  const auto onLimb =
+    densecorr::resolveLandmarks(limb.landmarks, densecorr::Side::Source, limb.source, "limb");
+  const auto boundary = limb.landmarks.boundaryLandmarks();
+  for (const char* name : {"shoulder_top", "shoulder_bottom"})
+  {
+    const int k = limb.landmarks.indexOf(name);
+    EXPECT_TRUE(boundary[k]) << name;
+    EXPECT_NEAR(densecorr::position(limb.source, onLimb[k]).x(), -1.2, 0.05) << name;
+  }
 }
 
 TEST(SuiteGenerator, RemeshingKeepsTheSurface)

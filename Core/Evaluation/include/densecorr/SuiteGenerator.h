@@ -122,10 +122,13 @@ enum class SuiteSize
 ///   target's forearm bent through 90 degrees at the elbow: a pose);
 /// - "bulges" (genus 0: CGAL's blobby.off remeshed twice, the target with
 ///   three local bulges that double the area round their peaks, and mildly
-///   stretched; blobby's landmarks, none on a bulge).
-/// The bulges change the shape's proportions locally, beyond what a smooth
-/// global warp does: the true map's area distortion varies from place to
-/// place.
+///   stretched; blobby's landmarks, none on a bulge);
+/// - "limb_thick" (genus 0: the capsule limb remeshed twice, the target's
+///   upper arm stretched 1.4 times along its length and its forearm
+///   thickened 1.6 times, both over a band with smooth ramps).
+/// The last two change the shapes' proportions locally, beyond what a
+/// smooth global warp does: the true map's area distortion varies from
+/// place to place.
 /// The meshes of CGAL are compiled in (Data/suite/): nothing is read.
 std::vector<SuiteCase> generateSuite(SuiteSize size);
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <set>
 #include <utility>
 
@@ -287,6 +288,43 @@ TEST(SuiteGenerator, SemanticLandmarksSitAtTheTips)
   }
   EXPECT_EQ(above, 3);
   EXPECT_EQ(below, 3);
+}
+
+TEST(SuiteGenerator, DeformationsNeitherFoldNorCollapse)
+{
+  // The known maps keep their orientation round every source vertex, and
+  // stretch no direction by more than 3 nor less than 1/3 (the bulges' and
+  // limb_thick's range widest, 0.44 to 1.9): locally injective. That they
+  // are injective as a whole is by construction (SuiteGenerator.cxx).
+  for (const SuiteCase& c : smallSuite())
+  {
+    if (!c.deformation)
+    {
+      continue;
+    }
+    SCOPED_TRACE(c.name);
+    const double h = 1e-5;
+    double smallest = 1e9;
+    double largest = 0.0;
+    for (int v = 0; v < c.source.vertexCount(); ++v)
+    {
+      const Eigen::Vector3d p = c.source.points.row(v).transpose();
+      Eigen::Matrix3d jacobian;
+      for (int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d step = h * Eigen::Vector3d::Unit(k);
+        jacobian.col(k) = (c.deformation(p + step) - c.deformation(p - step)) / (2.0 * h);
+      }
+      ASSERT_GT(jacobian.determinant(), 0.0) << "vertex " << v;
+      const Eigen::Vector3d stretches =
+        Eigen::JacobiSVD<Eigen::Matrix3d>(jacobian).singularValues();
+      smallest = std::min(smallest, stretches.minCoeff());
+      largest = std::max(largest, stretches.maxCoeff());
+    }
+    std::cout << c.name << ": stretches " << smallest << " to " << largest << "\n";
+    EXPECT_GT(smallest, 1.0 / 3.0);
+    EXPECT_LT(largest, 3.0);
+  }
 }
 
 TEST(SuiteGenerator, BulgesDoubleTheAreaLocally)

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -399,16 +400,30 @@ TriangleMesh compiledMesh(const char* text, const std::string& name)
   return readOFF(in, name);
 }
 
-/// CGAL's blobby (genus 0, about 0.8 x 0.46 x 0.4), stretched 1.3 x 0.8 and
-/// sheared, its thickness tapered along its length. Seen from above it is a
-/// rounded rhombus with four side tips (front +x, left +y, back -x, right
-/// -y); from the side, a hump in the middle between a blunt front end (the
-/// snout) and a long thin back end (the tail). One path round its rim
-/// through the four tips and the rim's middle between each two of them
-/// (probes 0.3 outside the middle of the chord between the two tips); the
-/// hump's top and bottom and the upper and lower sides of the snout and of
-/// the tail are interior landmarks, three in each half. The taper thins the
-/// tail and thickens the snout, which the hump's landmarks alone cannot pin.
+/// The landmarks of CGAL's blobby (genus 0, about 0.8 x 0.46 x 0.4), on c
+/// made from it. Seen from above it is a rounded rhombus with four side tips
+/// (front +x, left +y, back -x, right -y); from the side, a hump in the
+/// middle between a blunt front end (the snout) and a long thin back end
+/// (the tail). One path round its rim through the four tips and the rim's
+/// middle between each two of them (probes 0.3 outside the middle of the
+/// chord between the two tips); the hump's top and bottom and the upper and
+/// lower sides of the snout and of the tail are interior landmarks, three in
+/// each half.
+LandmarkFile blobbyLandmarks(const SuiteCase& c, const TriangleMesh& blobby)
+{
+  return probedLandmarks(c, blobby,
+    {{"front", {1.5, 0.0, 0.0}}, {"left", {-0.1, 1.5, 0.0}}, {"back", {-1.5, 0.0, 0.0}},
+      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}},
+      {"front_left", {0.25, 0.45, 0.0}}, {"back_left", {-0.4, 0.4, 0.0}},
+      {"back_right", {-0.45, -0.4, 0.0}}, {"front_right", {0.3, -0.3, 0.0}},
+      {"snout_top", {0.25, 0.09, 0.2}}, {"snout_bottom", {0.25, 0.09, -0.2}},
+      {"tail_top", {-0.38, 0.0, 0.2}}, {"tail_bottom", {-0.38, 0.0, -0.2}}},
+    {{"front", "front_left", "left", "back_left", "back", "back_right", "right", "front_right"}});
+}
+
+/// CGAL's blobby stretched 1.3 x 0.8 and sheared, its thickness tapered
+/// along its length; blobbyLandmarks(). The taper thins the tail and
+/// thickens the snout, which the hump's landmarks alone cannot pin.
 SuiteCase blobbyCase(SuiteSize size)
 {
   const bool small = size == SuiteSize::Small;
@@ -419,17 +434,66 @@ SuiteCase blobbyCase(SuiteSize size)
   };
   const TriangleMesh surface = compiledMesh(suitemeshes::blobby, "blobby.off");
   SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, stretch);
-  c.landmarks = probedLandmarks(c, surface,
-    {{"front", {1.5, 0.0, 0.0}}, {"left", {-0.1, 1.5, 0.0}}, {"back", {-1.5, 0.0, 0.0}},
-      {"right", {-0.1, -1.5, 0.0}}, {"top", {-0.1, 0.0, 1.5}}, {"bottom", {-0.1, 0.0, -1.5}},
-      {"front_left", {0.25, 0.45, 0.0}}, {"back_left", {-0.4, 0.4, 0.0}},
-      {"back_right", {-0.45, -0.4, 0.0}}, {"front_right", {0.3, -0.3, 0.0}},
-      {"snout_top", {0.25, 0.09, 0.2}}, {"snout_bottom", {0.25, 0.09, -0.2}},
-      {"tail_top", {-0.38, 0.0, 0.2}}, {"tail_bottom", {-0.38, 0.0, -0.2}}},
-    {{"front", "front_left", "left", "back_left", "back", "back_right", "right", "front_right"}});
+  c.landmarks = blobbyLandmarks(c, surface);
   c.name = "blobby";
   c.description = "CGAL's blobby.off remeshed twice, the target stretched 1.3 x 0.8, sheared "
                   "and tapered; one path round the rim through its tips and their middles";
+  c.genus = 0;
+  return c;
+}
+
+/// A bulge: the points round `peak` pushed away from `centre`, a point
+/// inside the shape under the peak at depth D, by up to `height`, windowed
+/// by a Gaussian of standard deviation `width` round the peak; the surface
+/// there grows by ((D + height) / D)^2 in area. Each ray from the centre
+/// goes onto itself, monotonically while height < e^(1/2) width (the
+/// window's steepest slope is e^(-1/2) / width): a smooth injective map of
+/// space but at the centre, which is deep inside.
+struct Bulge
+{
+  Eigen::Vector3d centre;
+  Eigen::Vector3d peak;
+  double width;
+  double height;
+
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const
+  {
+    const double window = std::exp(-(p - peak).squaredNorm() / (2.0 * width * width));
+    return p + height * window * (p - centre).normalized();
+  }
+};
+
+/// Proportions: CGAL's blobby with three bulges, each about a fifth of its
+/// length across at half height, off the rim so that the cut path's
+/// geodesics keep their place: on the hump's top, under the snout and on
+/// the tail's top; each doubles the area round its peak, which no smooth
+/// global warp does. Then a mild stretch, 1.1 x 0.9. blobbyLandmarks(), at
+/// the blobby's places: none is of the bulges, whose peaks are 0.03 to 0.09
+/// from the nearest ones (the top, the snout's bottom, the tail's top).
+SuiteCase bulgesCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  // Each height under 1.65 width; the peaks are vertices of blobby.off,
+  // rounded, and each centre is about half the shape's thickness under its
+  // peak, so that each grows the area there 2.2 to 2.7 times.
+  const std::array<Bulge, 3> bulges = {Bulge{{0.0, 0.0, 0.0}, {0.002, 0.078, 0.188}, 0.07, 0.1},
+    Bulge{{0.2, 0.07, 0.0}, {0.21, 0.056, -0.091}, 0.05, 0.06},
+    Bulge{{-0.3, 0.0, 0.0}, {-0.307, 0.007, 0.119}, 0.055, 0.07}};
+  const SpaceMap bulge = [bulges](const Eigen::Vector3d& p)
+  {
+    Eigen::Vector3d q = p;
+    for (const Bulge& b : bulges)
+    {
+      q = b(q);
+    }
+    return Eigen::Vector3d(1.1 * q.x(), 0.9 * q.y(), q.z());
+  };
+  const TriangleMesh surface = compiledMesh(suitemeshes::blobby, "blobby.off");
+  SuiteCase c = remeshedCase(surface, small ? 1500 : 8000, small ? 2200 : 12000, bulge);
+  c.landmarks = blobbyLandmarks(c, surface);
+  c.name = "bulges";
+  c.description = "CGAL's blobby.off remeshed twice, the target with three bulges that double "
+                  "the area round them, and stretched 1.1 x 0.9; blobby's landmarks and path";
   c.genus = 0;
   return c;
 }
@@ -578,11 +642,79 @@ SuiteCase limbCase(SuiteSize size)
   c.genus = 0;
   return c;
 }
+
+/// The C2 step that bendElbow() spreads its turn with: 0 up to t = 0, 1
+/// from t = 1.
+double smoothStep(double t)
+{
+  const double s = std::clamp(t, 0.0, 1.0);
+  return s * s * s * (10.0 + s * (6.0 * s - 15.0));
+}
+
+/// The integral of smoothStep() from 0 to t.
+double smoothStepIntegral(double t)
+{
+  if (t >= 1.0)
+  {
+    return t - 0.5;
+  }
+  const double s = std::max(t, 0.0);
+  return s * s * s * s * (2.5 + s * (s - 3.0));
+}
+
+/// The limb's proportions changed: its upper arm stretched 1.4 times along
+/// x over [-0.85, -0.45], ramped to 1 over 0.25 on either side, the
+/// shoulder's end moved out by the 0.26 the stretch adds (the elbow and the
+/// forearm stay); its forearm thickened 1.6 times over [0.45, 0.85], ramped
+/// over [0.15, 0.45] and [0.85, 1.1]. x goes through an increasing map and
+/// each ring is scaled about the axis: a smooth (C2) bijection of space.
+Eigen::Vector3d thickenLimb(const Eigen::Vector3d& p)
+{
+  const double ramp = 0.25;
+  const double start = -1.1;
+  const double end = -0.45;
+  // The stretch's rate, 0.4 over [start + ramp, end], integrated up to x;
+  // less the whole of it, so that it is 0 from the elbow on.
+  const double stretch = 0.4 * ramp *
+    (smoothStepIntegral((p.x() - start) / ramp) - smoothStepIntegral((p.x() - end) / ramp) -
+      (end - start) / ramp);
+  const double thick = smoothStep((p.x() - 0.15) / 0.3) * smoothStep((1.1 - p.x()) / 0.25);
+  const double scale = 1.0 + 0.6 * thick;
+  return {p.x() + stretch, scale * p.y(), scale * p.z()};
+}
+
+/// Proportions: the limb against itself with a stretched upper arm and a
+/// thickened forearm (thickenLimb()), no pose; the target is still a
+/// surface of revolution, so the path along its top and bottom is made of
+/// shortest paths. limbCase()'s landmarks and path, and the top and bottom
+/// of the shoulder's ring where its round end meets the upper arm, as the
+/// wrist's: without them the stretch would be spread over the path from
+/// the shoulder's tip to the elbow, round end and all.
+SuiteCase limbThickCase(SuiteSize size)
+{
+  const bool small = size == SuiteSize::Small;
+  SuiteCase c = remeshedCase(limbSurface(), small ? 1500 : 8000, small ? 2200 : 12000, thickenLimb);
+  c.landmarks = probedLandmarks(c, limbSurface(),
+    {{"shoulder", {-2.0, 0.0, 0.0}}, {"shoulder_top", {-1.2, 0.0, 0.4}},
+      {"elbow_top", {0.0, 0.0, 0.3}}, {"wrist_top", {1.2, 0.0, 0.4}}, {"hand", {2.0, 0.0, 0.0}},
+      {"wrist_bottom", {1.2, 0.0, -0.4}}, {"elbow_bottom", {0.0, 0.0, -0.3}},
+      {"shoulder_bottom", {-1.2, 0.0, -0.4}}, {"elbow_inside", {0.0, 0.3, 0.0}},
+      {"elbow_outside", {0.0, -0.3, 0.0}}},
+    {{"shoulder", "shoulder_top", "elbow_top", "wrist_top", "hand", "wrist_bottom", "elbow_bottom",
+      "shoulder_bottom"}});
+  c.name = "limb_thick";
+  c.description = "a capsule limb remeshed twice, the target's upper arm stretched 1.4 times "
+                  "and its forearm thickened 1.6 times; limb_bend's landmarks and the "
+                  "shoulder's ring";
+  c.genus = 0;
+  return c;
+}
 } // namespace
 
 std::vector<SuiteCase> generateSuite(SuiteSize size)
 {
-  return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size)};
+  return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size),
+    bulgesCase(size), limbThickCase(size)};
 }
 
 } // namespace densecorr

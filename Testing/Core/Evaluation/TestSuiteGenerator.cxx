@@ -6,10 +6,13 @@
 #include "densecorr/PathCutter.h"
 #include "densecorr/SuiteGenerator.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <iostream>
 #include <set>
 #include <utility>
 
@@ -56,9 +59,36 @@ double sqrtArea(const densecorr::TriangleMesh& mesh)
   return std::sqrt(densecorr::surfaceArea(mesh));
 }
 
+/// The area of the target's part that is the true image of the source
+/// triangles whose centroid is `inside`, over theirs: each triangle against
+/// the one its corners' true images span.
+double trueAreaRatio(const SuiteCase& c, const std::function<bool(const Eigen::Vector3d&)>& inside)
+{
+  double source = 0.0;
+  double target = 0.0;
+  for (int f = 0; f < c.source.triangleCount(); ++f)
+  {
+    Eigen::Matrix3d corners;
+    Eigen::Matrix3d images;
+    for (int k = 0; k < 3; ++k)
+    {
+      const int v = c.source.triangles(f, k);
+      corners.col(k) = c.source.points.row(v).transpose();
+      images.col(k) = densecorr::position(c.target, c.truth.truth[v]);
+    }
+    if (inside(corners.rowwise().mean()))
+    {
+      source += (corners.col(1) - corners.col(0)).cross(corners.col(2) - corners.col(0)).norm();
+      target += (images.col(1) - images.col(0)).cross(images.col(2) - images.col(0)).norm();
+    }
+  }
+  return target / source;
+}
+
 TEST(SuiteGenerator, CasesAreValidWithGroundTruth)
 {
-  const std::vector<std::string> names = {"torus", "sheet_bend", "blobby", "eight", "limb_bend"};
+  const std::vector<std::string> names = {
+    "torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges", "limb_thick"};
   ASSERT_EQ(smallSuite().size(), names.size());
   for (std::size_t k = 0; k < names.size(); ++k)
   {
@@ -119,7 +149,8 @@ TEST(SuiteGenerator, GroundTruthIsTheKnownDeformation)
     // Each source vertex's true image is where the known map takes it, up
     // to the target tessellation's distance from the smooth surface (the
     // torus: 0.0024) or from the source's (the remeshed cases: about the
-    // deviation, times the maps' stretch of at most 1.3).
+    // deviation times the map's stretch there: up to 1.2 times it, but 1.8
+    // times on limb_thick's forearm, thickened 1.6 times).
     double worst = 0.0;
     for (int v = 0; v < c.source.vertexCount(); ++v)
     {
@@ -257,6 +288,105 @@ TEST(SuiteGenerator, SemanticLandmarksSitAtTheTips)
   }
   EXPECT_EQ(above, 3);
   EXPECT_EQ(below, 3);
+}
+
+TEST(SuiteGenerator, DeformationsNeitherFoldNorCollapse)
+{
+  // The known maps keep their orientation round every source vertex, and
+  // stretch no direction by more than 3 nor less than 1/3 (the bulges' and
+  // limb_thick's range widest, 0.44 to 1.9): locally injective. That they
+  // are injective as a whole is by construction (SuiteGenerator.cxx).
+  for (const SuiteCase& c : smallSuite())
+  {
+    if (!c.deformation)
+    {
+      continue;
+    }
+    SCOPED_TRACE(c.name);
+    const double h = 1e-5;
+    double smallest = 1e9;
+    double largest = 0.0;
+    for (int v = 0; v < c.source.vertexCount(); ++v)
+    {
+      const Eigen::Vector3d p = c.source.points.row(v).transpose();
+      Eigen::Matrix3d jacobian;
+      for (int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d step = h * Eigen::Vector3d::Unit(k);
+        jacobian.col(k) = (c.deformation(p + step) - c.deformation(p - step)) / (2.0 * h);
+      }
+      ASSERT_GT(jacobian.determinant(), 0.0) << "vertex " << v;
+      const Eigen::Vector3d stretches =
+        Eigen::JacobiSVD<Eigen::Matrix3d>(jacobian).singularValues();
+      smallest = std::min(smallest, stretches.minCoeff());
+      largest = std::max(largest, stretches.maxCoeff());
+    }
+    std::cout << c.name << ": stretches " << smallest << " to " << largest << "\n";
+    EXPECT_GT(smallest, 1.0 / 3.0);
+    EXPECT_LT(largest, 3.0);
+  }
+}
+
+TEST(SuiteGenerator, BulgesDoubleTheAreaLocally)
+{
+  // Within 0.05 of each of the three bulges' peaks (as SuiteGenerator.cxx
+  // places them) the target has about twice the source's area (2.1 to 2.2);
+  // round the blobby's front and back tips, only what the mild stretch,
+  // 1.1 x 0.9, makes of it (1.04 and 0.97).
+  const SuiteCase& bulges = suiteCase("bulges");
+  const auto near = [](const Eigen::Vector3d& centre, double radius)
+  { return [=](const Eigen::Vector3d& p) { return (p - centre).norm() < radius; }; };
+  for (const Eigen::Vector3d& peak : {Eigen::Vector3d(0.002, 0.078, 0.188),
+         Eigen::Vector3d(0.21, 0.056, -0.091), Eigen::Vector3d(-0.307, 0.007, 0.119)})
+  {
+    EXPECT_GT(trueAreaRatio(bulges, near(peak, 0.05)), 1.8) << peak.transpose();
+  }
+  for (const Eigen::Vector3d& tip :
+    {Eigen::Vector3d(0.32, 0.117, -0.022), Eigen::Vector3d(-0.491, -0.007, -0.068)})
+  {
+    EXPECT_NEAR(trueAreaRatio(bulges, near(tip, 0.1)), 1.0, 0.08) << tip.transpose();
+  }
+  // The blobby's landmarks and path: nothing there marks the bulges.
+  const SuiteCase& blobby = suiteCase("blobby");
+  ASSERT_EQ(bulges.landmarks.landmarks.size(), blobby.landmarks.landmarks.size());
+  for (std::size_t k = 0; k < blobby.landmarks.landmarks.size(); ++k)
+  {
+    EXPECT_EQ(bulges.landmarks.landmarks[k].name, blobby.landmarks.landmarks[k].name);
+  }
+  EXPECT_EQ(bulges.landmarks.closedPaths, blobby.landmarks.closedPaths);
+}
+
+TEST(SuiteGenerator, LimbThickChangesItsProportions)
+{
+  // The limb's forearm is 1.6 times as thick over x in [0.45, 0.85] (its
+  // radius 0.25 becomes 0.4), its upper arm 1.4 times as long over
+  // [-0.85, -0.45]; its elbow and hand stay as they are, its shoulder's tip
+  // moves out by the 0.26 the stretch adds.
+  const SuiteCase& limb = suiteCase("limb_thick");
+  const auto band = [](double from, double to)
+  { return [=](const Eigen::Vector3d& p) { return p.x() > from && p.x() < to; }; };
+  EXPECT_NEAR(trueAreaRatio(limb, band(0.45, 0.85)), 1.6, 0.05);
+  EXPECT_NEAR(trueAreaRatio(limb, band(-0.85, -0.45)), 1.4, 0.05);
+  EXPECT_NEAR(trueAreaRatio(limb, band(-0.1, 0.1)), 1.0, 0.02);
+  EXPECT_NEAR(trueAreaRatio(limb, band(1.2, 2.0)), 1.0, 0.02);
+  EXPECT_NEAR(limb.source.points.col(0).minCoeff(), -1.45, 0.01);
+  EXPECT_NEAR(limb.target.points.col(0).minCoeff(), -1.45 - 0.26, 0.01);
+  EXPECT_NEAR(limb.target.points.col(0).maxCoeff(), 1.45, 0.01);
+  EXPECT_NEAR(limb.target.points.rightCols(2).rowwise().norm().maxCoeff(), 0.4, 0.01);
+  // limb_bend's landmarks and path, and the shoulder's ring's top and
+  // bottom on the path, where its round end meets the upper arm (x = -1.2).
+  ASSERT_EQ(limb.landmarks.closedPaths.size(), 1u);
+  EXPECT_EQ(limb.landmarks.closedPaths[0].size(), 8u);
+  EXPECT_EQ(limb.landmarks.landmarks.size(), 10u);
+  const auto onLimb =
+    densecorr::resolveLandmarks(limb.landmarks, densecorr::Side::Source, limb.source, "limb");
+  const auto boundary = limb.landmarks.boundaryLandmarks();
+  for (const char* name : {"shoulder_top", "shoulder_bottom"})
+  {
+    const int k = limb.landmarks.indexOf(name);
+    EXPECT_TRUE(boundary[k]) << name;
+    EXPECT_NEAR(densecorr::position(limb.source, onLimb[k]).x(), -1.2, 0.05) << name;
+  }
 }
 
 TEST(SuiteGenerator, RemeshingKeepsTheSurface)

@@ -13,10 +13,11 @@ add_executable(densecorr
   Pictures.cxx
   Progress.cxx
   StageOptions.cxx
-  SuiteCommand.cxx)
+  SuiteCommand.cxx
+  TransferCommand.cxx)
 set(densecorr_app_modules
-  DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Pipeline
-  DenseCorr::Evaluation)
+  DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Correspondence
+  DenseCorr::Pipeline DenseCorr::Evaluation)
 target_link_libraries(densecorr PRIVATE
   ${densecorr_app_modules}
   DenseCorr::Core

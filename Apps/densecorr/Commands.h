@@ -31,6 +31,10 @@ int runSuite(const std::vector<std::string>& args);
 extern const char* const suiteUsage;
 int runBenchmark(const std::vector<std::string>& args);
 extern const char* const benchmarkUsage;
+int runTransfer(const std::vector<std::string>& args);
+extern const char* const transferUsage;
+int runMorph(const std::vector<std::string>& args);
+extern const char* const morphUsage;
 
 } // namespace densecorr::app
 

@@ -34,6 +34,10 @@ const Command commands[] = {
     &densecorr::app::runSuite},
   {"benchmark", "map and measure the suite's pairs, as a table", densecorr::app::benchmarkUsage,
     &densecorr::app::runBenchmark},
+  {"transfer", "carry point and cell arrays from one mesh to the other through a map",
+    densecorr::app::transferUsage, &densecorr::app::runTransfer},
+  {"morph", "one mesh of a map at the other's shape, blended", densecorr::app::morphUsage,
+    &densecorr::app::runMorph},
 };
 
 void printHelp(std::ostream& out)

@@ -596,6 +596,25 @@ MeshMap readMeshMap(
   return map;
 }
 
+std::string mappedOnto(vtkPolyData* polyData, const std::string& what)
+{
+  const auto has = [&](const char* side)
+  { return polyData->GetPointData()->GetArray((std::string(side) + CellIdSuffix).c_str()); };
+  if (has("Target") && has("Source"))
+  {
+    throw Error(what +
+      " has both TargetCellId and SourceCellId: give one side's mapping file, "
+      "source_to_target.vtp or target_to_source.vtp");
+  }
+  if (!has("Target") && !has("Source"))
+  {
+    throw Error(what +
+      " is no mapping file: it has no TargetCellId or SourceCellId point array "
+      "(source_to_target.vtp and target_to_source.vtp of densecorr map have)");
+  }
+  return has("Target") ? "Target" : "Source";
+}
+
 vtkSmartPointer<vtkPolyData> mappingPolyData(
   const TriangleMesh& mesh, const MeshMap& map, const std::string& other)
 {

@@ -14,7 +14,7 @@
 #include "densecorr/CorrespondenceMap.h"
 #include "densecorr/DeformByCages.h"
 #include "densecorr/FlattenParts.h"
-#include "densecorr/Isopoints.h"
+#include "densecorr/MeshMap.h"
 #include "densecorr/PartPairing.h"
 #include "densecorr/RefineMaps.h"
 #include "densecorr/SegmentMesh.h"
@@ -206,6 +206,11 @@ DENSECORRCOMMON_EXPORT void writeSegmentedMesh(
 /// misshapen, or a cell id is outside [-1, otherTriangles).
 DENSECORRCOMMON_EXPORT MeshMap readMeshMap(
   vtkPolyData* polyData, const std::string& other, int otherTriangles, const std::string& what);
+
+/// Which side a mapping file maps onto, "Target" or "Source": the prefix of
+/// the one `<other>CellId` point array it has. Throws densecorr::Error naming
+/// `what` when it has neither or both.
+DENSECORRCOMMON_EXPORT std::string mappedOnto(vtkPolyData* polyData, const std::string& what);
 
 /// `mesh` with `map` as those three point arrays: a FORMATS.md mapping file.
 DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> mappingPolyData(

@@ -1,3 +1,3 @@
 vtk_module_add_module(DenseCorr::Correspondence
-  CLASSES vtkDCCorrespondenceExtractor)
+  CLASSES vtkDCCorrespondenceExtractor vtkDCAttributeTransfer vtkDCMorph)
 vtk_module_link(DenseCorr::Correspondence PRIVATE DenseCorr::Core)

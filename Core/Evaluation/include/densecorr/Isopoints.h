@@ -3,6 +3,7 @@
 #define densecorr_Isopoints_h
 
 #include "densecorr/Mesh.h"
+#include "densecorr/MeshMap.h"
 #include "densecorr/SurfacePoint.h"
 
 #include <Eigen/Core>
@@ -11,18 +12,6 @@
 
 namespace densecorr
 {
-
-/// One side's dense map onto the other mesh, as FORMATS.md's
-/// source_to_target.vtp (or target_to_source.vtp) holds it.
-struct MeshMap
-{
-  /// #V triangle of the other mesh holding each point's image (-1: no image).
-  Indices triangle;
-  /// #V by 3 weights of that triangle's corners, in cell order.
-  Points barycentric;
-  /// #V by 3 images on the other surface.
-  Points point;
-};
 
 /// A point where an isocurve of a distance field meets the mesh: at vertex
 /// `edgeTail` when t is 0, else on edge (edgeTail, edgeHead) at

@@ -9,5 +9,7 @@ paraview_add_plugin(DenseCorrespondence
     vtkDCCageDeformer.xml
     vtkDCMapRefiner.xml
     vtkDCCorrespondenceExtractor.xml
+    vtkDCAttributeTransfer.xml
+    vtkDCMorph.xml
     vtkDCDenseCorrespondence.xml
     vtkDCIsopointEvaluator.xml)

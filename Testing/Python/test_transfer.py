@@ -1,0 +1,70 @@
+"""densecorr.transfer and densecorr.morph on the sphere -> ellipsoid map: a
+label and a field carried through the map, the morph laying the sphere onto
+the ellipsoid (the ellipsoid is the sphere scaled 0.4 x 0.6 x 1)."""
+import os
+import unittest
+
+import densecorr
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import VTK_INT
+
+MESHES = os.environ["DENSECORR_CGAL_MESHES"]
+LANDMARKS = os.path.join(os.environ["DENSECORR_TESTING_DATA"], "sphere_ellipsoid.landmarks.json")
+
+
+class TransferTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.sphere = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
+        cls.ellipsoid = densecorr.read_mesh(os.path.join(MESHES, "ellipsoid.off"))
+        cls.forward, cls.backward, _ = densecorr.map_pair(cls.sphere, cls.ellipsoid, LANDMARKS)
+
+    def test_labels_and_fields_reach_the_ellipsoid(self):
+        points = vtk_to_numpy(self.sphere.GetPoints().GetData())
+        mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
+        north = numpy_to_vtk((points[:, 2] > 0).astype("int32"), deep=True, array_type=VTK_INT)
+        north.SetName("North")
+        height = numpy_to_vtk(points[:, 2].copy(), deep=True)
+        height.SetName("Height")
+        mesh.GetPointData().AddArray(north)
+        mesh.GetPointData().AddArray(height)
+        carried = densecorr.transfer(mesh, self.backward)
+        self.assertEqual(carried.GetNumberOfPoints(), self.ellipsoid.GetNumberOfPoints())
+        target = vtk_to_numpy(self.ellipsoid.GetPoints().GetData())
+        labels = vtk_to_numpy(carried.GetPointData().GetArray("North"))
+        values = vtk_to_numpy(carried.GetPointData().GetArray("Height"))
+        # The ellipsoid is the sphere scaled by 1 along z: the true image of
+        # an ellipsoid point keeps its z, and so its hemisphere.
+        clear = abs(target[:, 2]) > 0.1 * abs(target[:, 2]).max()
+        self.assertTrue(((labels == (target[:, 2] > 0))[clear]).all())
+        self.assertTrue(set(labels.tolist()) <= {0, 1})
+        # z is linear on each triangle, so the carried value is the z of the
+        # point's image, to round-off.
+        images = vtk_to_numpy(self.backward.GetPointData().GetArray("SourcePoint"))
+        self.assertLess(abs(values - images[:, 2]).max(), 1e-12)
+
+    def test_only_the_named_arrays_are_carried(self):
+        mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
+        for name in ("A", "B"):
+            array = numpy_to_vtk(vtk_to_numpy(mesh.GetPoints().GetData())[:, 0].copy(), deep=True)
+            array.SetName(name)
+            mesh.GetPointData().AddArray(array)
+        carried = densecorr.transfer(mesh, self.backward, arrays=["B"])
+        self.assertIsNotNone(carried.GetPointData().GetArray("B"))
+        self.assertIsNone(carried.GetPointData().GetArray("A"))
+        with self.assertRaises(RuntimeError) as raised:
+            densecorr.transfer(mesh, self.backward, arrays=["C"])
+        self.assertIn("'C'", str(raised.exception))
+
+    def test_morph_lays_the_sphere_onto_the_ellipsoid(self):
+        images = vtk_to_numpy(self.forward.GetPointData().GetArray("TargetPoint"))
+        own = vtk_to_numpy(self.forward.GetPoints().GetData())
+        for blend in (0.0, 0.25, 1.0):
+            moved = vtk_to_numpy(densecorr.morph(self.forward, blend).GetPoints().GetData())
+            self.assertLess(abs(moved - ((1 - blend) * own + blend * images)).max(), 1e-12)
+        with self.assertRaises(ValueError):
+            densecorr.morph(self.forward, 1.5)
+
+
+if __name__ == "__main__":
+    unittest.main()

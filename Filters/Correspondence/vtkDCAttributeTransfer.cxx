@@ -98,6 +98,20 @@ std::vector<vtkDataArray*> chosen(vtkDataSetAttributes* data, const std::vector<
   return arrays;
 }
 
+/// A carried array keeps its role: the active scalars, vectors, normals or
+/// texture coordinates (a textured source gives its texture to the target).
+void keepRole(
+  vtkDataSetAttributes* from, vtkDataArray* array, vtkDataSetAttributes* to, vtkDataArray* carried)
+{
+  for (int role = 0; role < vtkDataSetAttributes::NUM_ATTRIBUTES; ++role)
+  {
+    if (from->GetAttribute(role) == array)
+    {
+      to->SetActiveAttribute(carried->GetName(), role);
+    }
+  }
+}
+
 void requireNamedArraysExist(vtkPolyData* mesh, const std::vector<std::string>& names)
 {
   for (const std::string& name : names)
@@ -166,14 +180,18 @@ void vtkDCAttributeTransfer::ExecuteData(
   {
     const auto rule = holdsIntegers(array) ? densecorr::TransferRule::NearestCorner
                                            : densecorr::TransferRule::Interpolate;
-    output->GetPointData()->AddArray(
-      arrayLike(array, densecorr::transferPointValues(from.triangles, valuesOf(array), map, rule)));
+    const auto carried =
+      arrayLike(array, densecorr::transferPointValues(from.triangles, valuesOf(array), map, rule));
+    output->GetPointData()->AddArray(carried);
+    keepRole(input->GetPointData(), array, output->GetPointData(), carried);
   }
   this->CheckAbortOrThrow();
   for (vtkDataArray* array : chosen(input->GetCellData(), this->ArrayNames))
   {
-    output->GetCellData()->AddArray(
-      arrayLike(array, densecorr::transferCellValues(from, valuesOf(array), toTriangles, map)));
+    const auto carried =
+      arrayLike(array, densecorr::transferCellValues(from, valuesOf(array), toTriangles, map));
+    output->GetCellData()->AddArray(carried);
+    keepRole(input->GetCellData(), array, output->GetCellData(), carried);
   }
 }
 

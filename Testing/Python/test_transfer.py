@@ -43,6 +43,17 @@ class TransferTest(unittest.TestCase):
         images = vtk_to_numpy(self.backward.GetPointData().GetArray("SourcePoint"))
         self.assertLess(abs(values - images[:, 2]).max(), 1e-12)
 
+    def test_texture_coordinates_stay_texture_coordinates(self):
+        mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
+        points = vtk_to_numpy(mesh.GetPoints().GetData())
+        uv = numpy_to_vtk((0.5 + 0.5 * points[:, :2]).copy(), deep=True)
+        uv.SetName("UV")
+        mesh.GetPointData().SetTCoords(uv)
+        carried = densecorr.transfer(mesh, self.backward)
+        self.assertIsNotNone(carried.GetPointData().GetTCoords())
+        self.assertEqual(carried.GetPointData().GetTCoords().GetName(), "UV")
+        self.assertEqual(carried.GetPointData().GetTCoords().GetNumberOfComponents(), 2)
+
     def test_only_the_named_arrays_are_carried(self):
         mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
         for name in ("A", "B"):

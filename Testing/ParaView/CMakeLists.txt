@@ -19,3 +19,14 @@ foreach(test IN LISTS plugin_tests)
     LABELS "paraview"
     SKIP_RETURN_CODE 77)
 endforeach()
+
+# The real GUI under Xvfb: the pipeline built in paraview itself and its
+# render view compared with a baseline image.
+add_test(NAME ParaView.gui
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.py")
+set_tests_properties(ParaView.gui PROPERTIES
+  ENVIRONMENT "${plugin_test_environment};DENSECORR_TEST_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/Output"
+  LABELS "paraview"
+  SKIP_RETURN_CODE 77
+  TIMEOUT 300)
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/Output")

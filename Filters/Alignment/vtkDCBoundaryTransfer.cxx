@@ -32,12 +32,8 @@ densecorr::ReferenceRule referenceRule(int reference)
 void vtkDCBoundaryTransfer::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto sourceInput =
-    densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[0], 0));
-  const auto targetInput =
-    densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[1], 0));
-  auto [source, target, pairing] =
-    densecorr::vtk::schema::readSegmentedPair(sourceInput, targetInput, "source", "target");
+  auto [sourceInput, targetInput, segmented] = densecorr::vtk::schema::readPairInputs(inputVector);
+  auto& [source, target, pairing] = segmented;
   const auto result = densecorr::transferBoundaries(
     source, target, pairing, referenceRule(this->Reference), this->ProgressRange(0.0, 1.0));
   for (const auto& warning : result.warnings)

@@ -64,12 +64,8 @@ vtkSmartPointer<vtkPolyData> withSplits(
 void vtkDCCageDeformer::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto sourceInput =
-    densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[0], 0));
-  const auto targetInput =
-    densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[1], 0));
-  auto [source, target, pairing] =
-    densecorr::vtk::schema::readSegmentedPair(sourceInput, targetInput, "source", "target");
+  auto [sourceInput, targetInput, segmented] = densecorr::vtk::schema::readPairInputs(inputVector);
+  auto& [source, target, pairing] = segmented;
   densecorr::CageOptions options;
   options.maxSteps = this->MaximumSteps;
   options.progress = this->ProgressRange(0.0, 1.0);

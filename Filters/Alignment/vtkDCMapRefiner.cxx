@@ -16,12 +16,8 @@ vtkStandardNewMacro(vtkDCMapRefiner);
 void vtkDCMapRefiner::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  const auto sourceInput =
-    densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[0], 0));
-  const auto targetInput =
-    densecorr::vtk::triangulateInOrder(vtkPolyData::GetData(inputVector[1], 0));
-  auto [source, target, pairing] =
-    densecorr::vtk::schema::readSegmentedPair(sourceInput, targetInput, "source", "target");
+  auto [sourceInput, targetInput, segmented] = densecorr::vtk::schema::readPairInputs(inputVector);
+  auto& [source, target, pairing] = segmented;
   densecorr::MapRefinementOptions options;
   options.maximumIterations = this->MaximumIterations;
   options.relativeDecrease = this->RelativeDecrease;

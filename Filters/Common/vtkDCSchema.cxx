@@ -9,6 +9,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformationVector.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -402,6 +403,14 @@ SegmentedPair readSegmentedPair(vtkPolyData* source, vtkPolyData* target,
   pair.pairing = pairParts(
     partLandmarkSets(pair.source), partLandmarkSets(pair.target), pair.source.landmarkNames);
   return pair;
+}
+
+PairInputs readPairInputs(vtkInformationVector** inputVector)
+{
+  PairInputs inputs{triangulateInOrder(vtkPolyData::GetData(inputVector[0], 0)),
+    triangulateInOrder(vtkPolyData::GetData(inputVector[1], 0)), {}};
+  inputs.segmented = readSegmentedPair(inputs.sourceInput, inputs.targetInput, "source", "target");
+  return inputs;
 }
 
 std::vector<std::vector<std::string>> readPartLandmarks(vtkFieldData* field)

@@ -26,6 +26,7 @@
 #include <vector>
 
 class vtkFieldData;
+class vtkInformationVector;
 class vtkPolyData;
 
 namespace densecorr::vtk::schema
@@ -162,6 +163,17 @@ struct SegmentedPair
 /// sides were cut with different landmarks. The names are for messages.
 DENSECORRCOMMON_EXPORT SegmentedPair readSegmentedPair(vtkPolyData* source, vtkPolyData* target,
   const std::string& sourceName, const std::string& targetName);
+
+/// The two inputs of a two-mesh stage (ports 0 and 1), triangulated in
+/// order, and what readSegmentedPair reads of them (both flattened).
+struct PairInputs
+{
+  vtkSmartPointer<vtkPolyData> sourceInput;
+  vtkSmartPointer<vtkPolyData> targetInput;
+  SegmentedPair segmented;
+};
+
+DENSECORRCOMMON_EXPORT PairInputs readPairInputs(vtkInformationVector** inputVector);
 
 /// Per part, the names of its landmarks (PartLandmarks).
 DENSECORRCOMMON_EXPORT std::vector<std::vector<std::string>> readPartLandmarks(vtkFieldData* field);

@@ -74,13 +74,18 @@ std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
 
 } // namespace
 
-void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
+std::string formatLandmarks(const LandmarkFile& file, const std::string& fileName)
 {
   const std::string text = landmarkText(file, fileName);
   // Reading the text back applies every rule of the format before a byte is
   // written, so a file densecorr writes is always one it reads.
   parseLandmarks(text, fileName);
-  writeWholeFile(fileName, text, fileName);
+  return text;
+}
+
+void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
+{
+  writeWholeFile(fileName, formatLandmarks(file, fileName), fileName);
 }
 
 } // namespace densecorr

@@ -2,6 +2,7 @@
 #include "densecorr/Landmarks.h"
 
 #include "LandmarkFormat.h"
+#include "LandmarkJson.h"
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
@@ -31,11 +32,14 @@ using detail::formatVersion;
 using detail::inQuotes;
 using detail::numberText;
 
+using detail::parseJson;
+using detail::shortText;
+
 constexpr double weightTolerance = 1e-6;
 constexpr const char* weightToleranceText = "1e-6";
+} // namespace
 
-/// A JSON value as it appears in the file, shortened for a message.
-std::string shortText(const Json& value)
+std::string detail::shortText(const Json& value)
 {
   constexpr std::size_t maxLength = 40;
   std::string text = value.dump();
@@ -46,6 +50,8 @@ std::string shortText(const Json& value)
   return text;
 }
 
+namespace
+{
 /// Finds the first key repeated within one JSON object: nlohmann::json
 /// keeps only the last value, which would hide an error. A SAX pass of its
 /// own: nlohmann's parser with a callback scans the enclosing array at every
@@ -200,7 +206,9 @@ void requireShallowNesting(const std::string& text, const std::string& fileName)
   }
 }
 
-Json parseJson(const std::string& text, const std::string& fileName)
+} // namespace
+
+Json detail::parseJson(const std::string& text, const std::string& fileName)
 {
   requireShallowNesting(text, fileName);
   Json document;
@@ -227,6 +235,8 @@ Json parseJson(const std::string& text, const std::string& fileName)
   return document;
 }
 
+namespace
+{
 void requireKnownKeys(const Json& object, const std::vector<std::string>& known,
   const std::string& fileName, const std::string& where)
 {
@@ -546,7 +556,7 @@ LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName
   return file;
 }
 
-LandmarkFile readLandmarks(const std::string& fileName)
+std::string detail::readLandmarkText(const std::string& fileName)
 {
   std::error_code error;
   if (std::filesystem::is_directory(fileName, error))
@@ -560,7 +570,12 @@ LandmarkFile readLandmarks(const std::string& fileName)
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return parseLandmarks(text.str(), fileName);
+  return text.str();
+}
+
+LandmarkFile readLandmarks(const std::string& fileName)
+{
+  return parseLandmarks(detail::readLandmarkText(fileName), fileName);
 }
 
 } // namespace densecorr

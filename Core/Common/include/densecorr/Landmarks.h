@@ -89,6 +89,10 @@ LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName
 /// a rule of the format, and writes nothing then.
 void writeLandmarks(const LandmarkFile& file, const std::string& fileName);
 
+/// The text writeLandmarks() writes, checked the same way, for a caller that
+/// writes it itself (to a temporary, renamed into place on success).
+std::string formatLandmarks(const LandmarkFile& file, const std::string& fileName);
+
 /// Places the landmarks of one side on its mesh.
 ///
 /// A vertex location becomes a vertex SurfacePoint (triangle: one incident

@@ -1,0 +1,484 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/MarkupsLandmarks.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+using densecorr::LandmarkFile;
+using densecorr::LandmarkLocation;
+using densecorr::MeshLandmarkFormat;
+using densecorr::MeshLandmarks;
+
+namespace
+{
+constexpr MeshLandmarkFormat markups = MeshLandmarkFormat::SlicerMarkups;
+constexpr MeshLandmarkFormat fcsv = MeshLandmarkFormat::SlicerFcsv;
+constexpr MeshLandmarkFormat csv = MeshLandmarkFormat::Csv;
+
+/// A markups file holding the given markups.
+std::string markupsFile(const std::string& markupList)
+{
+  return R"({"@schema": "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#",
+  "markups": [)" +
+    markupList + "]}";
+}
+
+/// A point list in `system` ("" for none) with the given control points.
+std::string fiducials(const std::string& system, const std::string& points)
+{
+  return R"({"type": "Fiducial", "name": "F", )" +
+    (system.empty() ? std::string() : R"("coordinateSystem": ")" + system + R"(", )") +
+    R"("controlPoints": [)" + points + "]}";
+}
+
+std::string controlPoint(const std::string& label, const std::string& position)
+{
+  return R"({"id": "1", "label": ")" + label + R"(", "position": )" + position +
+    R"(, "positionStatus": "defined"})";
+}
+
+const std::string threePoints = controlPoint("a", "[1.5, -2, 3]") + ", " +
+  controlPoint("b", "[4, 5, 6]") + ", " + controlPoint("c", "[-7, 8, 9.25]");
+
+std::string closedCurve(const std::string& name, const std::vector<std::string>& labels)
+{
+  std::string points;
+  for (std::size_t k = 0; k < labels.size(); ++k)
+  {
+    points += (k ? ", " : "") + controlPoint(labels[k], "[" + std::to_string(k) + ", 0, 1]");
+  }
+  return R"({"type": "ClosedCurve", "name": ")" + name +
+    R"(", "coordinateSystem": "LPS", "controlPoints": [)" + points + "]}";
+}
+
+const std::string fcsvHeader = "# Markups fiducial file version = 4.11\n";
+const std::string fcsvColumns =
+  "# columns = id,x,y,z,ow,ox,oy,oz,vis,sel,lock,label,desc,associatedNodeID\n";
+
+std::string fcsvFile(const std::string& system, const std::string& rows)
+{
+  return fcsvHeader + "# CoordinateSystem = " + system + "\n" + fcsvColumns + rows;
+}
+
+const std::string fcsvRows =
+  "vtkMRMLMarkupsFiducialNode_0,1.5,-2,3,0,0,0,1,1,1,0,a,,vtkMRMLModelNode4\n"
+  "vtkMRMLMarkupsFiducialNode_1,4,5,6,0,0,0,1,1,1,0,b,,\n"
+  "vtkMRMLMarkupsFiducialNode_2,-7,8,9.25,0,0,0,1,1,1,0,c,,\n";
+
+std::string errorOf(const std::string& text, MeshLandmarkFormat format,
+  const std::string& fileName = "mesh_landmarks")
+{
+  try
+  {
+    densecorr::parseMeshLandmarks(text, format, fileName);
+  }
+  catch (const densecorr::Error& error)
+  {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+std::string pairingErrorOf(const MeshLandmarks& source, const MeshLandmarks& target)
+{
+  try
+  {
+    densecorr::pairMeshLandmarks(source, target);
+  }
+  catch (const densecorr::Error& error)
+  {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+void expectPoints(const MeshLandmarks& landmarks, const std::vector<std::string>& labels,
+  const std::vector<Eigen::Vector3d>& positions)
+{
+  ASSERT_EQ(landmarks.points.size(), labels.size());
+  for (std::size_t i = 0; i < labels.size(); ++i)
+  {
+    EXPECT_EQ(landmarks.points[i].label, labels[i]);
+    EXPECT_EQ(landmarks.points[i].position, positions[i]) << labels[i];
+  }
+}
+
+const std::vector<std::string> abc = {"a", "b", "c"};
+// The three points of threePoints and fcsvRows as given, and as a RAS file
+// gives them in LPS (x and y negated).
+const std::vector<Eigen::Vector3d> given = {{1.5, -2, 3}, {4, 5, 6}, {-7, 8, 9.25}};
+const std::vector<Eigen::Vector3d> fromRas = {{-1.5, 2, 3}, {-4, -5, 6}, {7, -8, 9.25}};
+} // namespace
+
+TEST(MarkupsLandmarks, MarkupsPointListsInLpsAreTakenAsTheyAre)
+{
+  const auto landmarks = densecorr::parseMeshLandmarks(
+    markupsFile(fiducials("LPS", threePoints)), markups, "s.mrk.json");
+  EXPECT_EQ(landmarks.fileName, "s.mrk.json");
+  expectPoints(landmarks, abc, given);
+  EXPECT_TRUE(landmarks.closedCurves.empty());
+  EXPECT_EQ(landmarks.points[1].where, "markup \"F\", control point 1");
+}
+
+TEST(MarkupsLandmarks, MarkupsInRasAreConvertedToLps)
+{
+  expectPoints(
+    densecorr::parseMeshLandmarks(markupsFile(fiducials("RAS", threePoints)), markups, "f"), abc,
+    fromRas);
+}
+
+TEST(MarkupsLandmarks, AMarkupWithoutACoordinateSystemIsLpsAs3DSlicerReadsIt)
+{
+  expectPoints(densecorr::parseMeshLandmarks(markupsFile(fiducials("", threePoints)), markups, "f"),
+    abc, given);
+}
+
+TEST(MarkupsLandmarks, EachMarkupHasItsOwnCoordinateSystem)
+{
+  const std::string text = markupsFile(fiducials("RAS", controlPoint("a", "[1, 2, 3]")) + ", " +
+    fiducials("LPS", controlPoint("b", "[1, 2, 3]")));
+  expectPoints(
+    densecorr::parseMeshLandmarks(text, markups, "f"), {"a", "b"}, {{-1, -2, 3}, {1, 2, 3}});
+}
+
+TEST(MarkupsLandmarks, AClosedCurveIsAClosedPathThroughItsControlPoints)
+{
+  const std::string text = markupsFile(closedCurve("rim", {"r0", "r1", "r2", "r3"}) + ", " +
+    fiducials("LPS", controlPoint("nose", "[0, 0, 5]")));
+  const auto landmarks = densecorr::parseMeshLandmarks(text, markups, "f");
+  ASSERT_EQ(landmarks.points.size(), 5u);
+  ASSERT_EQ(landmarks.closedCurves.size(), 1u);
+  EXPECT_EQ(landmarks.closedCurves[0].points, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(landmarks.closedCurves[0].where, "markup \"rim\"");
+  EXPECT_EQ(landmarks.points[4].label, "nose");
+}
+
+TEST(MarkupsLandmarks, FcsvInLpsOrRasByNameOrByOldNumber)
+{
+  expectPoints(densecorr::parseMeshLandmarks(fcsvFile("LPS", fcsvRows), fcsv, "f"), abc, given);
+  expectPoints(densecorr::parseMeshLandmarks(fcsvFile("1", fcsvRows), fcsv, "f"), abc, given);
+  expectPoints(densecorr::parseMeshLandmarks(fcsvFile("RAS", fcsvRows), fcsv, "f"), abc, fromRas);
+  expectPoints(densecorr::parseMeshLandmarks(fcsvFile("0", fcsvRows), fcsv, "f"), abc, fromRas);
+}
+
+TEST(MarkupsLandmarks, FcsvQuotedLabelsCrLfAndSlicer5sExtraColumns)
+{
+  const std::string text = "\xEF\xBB\xBF" + fcsvHeader + "# CoordinateSystem = LPS\r\n" +
+    fcsvColumns + "0,1,2,3,0,0,0,1,1,1,0,\"tip, left\",a \"\"quoted\"\" note,,2,0\r\n\r\n";
+  const auto landmarks = densecorr::parseMeshLandmarks(text, fcsv, "f");
+  expectPoints(landmarks, {"tip, left"}, {{1, 2, 3}});
+  EXPECT_EQ(landmarks.points[0].where, "line 4");
+}
+
+TEST(MarkupsLandmarks, CsvByNameOrLabelTakenAsGiven)
+{
+  const std::string rows = "a,1.5,-2,3\nb, 4 , 5, 6\nc,-7,8,+9.25\n";
+  expectPoints(densecorr::parseMeshLandmarks("name,x,y,z\n" + rows, csv, "f"), abc, given);
+  expectPoints(densecorr::parseMeshLandmarks("Label,X,Y,Z\r\n" + rows, csv, "f"), abc, given);
+}
+
+TEST(MarkupsLandmarks, CsvColumnsMayComeInAnyOrderAmongOthers)
+{
+  const std::string text = "z,note,name,y,x\n3,first,a,-2,1.5\n6,\"b, c\",b,5,4\n9.25,,c,8,-7\n";
+  expectPoints(densecorr::parseMeshLandmarks(text, csv, "f"), abc, given);
+}
+
+TEST(MarkupsLandmarks, CsvOf3DSlicersExportInLpsOrRas)
+{
+  const std::string rows = "a,1.5,-2,3,1,1,1,0,\nb,4,5,6,1,1,1,0,\nc,-7,8,9.25,1,1,1,0,last\n";
+  const std::string columns = ",defined,selected,visible,locked,description\n";
+  expectPoints(densecorr::parseMeshLandmarks("label,l,p,s" + columns + rows, csv, "f"), abc, given);
+  expectPoints(
+    densecorr::parseMeshLandmarks("label,r,a,s" + columns + rows, csv, "f"), abc, fromRas);
+  EXPECT_NE(errorOf("label,r,a,s" + columns + "a,1,2,3,0,1,1,0,\n", csv, "f.csv")
+              .find("f.csv: line 2 (\"a\"): is not placed (defined is 0)"),
+    std::string::npos);
+}
+
+namespace
+{
+struct BadCase
+{
+  const char* what;
+  MeshLandmarkFormat format;
+  std::string text;
+  std::string expected;
+};
+
+std::vector<BadCase> badMarkups()
+{
+  return {
+    {"not JSON", markups, "{\"markups\": [\n  {\"type\": \"Fiducial\",,}]}",
+      "m: not valid JSON: parse error at line 2, column 23: syntax error while parsing object "
+      "key"},
+    {"not markups", markups, R"({"format": "densecorr-landmarks"})",
+      "m: not a 3D Slicer markups file: expected a JSON object with a \"markups\" array"},
+    {"duplicate key", markups, markupsFile(R"({"type": "Fiducial", "type": "Fiducial"})"),
+      "m: at /markups/0: duplicate key \"type\""},
+    {"unknown coordinate system", markups, markupsFile(fiducials("IJK", threePoints)),
+      "m: markup \"F\": \"coordinateSystem\" is \"IJK\", expected \"LPS\" or \"RAS\""},
+    {"a line", markups, markupsFile(R"({"type": "Line", "controlPoints": []})"),
+      "m: markup 0: \"type\" is \"Line\": densecorr reads point lists (\"Fiducial\") and closed "
+      "curves (\"ClosedCurve\")"},
+    {"no type", markups, markupsFile(R"({"name": "G", "controlPoints": []})"),
+      "m: markup \"G\": has no \"type\""},
+    {"missing label", markups, markupsFile(fiducials("LPS", R"({"position": [1, 2, 3]})")),
+      "m: markup \"F\", control point 0: has no \"label\": the two meshes' landmarks are matched "
+      "by label"},
+    {"empty label", markups, markupsFile(fiducials("LPS", controlPoint("", "[1, 2, 3]"))),
+      "m: markup \"F\", control point 0: has no label"},
+    {"repeated label", markups,
+      markupsFile(
+        fiducials("LPS", threePoints) + ", " + fiducials("RAS", controlPoint("b", "[1, 2, 3]"))),
+      "m: markup \"F\", control point 0 (\"b\"): the label \"b\" is repeated (markup \"F\", "
+      "control point 1 has it too): labels must be unique within a file"},
+    {"position of 2", markups, markupsFile(fiducials("LPS", controlPoint("a", "[1, 2]"))),
+      "m: markup \"F\", control point 0 (\"a\"): \"position\" must be an array of 3 numbers, got "
+      "[1,2]"},
+    {"NaN position", markups, markupsFile(fiducials("LPS", controlPoint("a", "[NaN, 2, 3]"))),
+      "syntax error while parsing value - invalid literal; last read: '\"position\": [N'"},
+    {"not placed", markups,
+      markupsFile(fiducials(
+        "LPS", R"({"label": "a", "position": [0, 0, 0], "positionStatus": "undefined"})")),
+      "m: markup \"F\", control point 0 (\"a\"): \"positionStatus\" is \"undefined\": only a "
+      "placed point (\"defined\") can be a landmark"},
+    {"closed curve of 2", markups, markupsFile(closedCurve("rim", {"a", "b"})),
+      "m: markup \"rim\": is a closed curve of 2 control points, a closed path needs at least 3"},
+    {"no landmark", markups, markupsFile(fiducials("LPS", "")), "m: holds no landmark"},
+  };
+}
+
+std::vector<BadCase> badTables()
+{
+  return {
+    {"no coordinate system", fcsv, fcsvHeader + fcsvColumns + fcsvRows,
+      "m: has no \"# CoordinateSystem = LPS\" (or RAS) line: without it, LPS positions cannot be "
+      "told from RAS ones"},
+    {"unknown coordinate system", fcsv, fcsvFile("2", fcsvRows),
+      "m: line 2: the coordinate system is \"2\", expected LPS or RAS (or, in older files, 1 for "
+      "LPS and 0 for RAS)"},
+    {"two coordinate systems", fcsv, fcsvFile("LPS", "# CoordinateSystem = RAS\n" + fcsvRows),
+      "m: line 4: a second coordinate system, other than the first"},
+    {"short fcsv row", fcsv, fcsvFile("LPS", "0,1,2,3,0,0,0,1\n"),
+      "m: line 4: has 8 columns, expected at least 12"},
+    {"fcsv x not a number", fcsv, fcsvFile("LPS", "0,one,2,3,0,0,0,1,1,1,0,a,,\n"),
+      "m: line 4 (\"a\"): x is \"one\", not a number"},
+    {"fcsv NaN", fcsv, fcsvFile("LPS", "0,1,nan,3,0,0,0,1,1,1,0,a,,\n"),
+      "m: line 4 (\"a\"): y is \"nan\": coordinates must be finite"},
+    {"fcsv empty label", fcsv, fcsvFile("LPS", "0,1,2,3,0,0,0,1,1,1,0,,,\n"),
+      "m: line 4: has no label"},
+    {"fcsv repeated label", fcsv, fcsvFile("RAS", fcsvRows + "3,1,2,3,0,0,0,1,1,1,0,a,,\n"),
+      "m: line 7 (\"a\"): the label \"a\" is repeated (line 4 has it too)"},
+    {"unclosed quote", fcsv, fcsvFile("LPS", "0,1,2,3,0,0,0,1,1,1,0,\"a,,\n"),
+      "m: line 4: field 12 opens a quote that is not closed"},
+    {"text after a quote", fcsv, fcsvFile("LPS", "0,1,2,3,0,0,0,1,1,1,0,\"a\"b,,\n"),
+      "m: line 4: field 12 has text after its closing quote"},
+    {"empty csv", csv, "\n\n", "m: is empty: expected a header name,x,y,z and a row per landmark"},
+    {"csv without a header", csv, "a,1,2,3\n",
+      "m: line 1: expected a header naming the columns name (or label), x, y and z, got "
+      "\"a,1,2,3\""},
+    {"csv header without z", csv, "name,x,y\na,1,2\n", "m: line 1: expected a header naming"},
+    {"csv row too short", csv, "name,x,y,z\na,1,2,3\n\nb,1,2\n",
+      "m: line 4: has 3 columns, the header (line 1) has 4"},
+    {"csv row too long", csv, "name,x,y,z\na,1,2,3,4\n",
+      "m: line 2: has 5 columns, the header (line 1) has 4"},
+    {"csv NaN", csv, "name,x,y,z\nnose,1,2,NaN\n",
+      "m: line 2 (\"nose\"): z is \"NaN\": coordinates must be finite"},
+    {"csv infinity", csv, "name,x,y,z\nnose,-inf,2,3\n",
+      "m: line 2 (\"nose\"): x is \"-inf\": coordinates must be finite"},
+    {"csv empty number", csv, "name,x,y,z\nnose,1,,3\n",
+      "m: line 2 (\"nose\"): y is \"\", not a number"},
+    {"csv overflow", csv, "name,x,y,z\nnose,1e400,2,3\n",
+      "m: line 2 (\"nose\"): x is \"1e400\", out of the range of a double"},
+    {"csv trailing text", csv, "name,x,y,z\nnose,1.5mm,2,3\n",
+      "m: line 2 (\"nose\"): x is \"1.5mm\", not a number"},
+    {"csv empty name", csv, "name,x,y,z\n,1,2,3\n", "m: line 2: has no label"},
+    {"csv repeated name", csv, "name,x,y,z\nnose,1,2,3\nnose,4,5,6\n",
+      "m: line 3 (\"nose\"): the label \"nose\" is repeated (line 2 has it too)"},
+    {"csv header only", csv, "name,x,y,z\n", "m: holds no landmark"},
+  };
+}
+} // namespace
+
+TEST(MarkupsLandmarks, EveryBadFileNamesTheFileTheMarkupTheLineAndTheLabel)
+{
+  std::vector<BadCase> cases = badMarkups();
+  for (BadCase& bad : badTables())
+  {
+    cases.push_back(std::move(bad));
+  }
+  for (const BadCase& bad : cases)
+  {
+    const std::string message = errorOf(bad.text, bad.format, "m");
+    EXPECT_NE(message.find(bad.expected), std::string::npos)
+      << bad.what << ": expected \"" << bad.expected << "\" in\n  " << message;
+  }
+}
+
+TEST(MarkupsLandmarks, FormatsAreKnownByTheirEndingInAnyCase)
+{
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("dir.csv/head.mrk.json"), markups);
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("HEAD.MRK.JSON"), markups);
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("head.fcsv"), fcsv);
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("head.CSV"), csv);
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("head.json"), std::nullopt);
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("head.landmarks.json"), std::nullopt);
+  EXPECT_EQ(densecorr::meshLandmarkFormatOf("fcsv"), std::nullopt);
+}
+
+TEST(MarkupsLandmarks, ReadingNamesTheFileOfAnUnknownKindOrAMissingOne)
+{
+  try
+  {
+    densecorr::readMeshLandmarks("head.txt");
+    ADD_FAILURE() << "no error";
+  }
+  catch (const densecorr::Error& error)
+  {
+    EXPECT_STREQ(error.what(),
+      "head.txt: not a landmark file densecorr reads: its name must end in .mrk.json (3D Slicer "
+      "markups), .fcsv (3D Slicer's older point lists) or .csv");
+  }
+  try
+  {
+    densecorr::readLandmarkPair("no/such/a.csv", "no/such/b.csv");
+    ADD_FAILURE() << "no error";
+  }
+  catch (const densecorr::Error& error)
+  {
+    EXPECT_STREQ(error.what(), "no/such/a.csv: cannot open file");
+  }
+}
+
+namespace
+{
+MeshLandmarks parsed(const std::string& text, MeshLandmarkFormat format, const std::string& name)
+{
+  return densecorr::parseMeshLandmarks(text, format, name);
+}
+
+std::string curvesFile(const std::vector<std::vector<std::string>>& curves)
+{
+  std::string list;
+  for (std::size_t c = 0; c < curves.size(); ++c)
+  {
+    list += (c ? ", " : "") + closedCurve("curve" + std::to_string(c), curves[c]);
+  }
+  return markupsFile(list);
+}
+} // namespace
+
+TEST(MarkupsLandmarks, PairingMatchesLabelsInTheSourcesOrderAsPoints)
+{
+  const auto source = parsed(markupsFile(fiducials("RAS", threePoints)), markups, "s.mrk.json");
+  const auto target = parsed("name,x,y,z\nc,7,8,9\na,1,2,3\nb,4,5,6\n", csv, "t.csv");
+  const LandmarkFile file = densecorr::pairMeshLandmarks(source, target);
+  EXPECT_EQ(file.fileName, "s.mrk.json and t.csv");
+  ASSERT_EQ(file.landmarks.size(), 3u);
+  EXPECT_TRUE(file.closedPaths.empty());
+  const std::vector<Eigen::Vector3d> targetPoints = {{1, 2, 3}, {4, 5, 6}, {7, 8, 9}};
+  for (std::size_t i = 0; i < 3; ++i)
+  {
+    EXPECT_EQ(file.landmarks[i].name, abc[i]);
+    EXPECT_EQ(file.landmarks[i].source.kind, LandmarkLocation::Kind::Point);
+    EXPECT_EQ(file.landmarks[i].target.kind, LandmarkLocation::Kind::Point);
+    EXPECT_EQ(file.landmarks[i].source.point, fromRas[i]);
+    EXPECT_EQ(file.landmarks[i].target.point, targetPoints[i]);
+  }
+}
+
+TEST(MarkupsLandmarks, ClosedCurvesPairIntoClosedPathsFromAnyStart)
+{
+  const auto source = parsed(curvesFile({{"p", "q", "r", "s"}, {"u", "v", "w"}}), markups, "s");
+  const auto target = parsed(curvesFile({{"w", "u", "v"}, {"r", "s", "p", "q"}}), markups, "t");
+  const LandmarkFile file = densecorr::pairMeshLandmarks(source, target);
+  ASSERT_EQ(file.closedPaths.size(), 2u);
+  EXPECT_EQ(file.closedPaths[0], (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(file.closedPaths[1], (std::vector<int>{4, 5, 6}));
+  EXPECT_EQ(file.landmarks[6].name, "w");
+  // Written and read back as densecorr's own file: the same paths and
+  // positions, to the last bit.
+  const LandmarkFile back =
+    densecorr::parseLandmarks(densecorr::formatLandmarks(file, "l.json"), "l.json");
+  EXPECT_EQ(back.closedPaths, file.closedPaths);
+  for (std::size_t i = 0; i < file.landmarks.size(); ++i)
+  {
+    EXPECT_EQ(back.landmarks[i].source.point, file.landmarks[i].source.point);
+    EXPECT_EQ(back.landmarks[i].target.point, file.landmarks[i].target.point);
+  }
+}
+
+TEST(MarkupsLandmarks, PairingErrorsSayWhichMeshLacksWhat)
+{
+  const auto abcSource = parsed("name,x,y,z\na,1,2,3\nb,4,5,6\nc,7,8,9\n", csv, "s.csv");
+  const auto abTarget = parsed("name,x,y,z\na,1,2,3\nb,4,5,6\n", csv, "t.csv");
+  EXPECT_EQ(pairingErrorOf(abcSource, abTarget),
+    "t.csv (target): has no landmark \"c\" of s.csv (source): the two meshes' landmarks are "
+    "matched by label, so both files must give the same labels");
+  const auto abdeTarget = parsed("name,x,y,z\na,1,2,3\nb,4,5,6\nd,0,0,0\ne,1,1,1\n", csv, "t.csv");
+  EXPECT_NE(pairingErrorOf(abcSource, abdeTarget)
+              .find("t.csv (target): has no landmark \"c\" of s.csv (source)"),
+    std::string::npos);
+  const auto abcdeSource =
+    parsed("name,x,y,z\na,1,2,3\nb,4,5,6\nc,7,8,9\nd,0,0,0\ne,1,1,1\n", csv, "s.csv");
+  // Here the source lacks what the target has.
+  EXPECT_NE(pairingErrorOf(abTarget, abcdeSource)
+              .find("t.csv (source): has no landmarks \"c\", \"d\", \"e\" of s.csv (target)"),
+    std::string::npos);
+}
+
+TEST(MarkupsLandmarks, ClosedCurvesMustMatchInLabelsAndCyclicOrder)
+{
+  const auto source = parsed(curvesFile({{"p", "q", "r", "s"}}), markups, "s");
+  const auto reordered = parsed(curvesFile({{"p", "r", "q", "s"}}), markups, "t");
+  EXPECT_EQ(pairingErrorOf(source, reordered),
+    "s (source): markup \"curve0\": the closed curve (p, q, r, s) is (p, r, q, s) in t (target, "
+    "markup \"curve0\"): a closed curve must name the same labels in the same cyclic order on "
+    "both meshes");
+  const auto reversed = parsed(curvesFile({{"r", "q", "p", "s"}}), markups, "t");
+  EXPECT_NE(pairingErrorOf(source, reversed)
+              .find("is (r, q, p, s) in t (target, markup \"curve0\"), which runs the other way "
+                    "round: a closed curve must"),
+    std::string::npos);
+  // The same labels, but on no curve of the target.
+  std::string points;
+  for (const char* label : {"p", "q", "r", "s"})
+  {
+    points += (points.empty() ? "" : ", ") + controlPoint(label, "[0, 0, 0]");
+  }
+  const auto noCurve = parsed(markupsFile(fiducials("LPS", points)), markups, "t");
+  EXPECT_EQ(pairingErrorOf(source, noCurve),
+    "s (source): markup \"curve0\": the closed curve (p, q, r, s) has no counterpart in t "
+    "(target): no closed curve there passes through \"p\"");
+  EXPECT_EQ(pairingErrorOf(noCurve, source),
+    "s (target): markup \"curve0\": the closed curve (p, q, r, s) has no counterpart in t "
+    "(source)");
+}
+
+TEST(MarkupsLandmarks, PairedPointsSnapOntoTheMeshByTheUsualResolution)
+{
+  // Two triangles of a unit square; the landmarks lie at three of its
+  // corners, one of them given in RAS.
+  densecorr::TriangleMesh square;
+  square.points.resize(4, 3);
+  square.points << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  square.triangles.resize(2, 3);
+  square.triangles << 0, 1, 2, 0, 2, 3;
+  const auto source = parsed("name,x,y,z\na,0,0,0\nb,1,0,0.25\nc,0.9,0.9,0\n", csv, "s.csv");
+  const auto target =
+    parsed(markupsFile(fiducials("RAS",
+             controlPoint("c", "[0, -1, 0]") + ", " + controlPoint("b", "[-1, -1, 0]") + ", " +
+               controlPoint("a", "[0, 0, 0]"))),
+      markups, "t.mrk.json");
+  const LandmarkFile file = densecorr::pairMeshLandmarks(source, target);
+  const auto onSource = densecorr::resolveLandmarks(file, densecorr::Side::Source, square, "s");
+  const auto onTarget = densecorr::resolveLandmarks(file, densecorr::Side::Target, square, "t");
+  EXPECT_EQ(onSource[0].vertex, 0);
+  EXPECT_EQ(onSource[1].vertex, 1);
+  EXPECT_FALSE(onSource[2].isVertex());
+  EXPECT_EQ(onTarget[0].vertex, 0);
+  EXPECT_EQ(onTarget[1].vertex, 2);
+  EXPECT_EQ(onTarget[2].vertex, 3);
+}

@@ -6,6 +6,7 @@ add_executable(densecorr
   CutCommand.cxx
   EvaluateCommand.cxx
   FlattenCommand.cxx
+  LandmarkInputs.cxx
   MapCommand.cxx
   MapPictures.cxx
   Messages.cxx

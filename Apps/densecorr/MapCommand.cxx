@@ -2,6 +2,7 @@
 // densecorr map: the whole job, with its report (and pictures on request).
 #include "CommandLine.h"
 #include "Commands.h"
+#include "LandmarkInputs.h"
 #include "MapPictures.h"
 #include "Output.h"
 #include "Progress.h"
@@ -25,8 +26,10 @@
 
 #include <array>
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <utility>
 
 namespace densecorr::app
@@ -34,10 +37,14 @@ namespace densecorr::app
 
 const char* const mapUsage =
   "usage: densecorr map SOURCE TARGET --landmarks L.json --output DIR\n"
+  "       densecorr map SOURCE TARGET --source-landmarks A --target-landmarks B --output DIR\n"
   "                     [--pictures] [cut, flatten, align and correspondence options]\n"
   "\n"
   "Computes the dense correspondence of SOURCE and TARGET from the landmarks and\n"
   "closed paths of L.json: cut, flatten, align boundaries, deform by cage, extract.\n"
+  "Instead of L.json, A and B may give each mesh's landmarks, matched by label: 3D\n"
+  "Slicer markups (.mrk.json: point lists, and closed curves as closed paths), 3D\n"
+  "Slicer's .fcsv, or CSV with a header name,x,y,z (FORMATS.md).\n"
   "Writes DIR/source_to_target.vtp, DIR/target_to_source.vtp and DIR/report.json\n"
   "(FORMATS.md); --pictures adds PNGs (needs a display: run under xvfb-run -a on a\n"
   "headless machine). DIR appears only when the whole job succeeds.\n"
@@ -197,7 +204,8 @@ json parametersReport(vtkDCDenseCorrespondence* job)
                                                    : json(job->GetOutsideTolerance())}};
 }
 
-json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double seconds)
+json report(
+  vtkDCDenseCorrespondence* job, const CommandLine& line, const json& landmarks, double seconds)
 {
   json stages = json::array();
   for (int s = 0; s < vtkDCDenseCorrespondence::NUMBER_OF_STAGES; ++s)
@@ -221,8 +229,8 @@ json report(vtkDCDenseCorrespondence* job, const CommandLine& line, double secon
   return json{{"format", "densecorr-report"}, {"version", 1},
     {"source", meshReport(line.positional()[0], job->GetSourceOutput(), job->GetAlignedSource())},
     {"target", meshReport(line.positional()[1], job->GetTargetOutput(), job->GetAlignedTarget())},
-    {"landmarks", line.required("landmarks")}, {"parameters", parametersReport(job)},
-    {"stages", stages}, {"total_seconds", seconds}, {"parts", partsReport(job)},
+    {"landmarks", landmarks}, {"parameters", parametersReport(job)}, {"stages", stages},
+    {"total_seconds", seconds}, {"parts", partsReport(job)},
     {"map_refinement",
       job->GetRefine() ? refinementReport(job->GetAlignedSource(), -1) : json(nullptr)},
     {"flipped_triangles",
@@ -254,37 +262,10 @@ void printSummary(vtkDCDenseCorrespondence* job, const json& summary)
   std::cout << "flipped triangles: source " << summary["flipped_triangles"]["source"] << ", target "
             << summary["flipped_triangles"]["target"] << "\n";
 }
-} // namespace
 
-int runMap(const std::vector<std::string>& args)
+void applyOptions(vtkDCDenseCorrespondence* job, const CutOptions& cut,
+  const FlattenOptions& flatten, const AlignOptions& align)
 {
-  const CommandLine line(args,
-    join({{"landmarks", "output"}, CutOptions::options, FlattenOptions::options,
-      AlignOptions::options}),
-    join({{"pictures"}, CutOptions::flags, AlignOptions::flags}));
-  // Every option is checked before any work.
-  const CutOptions cut(line);
-  const FlattenOptions flatten(line);
-  const AlignOptions align(line);
-  if (line.positional().size() != 2)
-  {
-    throw UsageError{"expected two meshes: SOURCE and TARGET"};
-  }
-  const std::string landmarks = line.required("landmarks");
-  requireDistinctFiles({{"SOURCE", line.positional()[0]}, {"TARGET", line.positional()[1]},
-                         {"--landmarks", landmarks}},
-    {{"--output", line.required("output")}});
-  StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
-  const auto start = std::chrono::steady_clock::now();
-  // The two meshes are read, and the two maps written, side by side: each
-  // takes a quarter of a second at 100k vertices.
-  std::array<vtkSmartPointer<vtkPolyData>, 2> meshes;
-  densecorr::parallelFor(
-    2, [&](int side) { meshes[side] = densecorr::vtk::readMesh(line.positional()[side]); });
-  vtkNew<vtkDCDenseCorrespondence> job;
-  job->SetSourceData(meshes[0]);
-  job->SetTargetData(meshes[1]);
-  job->SetLandmarkFileName(landmarks.c_str());
   job->SetGeodesicMethod(cut.geodesicMethod);
   job->SetAllowNonDiskParts(cut.allowNonDiskParts);
   job->SetFillHoles(cut.fillHoles);
@@ -298,14 +279,20 @@ int runMap(const std::vector<std::string>& args)
   job->SetRefinementMaximumIterations(align.refinementMaximumIterations);
   job->SetRefinementRelativeDecrease(align.refinementRelativeDecrease);
   job->SetOutsideTolerance(align.outsideTolerance);
-  Progress progress;
-  progress.watch(job, "mapping");
-  job->Update();
-  progress.finish();
-  if (*job->GetLastError())
-  {
-    throw Error(job->GetLastError());
-  }
+}
+
+/// SOURCE, TARGET and the landmark files must not be --output.
+void requireDistinctPaths(const CommandLine& line, const LandmarkInputs& landmarks)
+{
+  std::vector<std::pair<std::string, std::string>> inputs = {
+    {"SOURCE", line.positional()[0]}, {"TARGET", line.positional()[1]}};
+  const auto files = landmarks.files();
+  inputs.insert(inputs.end(), files.begin(), files.end());
+  requireDistinctFiles(inputs, {{"--output", line.required("output")}});
+}
+
+void writeMaps(vtkDCDenseCorrespondence* job, const StagedOutput& output)
+{
   const std::array<std::pair<vtkPolyData*, std::string>, 2> maps{
     {{job->GetSourceOutput(), "source_to_target.vtp"},
       {job->GetTargetOutput(), "target_to_source.vtp"}}};
@@ -315,9 +302,101 @@ int runMap(const std::vector<std::string>& args)
       const auto& [mesh, name] = maps[side];
       densecorr::vtk::writePolyData(mesh, output.file(name).string(), output.shownName(name));
     });
+}
+
+/// The job reads its landmarks from one densecorr landmark file. Files per
+/// mesh are paired into one, staged under this hidden name inside the
+/// staged output (removed with it on failure), and taken out again before
+/// the output is committed: it is an input, not part of the output.
+const char* const stagedLandmarksName = ".landmarks.json";
+
+std::string stageLandmarks(const LandmarkFile& paired, const StagedOutput& output)
+{
+  output.writeText(stagedLandmarksName, formatLandmarks(paired, paired.fileName));
+  return output.file(stagedLandmarksName).string();
+}
+
+void unstageLandmarks(const StagedOutput& output)
+{
+  std::error_code error;
+  if (!std::filesystem::remove(output.file(stagedLandmarksName), error) || error)
+  {
+    throw Error(
+      output.shownName(stagedLandmarksName) + ": could not be removed (" + error.message() + ")");
+  }
+}
+
+/// `message` naming `to` wherever it named `from`: the job's messages name
+/// the staged landmark file, which the user never saw, not their own files.
+std::string renamed(std::string message, const std::string& from, const std::string& to)
+{
+  for (auto at = message.find(from); at != std::string::npos;
+       at = message.find(from, at + to.size()))
+  {
+    message.replace(at, from.size(), to);
+  }
+  return message;
+}
+
+/// Runs the job; its error is a densecorr::Error, naming the user's files
+/// where it names a staged landmark file (`staged`: its name and theirs).
+void run(
+  vtkDCDenseCorrespondence* job, const std::optional<std::pair<std::string, std::string>>& staged)
+{
+  Progress progress;
+  progress.watch(job, "mapping");
+  job->Update();
+  progress.finish();
+  if (*job->GetLastError())
+  {
+    throw Error(
+      staged ? renamed(job->GetLastError(), staged->first, staged->second) : job->GetLastError());
+  }
+}
+} // namespace
+
+int runMap(const std::vector<std::string>& args)
+{
+  const CommandLine line(args,
+    join({{"output"}, LandmarkInputs::options, CutOptions::options, FlattenOptions::options,
+      AlignOptions::options}),
+    join({{"pictures"}, CutOptions::flags, AlignOptions::flags}));
+  // Every option is checked before any work.
+  const CutOptions cut(line);
+  const FlattenOptions flatten(line);
+  const AlignOptions align(line);
+  if (line.positional().size() != 2)
+  {
+    throw UsageError{"expected two meshes: SOURCE and TARGET"};
+  }
+  const LandmarkInputs landmarks(line, LandmarkInputs::Forms::EitherForm);
+  requireDistinctPaths(line, landmarks);
+  // Files per mesh are read and paired before any work too.
+  const std::optional<LandmarkFile> paired =
+    landmarks.perMesh() ? std::optional<LandmarkFile>(landmarks.readPair()) : std::nullopt;
+  StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
+  const std::string landmarkFile =
+    paired ? stageLandmarks(*paired, output) : landmarks.landmarkFile();
+  const auto start = std::chrono::steady_clock::now();
+  // The two meshes are read, and the two maps written, side by side: each
+  // takes a quarter of a second at 100k vertices.
+  std::array<vtkSmartPointer<vtkPolyData>, 2> meshes;
+  densecorr::parallelFor(
+    2, [&](int side) { meshes[side] = densecorr::vtk::readMesh(line.positional()[side]); });
+  vtkNew<vtkDCDenseCorrespondence> job;
+  job->SetSourceData(meshes[0]);
+  job->SetTargetData(meshes[1]);
+  job->SetLandmarkFileName(landmarkFile.c_str());
+  applyOptions(job, cut, flatten, align);
+  run(job, paired ? std::optional(std::pair(landmarkFile, paired->fileName)) : std::nullopt);
+  if (paired)
+  {
+    unstageLandmarks(output);
+  }
+  writeMaps(job, output);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  json summary = report(job, line, seconds);
+  json summary = report(job, line, landmarks.reportValue(), seconds);
   if (line.has("pictures"))
   {
     summary["pictures"] = drawPictures(job, output.staging());

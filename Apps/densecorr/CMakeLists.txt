@@ -7,6 +7,7 @@ add_executable(densecorr
   EvaluateCommand.cxx
   FlattenCommand.cxx
   LandmarkInputs.cxx
+  LandmarksCommand.cxx
   MapCommand.cxx
   MapPictures.cxx
   Messages.cxx

@@ -31,6 +31,8 @@ int runSuite(const std::vector<std::string>& args);
 extern const char* const suiteUsage;
 int runBenchmark(const std::vector<std::string>& args);
 extern const char* const benchmarkUsage;
+int runLandmarks(const std::vector<std::string>& args);
+extern const char* const landmarksUsage;
 
 } // namespace densecorr::app
 

@@ -34,6 +34,8 @@ const Command commands[] = {
     &densecorr::app::runSuite},
   {"benchmark", "map and measure the suite's pairs, as a table", densecorr::app::benchmarkUsage,
     &densecorr::app::runBenchmark},
+  {"landmarks", "convert a landmark file per mesh (3D Slicer markups, .fcsv, CSV) into one",
+    densecorr::app::landmarksUsage, &densecorr::app::runLandmarks},
 };
 
 void printHelp(std::ostream& out)

@@ -6,6 +6,8 @@ add_executable(densecorr
   CutCommand.cxx
   EvaluateCommand.cxx
   FlattenCommand.cxx
+  LandmarkInputs.cxx
+  LandmarksCommand.cxx
   MapCommand.cxx
   MapPictures.cxx
   Messages.cxx

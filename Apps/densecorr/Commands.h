@@ -35,6 +35,8 @@ int runTransfer(const std::vector<std::string>& args);
 extern const char* const transferUsage;
 int runMorph(const std::vector<std::string>& args);
 extern const char* const morphUsage;
+int runLandmarks(const std::vector<std::string>& args);
+extern const char* const landmarksUsage;
 
 } // namespace densecorr::app
 

@@ -29,7 +29,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <optional>
+#include <memory>
 #include <utility>
 
 namespace densecorr::app
@@ -304,44 +304,8 @@ void writeMaps(vtkDCDenseCorrespondence* job, const StagedOutput& output)
     });
 }
 
-/// The job reads its landmarks from one densecorr landmark file. Files per
-/// mesh are paired into one, staged under this hidden name inside the
-/// staged output (removed with it on failure), and taken out again before
-/// the output is committed: it is an input, not part of the output.
-const char* const stagedLandmarksName = ".landmarks.json";
-
-std::string stageLandmarks(const LandmarkFile& paired, const StagedOutput& output)
-{
-  output.writeText(stagedLandmarksName, formatLandmarks(paired, paired.fileName));
-  return output.file(stagedLandmarksName).string();
-}
-
-void unstageLandmarks(const StagedOutput& output)
-{
-  std::error_code error;
-  if (!std::filesystem::remove(output.file(stagedLandmarksName), error) || error)
-  {
-    throw Error(
-      output.shownName(stagedLandmarksName) + ": could not be removed (" + error.message() + ")");
-  }
-}
-
-/// `message` naming `to` wherever it named `from`: the job's messages name
-/// the staged landmark file, which the user never saw, not their own files.
-std::string renamed(std::string message, const std::string& from, const std::string& to)
-{
-  for (auto at = message.find(from); at != std::string::npos;
-       at = message.find(from, at + to.size()))
-  {
-    message.replace(at, from.size(), to);
-  }
-  return message;
-}
-
-/// Runs the job; its error is a densecorr::Error, naming the user's files
-/// where it names a staged landmark file (`staged`: its name and theirs).
-void run(
-  vtkDCDenseCorrespondence* job, const std::optional<std::pair<std::string, std::string>>& staged)
+/// Runs the job; its error is a densecorr::Error.
+void run(vtkDCDenseCorrespondence* job)
 {
   Progress progress;
   progress.watch(job, "mapping");
@@ -349,8 +313,7 @@ void run(
   progress.finish();
   if (*job->GetLastError())
   {
-    throw Error(
-      staged ? renamed(job->GetLastError(), staged->first, staged->second) : job->GetLastError());
+    throw Error(job->GetLastError());
   }
 }
 } // namespace
@@ -372,11 +335,9 @@ int runMap(const std::vector<std::string>& args)
   const LandmarkInputs landmarks(line, LandmarkInputs::Forms::EitherForm);
   requireDistinctPaths(line, landmarks);
   // Files per mesh are read and paired before any work too.
-  const std::optional<LandmarkFile> paired =
-    landmarks.perMesh() ? std::optional<LandmarkFile>(landmarks.readPair()) : std::nullopt;
+  const auto paired =
+    landmarks.perMesh() ? std::make_shared<const LandmarkFile>(landmarks.readPair()) : nullptr;
   StagedOutput output(line.required("output"), StagedOutput::Kind::Directory);
-  const std::string landmarkFile =
-    paired ? stageLandmarks(*paired, output) : landmarks.landmarkFile();
   const auto start = std::chrono::steady_clock::now();
   // The two meshes are read, and the two maps written, side by side: each
   // takes a quarter of a second at 100k vertices.
@@ -386,13 +347,10 @@ int runMap(const std::vector<std::string>& args)
   vtkNew<vtkDCDenseCorrespondence> job;
   job->SetSourceData(meshes[0]);
   job->SetTargetData(meshes[1]);
-  job->SetLandmarkFileName(landmarkFile.c_str());
+  job->SetLandmarkFileName(landmarks.landmarkFile().c_str());
+  job->SetLandmarks(paired);
   applyOptions(job, cut, flatten, align);
-  run(job, paired ? std::optional(std::pair(landmarkFile, paired->fileName)) : std::nullopt);
-  if (paired)
-  {
-    unstageLandmarks(output);
-  }
+  run(job);
   writeMaps(job, output);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -122,6 +122,16 @@ vtkDCDenseCorrespondence::~vtkDCDenseCorrespondence()
   this->SetLandmarkFileName(nullptr);
 }
 
+void vtkDCDenseCorrespondence::SetLandmarks(
+  std::shared_ptr<const densecorr::LandmarkFile> landmarks)
+{
+  if (this->Landmarks != landmarks)
+  {
+    this->Landmarks = std::move(landmarks);
+    this->Modified();
+  }
+}
+
 const char* vtkDCDenseCorrespondence::GetStageName(int stage)
 {
   return stage >= 0 && stage < NUMBER_OF_STAGES ? densecorr::mapStageName(mapStage(stage)) : "";
@@ -173,7 +183,7 @@ vtkPolyData* vtkDCDenseCorrespondence::GetAlignedTarget()
 void vtkDCDenseCorrespondence::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (!this->LandmarkFileName || !*this->LandmarkFileName)
+  if (!this->Landmarks && (!this->LandmarkFileName || !*this->LandmarkFileName))
   {
     throw densecorr::Error("vtkDCDenseCorrespondence: no LandmarkFileName given");
   }
@@ -189,6 +199,7 @@ void vtkDCDenseCorrespondence::ExecuteData(
   for (vtkDCPathCutter* cutter : {stages.CutSource.Get(), stages.CutTarget.Get()})
   {
     cutter->SetLandmarkFileName(this->LandmarkFileName);
+    cutter->SetLandmarks(this->Landmarks);
     cutter->SetGeodesicMethod(this->GeodesicMethod);
     cutter->SetAllowNonDiskParts(this->AllowNonDiskParts);
     cutter->SetFillHoles(this->FillHoles);

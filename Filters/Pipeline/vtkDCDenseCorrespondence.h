@@ -39,6 +39,12 @@ public:
   vtkGetStringMacro(LandmarkFileName);
   ///@}
 
+#ifndef __VTK_WRAP__
+  /// The landmarks as data instead of a file (vtkDCPathCutter::SetLandmarks),
+  /// for both cutters.
+  void SetLandmarks(std::shared_ptr<const densecorr::LandmarkFile> landmarks);
+#endif
+
   // Every parameter of the stages, with the stage's name, type, default and
   // range, forwarded to both sides where a stage runs twice. The path
   // cutter's Side is not among them: the job sets it per side.
@@ -48,7 +54,10 @@ public:
   /// cross triangles (the default) or EDGE_DIJKSTRA shortest paths along edges.
   vtkSetClampMacro(GeodesicMethod, int, vtkDCPathCutter::EDGE_DIJKSTRA, vtkDCPathCutter::SMOOTH);
   vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToSmooth() { this->SetGeodesicMethod(vtkDCPathCutter::SMOOTH); }
+  void SetGeodesicMethodToSmooth()
+  {
+    this->SetGeodesicMethod(vtkDCPathCutter::SMOOTH);
+  }
   void SetGeodesicMethodToEdgeDijkstra()
   {
     this->SetGeodesicMethod(vtkDCPathCutter::EDGE_DIJKSTRA);
@@ -105,8 +114,14 @@ public:
   {
     this->SetReference(vtkDCBoundaryTransfer::LOWER_DISTORTION);
   }
-  void SetReferenceToSource() { this->SetReference(vtkDCBoundaryTransfer::SOURCE); }
-  void SetReferenceToTarget() { this->SetReference(vtkDCBoundaryTransfer::TARGET); }
+  void SetReferenceToSource()
+  {
+    this->SetReference(vtkDCBoundaryTransfer::SOURCE);
+  }
+  void SetReferenceToTarget()
+  {
+    this->SetReference(vtkDCBoundaryTransfer::TARGET);
+  }
   ///@}
 
   ///@{
@@ -205,6 +220,9 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Stages;
   char* LandmarkFileName = nullptr;
+#ifndef __VTK_WRAP__
+  std::shared_ptr<const densecorr::LandmarkFile> Landmarks;
+#endif
   int GeodesicMethod = vtkDCPathCutter::SMOOTH;
   bool AllowNonDiskParts = false;
   bool FillHoles = true;

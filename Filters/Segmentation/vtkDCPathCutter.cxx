@@ -91,11 +91,20 @@ vtkPolyData* vtkDCPathCutter::GetPaths()
   return vtkPolyData::SafeDownCast(this->GetOutputDataObject(1));
 }
 
+void vtkDCPathCutter::SetLandmarks(std::shared_ptr<const densecorr::LandmarkFile> landmarks)
+{
+  if (this->Landmarks != landmarks)
+  {
+    this->Landmarks = std::move(landmarks);
+    this->Modified();
+  }
+}
+
 void vtkDCPathCutter::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* rawInput = vtkPolyData::GetData(inputVector[0], 0);
-  if (!this->LandmarkFileName || !*this->LandmarkFileName)
+  if (!this->Landmarks && (!this->LandmarkFileName || !*this->LandmarkFileName))
   {
     throw densecorr::Error("vtkDCPathCutter: no LandmarkFileName given");
   }
@@ -103,7 +112,8 @@ void vtkDCPathCutter::ExecuteData(
   const std::string meshName = std::string(densecorr::sideName(side)) + " mesh";
   auto input = densecorr::vtk::triangulateInOrder(rawInput);
   const auto mesh = densecorr::vtk::toTriangleMesh(input, meshName);
-  const auto file = densecorr::readLandmarks(this->LandmarkFileName);
+  const auto file =
+    this->Landmarks ? *this->Landmarks : densecorr::readLandmarks(this->LandmarkFileName);
   const auto landmarks = densecorr::makeCutInput(file, side, mesh, meshName);
 
   densecorr::SegmentOptions options;

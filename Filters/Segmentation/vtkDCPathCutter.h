@@ -49,6 +49,13 @@
 #include "DenseCorrSegmentationModule.h"
 #include "vtkDCAlgorithm.h"
 
+#include <memory>
+
+namespace densecorr
+{
+struct LandmarkFile;
+}
+
 class DENSECORRSEGMENTATION_EXPORT vtkDCPathCutter : public vtkDCAlgorithm
 {
 public:
@@ -62,6 +69,13 @@ public:
   vtkGetStringMacro(LandmarkFileName);
   ///@}
 
+#ifndef __VTK_WRAP__
+  /// The landmarks as data instead of a file (C++: e.g. files per mesh,
+  /// paired by densecorr::readLandmarkPair); used in place of
+  /// LandmarkFileName while set, nullptr to read the file again.
+  void SetLandmarks(std::shared_ptr<const densecorr::LandmarkFile> landmarks);
+#endif
+
   enum SideType
   {
     SOURCE = 0,
@@ -71,8 +85,14 @@ public:
   /// Which side of the landmark file the input mesh is (default SOURCE).
   vtkSetClampMacro(Side, int, SOURCE, TARGET);
   vtkGetMacro(Side, int);
-  void SetSideToSource() { this->SetSide(SOURCE); }
-  void SetSideToTarget() { this->SetSide(TARGET); }
+  void SetSideToSource()
+  {
+    this->SetSide(SOURCE);
+  }
+  void SetSideToTarget()
+  {
+    this->SetSide(TARGET);
+  }
   ///@}
 
   enum GeodesicMethodType
@@ -85,8 +105,14 @@ public:
   /// default), or EDGE_DIJKSTRA shortest paths along mesh edges.
   vtkSetClampMacro(GeodesicMethod, int, EDGE_DIJKSTRA, SMOOTH);
   vtkGetMacro(GeodesicMethod, int);
-  void SetGeodesicMethodToSmooth() { this->SetGeodesicMethod(SMOOTH); }
-  void SetGeodesicMethodToEdgeDijkstra() { this->SetGeodesicMethod(EDGE_DIJKSTRA); }
+  void SetGeodesicMethodToSmooth()
+  {
+    this->SetGeodesicMethod(SMOOTH);
+  }
+  void SetGeodesicMethodToEdgeDijkstra()
+  {
+    this->SetGeodesicMethod(EDGE_DIJKSTRA);
+  }
   ///@}
 
   ///@{
@@ -125,6 +151,9 @@ protected:
 
 private:
   char* LandmarkFileName = nullptr;
+#ifndef __VTK_WRAP__
+  std::shared_ptr<const densecorr::LandmarkFile> Landmarks;
+#endif
   int Side = SOURCE;
   int GeodesicMethod = SMOOTH;
   bool AllowNonDiskParts = false;

@@ -99,6 +99,15 @@ FlattenedParts flatten(
   applyFlattening(flat, mesh);
   return flat;
 }
+CorrespondenceOptions extractionOptions(double outsideTolerance,
+  const std::vector<std::string>& landmarkNames, const std::function<void(double)>& progress)
+{
+  CorrespondenceOptions extraction;
+  extraction.outsideTolerance = outsideTolerance;
+  extraction.landmarkNames = landmarkNames;
+  extraction.progress = progress;
+  return extraction;
+}
 } // namespace
 
 MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
@@ -152,11 +161,8 @@ MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
   auto correspondence = stages.run(MapStage::CorrespondenceExtraction,
     [&](const auto& progress)
     {
-      CorrespondenceOptions extraction;
-      extraction.outsideTolerance = options.outsideTolerance;
-      extraction.landmarkNames = from.landmarkNames;
-      extraction.progress = progress;
-      return extractCorrespondence(from, to, result.pairing, extraction);
+      return extractCorrespondence(from, to, result.pairing,
+        extractionOptions(options.outsideTolerance, from.landmarkNames, progress));
     });
   stages.warn(MapStage::CorrespondenceExtraction, correspondence.warnings);
   result.source.map = std::move(correspondence.sourceToTarget);

@@ -16,6 +16,7 @@
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
@@ -28,6 +29,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
@@ -137,38 +139,43 @@ struct Checkerboard
 /// point's triangles.
 Eigen::VectorXd logAreaScale(vtkPolyData* mesh, const char* images)
 {
-  const vtkIdType cells = mesh->GetNumberOfCells();
-  Eigen::VectorXd own(cells), image(cells);
-  for (vtkIdType f = 0; f < cells; ++f)
+  vtkDataArray* image = mesh->GetPointData()->GetArray(images);
+  const auto at = [](vtkDataArray* coordinates, vtkIdType i)
+  {
+    return Eigen::Vector3d(coordinates->GetComponent(i, 0), coordinates->GetComponent(i, 1),
+      coordinates->GetComponent(i, 2));
+  };
+  const auto area = [&](vtkDataArray* coordinates, const vtkIdType* ids)
+  {
+    return 0.5 *
+      (at(coordinates, ids[1]) - at(coordinates, ids[0]))
+        .cross(at(coordinates, ids[2]) - at(coordinates, ids[0]))
+        .norm();
+  };
+  vtkDataArray* own = mesh->GetPoints()->GetData();
+  std::vector<std::array<vtkIdType, 3>> corners(mesh->GetNumberOfCells());
+  Eigen::VectorXd ownArea(corners.size()), imageArea(corners.size());
+  for (vtkIdType f = 0; f < mesh->GetNumberOfCells(); ++f)
   {
     const vtkIdType* ids;
     vtkIdType count;
     mesh->GetCellPoints(f, count, ids);
-    own[f] = 0.5 *
-      (point(mesh, ids[1]) - point(mesh, ids[0]))
-        .cross(point(mesh, ids[2]) - point(mesh, ids[0]))
-        .norm();
-    image[f] = 0.5 *
-      (mappedPoint(mesh, images, ids[1]) - mappedPoint(mesh, images, ids[0]))
-        .cross(mappedPoint(mesh, images, ids[2]) - mappedPoint(mesh, images, ids[0]))
-        .norm();
+    std::copy(ids, ids + 3, corners[f].begin());
+    ownArea[f] = area(own, ids);
+    imageArea[f] = area(image, ids);
   }
-  const double overall = std::log(image.sum() / own.sum());
+  const double overall = std::log(imageArea.sum() / ownArea.sum());
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(mesh->GetNumberOfPoints());
   Eigen::VectorXd weight = Eigen::VectorXd::Zero(mesh->GetNumberOfPoints());
-  for (vtkIdType f = 0; f < cells; ++f)
+  for (std::size_t f = 0; f < corners.size(); ++f)
   {
-    if (own[f] <= 0.0 || image[f] <= 0.0)
+    if (ownArea[f] > 0.0 && imageArea[f] > 0.0)
     {
-      continue;
-    }
-    const vtkIdType* ids;
-    vtkIdType count;
-    mesh->GetCellPoints(f, count, ids);
-    for (vtkIdType k = 0; k < count; ++k)
-    {
-      sum[ids[k]] += own[f] * (std::log(image[f] / own[f]) - overall);
-      weight[ids[k]] += own[f];
+      for (const vtkIdType v : corners[f])
+      {
+        sum[v] += ownArea[f] * (std::log(imageArea[f] / ownArea[f]) - overall);
+        weight[v] += ownArea[f];
+      }
     }
   }
   return sum.cwiseQuotient(weight.cwiseMax(1e-300));

@@ -73,29 +73,6 @@ private:
   std::vector<Matrix32> Jacobians;
 };
 
-/// Total 3-D area of a part.
-double partArea(const FlatPart& part)
-{
-  double area = 0.0;
-  for (Eigen::Index f = 0; f < part.triangles.rows(); ++f)
-  {
-    const Eigen::Vector3d p0 = part.positions.row(part.triangles(f, 0)).transpose();
-    area += 0.5 *
-      (part.positions.row(part.triangles(f, 1)).transpose() - p0)
-        .cross(part.positions.row(part.triangles(f, 2)).transpose() - p0)
-        .norm();
-  }
-  return area;
-}
-
-/// The factor that gives the target part the source part's area, so that
-/// the energy measures shape, not the size of one mesh against the other's.
-double sizeRatio(const FlatPart& source, const FlatPart& target)
-{
-  const double targetArea = partArea(target);
-  return targetArea > 0.0 ? std::sqrt(partArea(source) / targetArea) : 1.0;
-}
-
 /// Each source vertex's image on the target and the lift's Jacobian there.
 struct Lifted
 {
@@ -145,6 +122,15 @@ SourceFrames sourceFrames(const FlatPart& source)
     }
   }
   return frames;
+}
+
+/// The factor that gives the target part the source part's area (3-D),
+/// so that the energy measures shape, not the size of one mesh against the
+/// other's.
+double sizeRatio(double sourceArea, const FlatPart& target)
+{
+  const double targetArea = sourceFrames(target).area.sum();
+  return targetArea > 0.0 ? std::sqrt(sourceArea / targetArea) : 1.0;
 }
 
 /// The Jacobian of triangle f's map, from its 3-D shape to the 3-D triangle
@@ -241,6 +227,27 @@ double firstPositiveRoot(double a, double b, double c)
   return first;
 }
 
+/// The distortion of each source triangle's map, its corners lifted as `lifted`.
+TriangleDistortion distortionOf(
+  const Triangles& triangles, const SourceFrames& frames, const Lifted& lifted)
+{
+  const Eigen::Index count = triangles.rows();
+  TriangleDistortion distortion{
+    frames.area, Eigen::VectorXd(count), Eigen::VectorXd(count), Eigen::VectorXd(count)};
+  for (Eigen::Index f = 0; f < count; ++f)
+  {
+    const Matrix32 F = triangleJacobian(triangles, frames, lifted, f);
+    const Eigen::Matrix2d G = F.transpose() * F;
+    const double determinant = G.determinant();
+    const double root = std::sqrt(std::max(0.0, 0.25 * G.trace() * G.trace() - determinant));
+    const double larger = 0.5 * G.trace() + root, smaller = 0.5 * G.trace() - root;
+    distortion.energy[f] = symmetricDirichlet(F);
+    distortion.logAreaScale[f] = determinant > 0.0 ? 0.5 * std::log(determinant) : -infinity;
+    distortion.conformal[f] = smaller > 0.0 ? std::sqrt(larger / smaller) : infinity;
+  }
+  return distortion;
+}
+
 /// The Newton iteration of one part: which vertices move, the energy and
 /// its derivatives in their planar positions, and the steps.
 class PartRefiner
@@ -248,8 +255,8 @@ class PartRefiner
 public:
   PartRefiner(const FlatPart& source, const FlatPart& target)
     : Source(source)
-    , Lift(target, sizeRatio(source, target))
     , Frames(sourceFrames(source))
+    , Lift(target, sizeRatio(Frames.area.sum(), target))
     , FreeIndex(static_cast<std::size_t>(source.uv.rows()), -1)
   {
     std::vector<bool> fixed(FreeIndex.size(), false);
@@ -269,13 +276,20 @@ public:
 
   int freeCount() const { return FreeCount; }
 
+  TriangleDistortion distortion(const Lifted& lifted) const
+  {
+    return distortionOf(Source.triangles, Frames, lifted);
+  }
+
   /// The energy of an isometry, the least there is: 4 times the area.
   double isometryEnergy() const { return 4.0 * Frames.area.sum(); }
 
-  /// The energy (sum of area times symmetricDirichlet) at uv; `lifted` gets the images.
-  double energy(const Points2& uv, Lifted& lifted) const
+  /// The images of the source part's vertices at planar positions uv.
+  Lifted lift(const Points2& uv) const { return liftAll(Lift, uv); }
+
+  /// The energy (sum of area times symmetricDirichlet) of the images `lifted`.
+  double energy(const Lifted& lifted) const
   {
-    lifted = liftAll(Lift, uv);
     double sum = 0.0;
     for (Eigen::Index f = 0; f < Source.triangles.rows(); ++f)
     {
@@ -322,8 +336,8 @@ private:
   void factorize();
 
   const FlatPart& Source;
-  SurfaceLift Lift;
   SourceFrames Frames;
+  SurfaceLift Lift;
   std::vector<int> FreeIndex;
   int FreeCount = 0;
   std::vector<Eigen::Triplet<double>> Entries;
@@ -468,8 +482,8 @@ bool lineSearch(const PartRefiner& refiner, const FlatPart& source, Points2& uv,
   for (int halving = 0; slope < 0.0 && halving < 40; ++halving, step *= 0.5)
   {
     const Points2 trial = refiner.moved(uv, direction, step);
-    Lifted trialLifted;
-    const double trialEnergy = refiner.energy(trial, trialLifted);
+    Lifted trialLifted = refiner.lift(trial);
+    const double trialEnergy = refiner.energy(trialLifted);
     if (trialEnergy <= energy + 1e-4 * step * slope && countFlipped(source.triangles, trial) == 0)
     {
       uv = trial;
@@ -513,22 +527,8 @@ MapDistortion TriangleDistortion::summary() const
 TriangleDistortion measureMapDistortion(const FlatPart& source, const FlatPart& target)
 {
   const SourceFrames frames = sourceFrames(source);
-  const Lifted lifted = liftAll(SurfaceLift(target, sizeRatio(source, target)), source.uv);
-  const Eigen::Index count = source.triangles.rows();
-  TriangleDistortion distortion{
-    frames.area, Eigen::VectorXd(count), Eigen::VectorXd(count), Eigen::VectorXd(count)};
-  for (Eigen::Index f = 0; f < count; ++f)
-  {
-    const Matrix32 F = triangleJacobian(source.triangles, frames, lifted, f);
-    const Eigen::Matrix2d G = F.transpose() * F;
-    const double determinant = G.determinant();
-    const double root = std::sqrt(std::max(0.0, 0.25 * G.trace() * G.trace() - determinant));
-    const double larger = 0.5 * G.trace() + root, smaller = 0.5 * G.trace() - root;
-    distortion.energy[f] = symmetricDirichlet(F);
-    distortion.logAreaScale[f] = determinant > 0.0 ? 0.5 * std::log(determinant) : -infinity;
-    distortion.conformal[f] = smaller > 0.0 ? std::sqrt(larger / smaller) : infinity;
-  }
-  return distortion;
+  const SurfaceLift lift(target, sizeRatio(frames.area.sum(), target));
+  return distortionOf(source.triangles, frames, liftAll(lift, source.uv));
 }
 
 MapRefinementResult refineMap(
@@ -536,12 +536,12 @@ MapRefinementResult refineMap(
 {
   MapRefinementResult result;
   result.uv = source.uv;
-  result.before = measureMapDistortion(source, target);
   PartRefiner refiner(source, target);
+  Lifted lifted = refiner.lift(result.uv);
+  result.before = refiner.distortion(lifted);
   result.skipped = reasonToSkip(source, target, refiner.freeCount());
   result.skippedForFolds = refiner.freeCount() > 0 && !result.skipped.empty();
-  Lifted lifted;
-  double energy = result.skipped.empty() ? refiner.energy(result.uv, lifted) : 0.0;
+  double energy = result.skipped.empty() ? refiner.energy(lifted) : 0.0;
   if (result.skipped.empty() && !std::isfinite(energy))
   {
     result.skipped = "its map collapses a triangle onto a point or a line";
@@ -567,8 +567,8 @@ MapRefinementResult refineMap(
       break;
     }
   }
-  result.after =
-    measureMapDistortion({source.positions, result.uv, source.triangles, source.landmark}, target);
+  // `lifted` follows result.uv through every accepted step.
+  result.after = result.iterations > 0 ? refiner.distortion(lifted) : result.before;
   return result;
 }
 

@@ -4,6 +4,7 @@
 #include "densecorr/Mesh.h"
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <unistd.h>
@@ -54,6 +55,26 @@ void writeWholeFile(
   if (::close(file) != 0)
   {
     failWriting(shownName, errno);
+  }
+}
+
+void replaceWholeFile(const std::string& fileName, const std::string& bytes)
+{
+  const std::string temporary = fileName + ".partial-" + std::to_string(::getpid());
+  try
+  {
+    writeWholeFile(temporary, bytes, fileName);
+  }
+  catch (const Error&)
+  {
+    std::remove(temporary.c_str());
+    throw;
+  }
+  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    const int error = errno;
+    std::remove(temporary.c_str());
+    failWriting(fileName, error);
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include "LandmarkFormat.h"
 
+#include <algorithm>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -92,22 +93,23 @@ bool sameCycle(const std::vector<int>& source, const std::vector<int>& target, s
   return true;
 }
 
-void requireSameCycle(const MeshLandmarks& source, const MeshLandmarks::ClosedCurve& sourceCurve,
-  const MeshLandmarks& target, const MeshLandmarks::ClosedCurve& targetCurve,
-  const std::vector<int>& partners)
+/// Whether `targetCurve` names the partners of `sourceCurve`'s points in the
+/// same cyclic order (from any start, forwards).
+bool sameCurve(const MeshLandmarks::ClosedCurve& sourceCurve,
+  const MeshLandmarks::ClosedCurve& targetCurve, const std::vector<int>& partners, int direction)
 {
   const std::vector<int>& s = sourceCurve.points;
   const std::vector<int>& t = targetCurve.points;
-  std::size_t start = 0;
-  while (start < t.size() && t[start] != partners[s[0]])
-  {
-    ++start;
-  }
-  if (s.size() == t.size() && sameCycle(s, t, start, 1, partners))
-  {
-    return;
-  }
-  const bool reversed = s.size() == t.size() && sameCycle(s, t, start, -1, partners);
+  const auto start = std::find(t.begin(), t.end(), partners[s[0]]);
+  return s.size() == t.size() && start != t.end() &&
+    sameCycle(s, t, static_cast<std::size_t>(start - t.begin()), direction, partners);
+}
+
+[[noreturn]] void failCurveOrder(const MeshLandmarks& source,
+  const MeshLandmarks::ClosedCurve& sourceCurve, const MeshLandmarks& target,
+  const MeshLandmarks::ClosedCurve& targetCurve, const std::vector<int>& partners)
+{
+  const bool reversed = sameCurve(sourceCurve, targetCurve, partners, -1);
   fail(source.fileName + " (source)", sourceCurve.where,
     "the closed curve " + curveLabels(source, sourceCurve) + " is " +
       curveLabels(target, targetCurve) + " in " + target.fileName + " (target, " +
@@ -115,34 +117,46 @@ void requireSameCycle(const MeshLandmarks& source, const MeshLandmarks::ClosedCu
       ": a closed curve must name the same labels in the same cyclic order on both meshes");
 }
 
+/// The target's closed curve that pairs with `curve`, among those not yet
+/// paired and passing through the partner of its first point; an error
+/// when there is none, or when none names the labels in the same order.
+std::size_t counterpartOf(const MeshLandmarks& source, const MeshLandmarks::ClosedCurve& curve,
+  const MeshLandmarks& target, const std::vector<int>& partners, const std::vector<bool>& paired)
+{
+  const int first = partners[curve.points[0]];
+  std::vector<std::size_t> through;
+  for (std::size_t c = 0; c < target.closedCurves.size(); ++c)
+  {
+    const std::vector<int>& points = target.closedCurves[c].points;
+    if (!paired[c] && std::find(points.begin(), points.end(), first) != points.end())
+    {
+      if (sameCurve(curve, target.closedCurves[c], partners, 1))
+      {
+        return c;
+      }
+      through.push_back(c);
+    }
+  }
+  if (through.empty())
+  {
+    fail(source.fileName + " (source)", curve.where,
+      "the closed curve " + curveLabels(source, curve) + " has no counterpart in " +
+        target.fileName + " (target): no closed curve there passes through " +
+        inQuotes(source.points[curve.points[0]].label));
+  }
+  failCurveOrder(source, curve, target, target.closedCurves[through.front()], partners);
+}
+
 /// The source's closed curves as closed paths, each checked against the
 /// target's curve through the same labels.
 std::vector<std::vector<int>> pairCurves(
   const MeshLandmarks& source, const MeshLandmarks& target, const std::vector<int>& partners)
 {
-  // Labels are unique within a file, so a point is on one curve at most.
-  std::vector<int> curveOfTargetPoint(target.points.size(), -1);
-  for (std::size_t c = 0; c < target.closedCurves.size(); ++c)
-  {
-    for (const int point : target.closedCurves[c].points)
-    {
-      curveOfTargetPoint[point] = static_cast<int>(c);
-    }
-  }
   std::vector<bool> paired(target.closedCurves.size(), false);
   std::vector<std::vector<int>> paths;
   for (const MeshLandmarks::ClosedCurve& curve : source.closedCurves)
   {
-    const int c = curveOfTargetPoint[partners[curve.points[0]]];
-    if (c < 0)
-    {
-      fail(source.fileName + " (source)", curve.where,
-        "the closed curve " + curveLabels(source, curve) + " has no counterpart in " +
-          target.fileName + " (target): no closed curve there passes through " +
-          inQuotes(source.points[curve.points[0]].label));
-    }
-    requireSameCycle(source, curve, target, target.closedCurves[c], partners);
-    paired[c] = true;
+    paired[counterpartOf(source, curve, target, partners, paired)] = true;
     // The landmarks are the source's points, in order: its indices are theirs.
     paths.push_back(curve.points);
   }
@@ -153,6 +167,32 @@ std::vector<std::vector<int>> pairCurves(
       fail(target.fileName + " (target)", target.closedCurves[c].where,
         "the closed curve " + curveLabels(target, target.closedCurves[c]) +
           " has no counterpart in " + source.fileName + " (source)");
+    }
+  }
+  return paths;
+}
+
+/// The closed paths of the pair: the curves of both meshes, paired, or of the
+/// one mesh that draws any (in the source's landmark indices).
+std::vector<std::vector<int>> closedPathsOf(
+  const MeshLandmarks& source, const MeshLandmarks& target, const std::vector<int>& partners)
+{
+  if (!source.closedCurves.empty() && !target.closedCurves.empty())
+  {
+    return pairCurves(source, target, partners);
+  }
+  std::vector<std::vector<int>> paths;
+  for (const MeshLandmarks::ClosedCurve& curve : source.closedCurves)
+  {
+    paths.push_back(curve.points);
+  }
+  const std::vector<int> sourceIndexOf = partnersIn(target, source);
+  for (const MeshLandmarks::ClosedCurve& curve : target.closedCurves)
+  {
+    paths.emplace_back();
+    for (const int point : curve.points)
+    {
+      paths.back().push_back(sourceIndexOf[point]);
     }
   }
   return paths;
@@ -179,8 +219,52 @@ LandmarkFile pairMeshLandmarks(const MeshLandmarks& source, const MeshLandmarks&
     file.landmarks.push_back({source.points[i].label, pointLocation(source.points[i].position),
       pointLocation(target.points[partners[i]].position)});
   }
-  file.closedPaths = pairCurves(source, target, partners);
+  file.closedPaths = closedPathsOf(source, target, partners);
   return file;
+}
+
+LandmarkFile landmarkFileOf(const MeshLandmarks& landmarks)
+{
+  LandmarkFile file;
+  file.fileName = landmarks.fileName;
+  for (const MeshLandmarks::Point& point : landmarks.points)
+  {
+    file.landmarks.push_back(
+      {point.label, pointLocation(point.position), pointLocation(point.position)});
+  }
+  for (const MeshLandmarks::ClosedCurve& curve : landmarks.closedCurves)
+  {
+    file.closedPaths.push_back(curve.points);
+  }
+  return file;
+}
+
+MeshLandmarks meshLandmarksOf(
+  const LandmarkFile& file, Side side, const TriangleMesh* mesh, const std::string& meshName)
+{
+  MeshLandmarks landmarks;
+  landmarks.fileName = file.fileName + " (" + sideName(side) + ")";
+  const std::vector<SurfacePoint> placed =
+    mesh ? resolveLandmarks(file, side, *mesh, meshName) : std::vector<SurfacePoint>();
+  for (std::size_t i = 0; i < file.landmarks.size(); ++i)
+  {
+    const Landmark& landmark = file.landmarks[i];
+    const LandmarkLocation& location = landmark.on(side);
+    if (!mesh && location.kind != LandmarkLocation::Kind::Point)
+    {
+      fail(landmarks.fileName, "landmark " + inQuotes(landmark.name),
+        std::string("is given as a ") +
+          (location.kind == LandmarkLocation::Kind::Vertex ? "vertex" : "face") +
+          " of the mesh, so it can only be placed with the mesh: give " + meshName);
+    }
+    const Eigen::Vector3d at = mesh ? position(*mesh, placed[i]) : location.point;
+    landmarks.points.push_back({landmark.name, at, "landmark " + inQuotes(landmark.name)});
+  }
+  for (std::size_t c = 0; c < file.closedPaths.size(); ++c)
+  {
+    landmarks.closedCurves.push_back({file.closedPaths[c], "closed path " + std::to_string(c)});
+  }
+  return landmarks;
 }
 
 LandmarkFile readLandmarkPair(const std::string& sourceFile, const std::string& targetFile)

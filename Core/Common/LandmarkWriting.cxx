@@ -85,7 +85,7 @@ std::string formatLandmarks(const LandmarkFile& file, const std::string& fileNam
 
 void writeLandmarks(const LandmarkFile& file, const std::string& fileName)
 {
-  writeWholeFile(fileName, formatLandmarks(file, fileName), fileName);
+  replaceWholeFile(fileName, formatLandmarks(file, fileName));
 }
 
 } // namespace densecorr

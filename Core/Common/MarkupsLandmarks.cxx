@@ -14,6 +14,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <unordered_map>
 
 namespace densecorr
@@ -560,6 +562,159 @@ MeshLandmarks parseMeshLandmarks(
       break;
   }
   return parseCsv(text, fileName);
+}
+
+namespace
+{
+Json controlPoints(const MeshLandmarks& landmarks, const std::vector<int>& points)
+{
+  Json list = Json::array();
+  for (const int i : points)
+  {
+    const MeshLandmarks::Point& point = landmarks.points[i];
+    list.push_back({{"id", std::to_string(i + 1)}, {"label", point.label},
+      {"position", {point.position.x(), point.position.y(), point.position.z()}},
+      {"positionStatus", "defined"}});
+  }
+  return list;
+}
+
+Json markup(const char* type, const std::string& name, Json points)
+{
+  return {{"type", type}, {"name", name}, {"coordinateSystem", "LPS"},
+    {"controlPoints", std::move(points)}};
+}
+
+std::string formatMarkups(const MeshLandmarks& landmarks, const std::string& fileName)
+{
+  std::vector<int> curveOf(landmarks.points.size(), -1);
+  Json markups = Json::array();
+  for (std::size_t c = 0; c < landmarks.closedCurves.size(); ++c)
+  {
+    const MeshLandmarks::ClosedCurve& curve = landmarks.closedCurves[c];
+    for (const int point : curve.points)
+    {
+      if (curveOf[point] >= 0)
+      {
+        fail(fileName, curve.where,
+          "passes through " + inQuotes(landmarks.points[point].label) +
+            ", as another closed path does: 3D Slicer's markups cannot hold a point on two "
+            "closed curves (write a densecorr landmark file)");
+      }
+      curveOf[point] = static_cast<int>(c);
+    }
+    markups.push_back(markup(
+      "ClosedCurve", "closed path " + std::to_string(c), controlPoints(landmarks, curve.points)));
+  }
+  std::vector<int> alone;
+  for (std::size_t i = 0; i < curveOf.size(); ++i)
+  {
+    if (curveOf[i] < 0)
+    {
+      alone.push_back(static_cast<int>(i));
+    }
+  }
+  if (!alone.empty())
+  {
+    markups.insert(
+      markups.begin(), markup("Fiducial", "landmarks", controlPoints(landmarks, alone)));
+  }
+  const Json document = {{"@schema",
+                           "https://raw.githubusercontent.com/slicer/slicer/master/Modules/"
+                           "Loadable/Markups/Resources/Schema/markups-schema-v1.0.3.json#"},
+    {"markups", markups}};
+  return document.dump(2) + "\n";
+}
+
+std::string formatCsv(const MeshLandmarks& landmarks, const std::string& fileName)
+{
+  if (!landmarks.closedCurves.empty())
+  {
+    fail(fileName, "",
+      "a CSV file has no closed paths: write a .mrk.json or a densecorr landmark "
+      "file to keep them");
+  }
+  std::ostringstream text;
+  text << std::setprecision(17) << "name,x,y,z\n";
+  for (const MeshLandmarks::Point& point : landmarks.points)
+  {
+    std::string label = point.label;
+    if (label.find_first_of("\r\n") != std::string::npos)
+    {
+      fail(fileName, point.where,
+        "the label " + inQuotes(label) +
+          " holds a line break, which "
+          "a CSV row cannot: write a .mrk.json");
+    }
+    const bool quoted = label.find_first_of(",\"") != std::string::npos ||
+      std::isspace(static_cast<unsigned char>(label.front())) ||
+      std::isspace(static_cast<unsigned char>(label.back()));
+    for (std::size_t at = label.find('"'); at != std::string::npos; at = label.find('"', at + 2))
+    {
+      label.insert(at, 1, '"');
+    }
+    text << (quoted ? "\"" + label + "\"" : label) << "," << point.position.x() << ","
+         << point.position.y() << "," << point.position.z() << "\n";
+  }
+  return text.str();
+}
+} // namespace
+
+std::string formatMeshLandmarks(
+  const MeshLandmarks& landmarks, MeshLandmarkFormat format, const std::string& fileName)
+{
+  checkMeshLandmarks(landmarks);
+  switch (format)
+  {
+    case MeshLandmarkFormat::SlicerMarkups:
+      return formatMarkups(landmarks, fileName);
+    case MeshLandmarkFormat::Csv:
+      return formatCsv(landmarks, fileName);
+    case MeshLandmarkFormat::SlicerFcsv:
+      break;
+  }
+  fail(fileName, "",
+    "densecorr writes 3D Slicer's markups as .mrk.json, which 3D Slicer reads, "
+    "not .fcsv");
+}
+
+void checkMeshLandmarks(const MeshLandmarks& landmarks)
+{
+  // The collector checks the labels as a file's reader does.
+  PointCollector points(landmarks.fileName);
+  for (const MeshLandmarks::Point& point : landmarks.points)
+  {
+    if (!point.position.allFinite())
+    {
+      fail(landmarks.fileName, point.where + " (" + inQuotes(point.label) + ")",
+        "has a coordinate that is not a finite number");
+    }
+    points.add(point.label, point.position, point.where);
+  }
+  points.take();
+  for (const MeshLandmarks::ClosedCurve& curve : landmarks.closedCurves)
+  {
+    std::vector<int> sorted = curve.points;
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted.size() < 3)
+    {
+      fail(landmarks.fileName, curve.where,
+        "is a closed curve of " + std::to_string(sorted.size()) +
+          " points, a closed path needs at least 3");
+    }
+    if (sorted.front() < 0 || sorted.back() >= static_cast<int>(landmarks.points.size()))
+    {
+      fail(landmarks.fileName, curve.where,
+        "names a point outside 0.." + std::to_string(landmarks.points.size() - 1));
+    }
+    const auto repeated = std::adjacent_find(sorted.begin(), sorted.end());
+    if (repeated != sorted.end())
+    {
+      fail(landmarks.fileName, curve.where,
+        "passes through " + inQuotes(landmarks.points[*repeated].label) +
+          " twice: a closed path names each landmark once");
+    }
+  }
 }
 
 MeshLandmarks readMeshLandmarks(const std::string& fileName)

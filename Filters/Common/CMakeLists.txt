@@ -1,7 +1,10 @@
 set(classes
   vtkDCAlgorithm
+  vtkDCLandmarkReader
+  vtkDCLandmarkWriter
   vtkDCMeshReader
-  vtkDCPairAlgorithm)
+  vtkDCPairAlgorithm
+  vtkDCPickedLandmarks)
 vtk_module_add_module(DenseCorr::Common
   CLASSES ${classes}
   SOURCES vtkDCPolyDataConversion.cxx vtkDCSchema.cxx

@@ -6,6 +6,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
@@ -16,6 +17,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkVariant.h>
 
 #include <iomanip>
 #include <sstream>
@@ -403,6 +405,97 @@ SegmentedPair readSegmentedPair(vtkPolyData* source, vtkPolyData* target,
   pair.pairing = pairParts(
     partLandmarkSets(pair.source), partLandmarkSets(pair.target), pair.source.landmarkNames);
   return pair;
+}
+
+void writeLandmarkSet(const MeshLandmarks& landmarks, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> vertices;
+  std::vector<std::string> names;
+  for (const MeshLandmarks::Point& point : landmarks.points)
+  {
+    vertices->InsertNextCell(1);
+    vertices->InsertCellPoint(points->InsertNextPoint(point.position.data()));
+    names.push_back(point.label);
+  }
+  output->Initialize();
+  output->SetPoints(points);
+  output->SetVerts(vertices);
+  output->GetPointData()->AddArray(stringArray(LandmarkName, names));
+  addList(output->GetFieldData(), ClosedPaths, ClosedPathsOffsets, landmarks.closedCurves,
+    [](const MeshLandmarks::ClosedCurve& curve) { return curve.points; });
+}
+
+namespace
+{
+std::vector<MeshLandmarks::ClosedCurve> closedCurves(
+  vtkFieldData* field, vtkIdType pointCount, const std::string& what)
+{
+  vtkDataArray* values = field->GetArray(ClosedPaths);
+  vtkDataArray* offsets = field->GetArray(ClosedPathsOffsets);
+  std::vector<MeshLandmarks::ClosedCurve> curves;
+  if (!values && !offsets)
+  {
+    return curves;
+  }
+  if (!values || !offsets || offsets->GetNumberOfTuples() < 1)
+  {
+    throw Error(what + ": the field arrays '" + ClosedPaths + "' and '" + ClosedPathsOffsets +
+      "' come together (the paths' point indices, and where each path starts)");
+  }
+  const Indices points = ids(values, 0, static_cast<double>(pointCount) - 1, what, ClosedPaths);
+  const Indices starts =
+    ids(offsets, 0, static_cast<double>(points.size()), what, ClosedPathsOffsets);
+  for (Eigen::Index c = 0; c + 1 < starts.size(); ++c)
+  {
+    if (starts[c + 1] < starts[c])
+    {
+      throw Error(what + ": '" + ClosedPathsOffsets + "' decreases at index " + std::to_string(c));
+    }
+    curves.push_back({std::vector<int>(points.data() + starts[c], points.data() + starts[c + 1]),
+      "closed path " + std::to_string(c)});
+  }
+  return curves;
+}
+} // namespace
+
+MeshLandmarks readLandmarkSet(vtkDataSet* points, const std::string& what)
+{
+  vtkAbstractArray* names = points->GetPointData()->GetAbstractArray(LandmarkName);
+  if (!names || names->GetNumberOfComponents() != 1)
+  {
+    throw Error(what + ": has no point array '" + LandmarkName +
+      "' with each point's name; read the landmarks with vtkDCLandmarkReader, or name picked "
+      "points with vtkDCPickedLandmarks");
+  }
+  MeshLandmarks landmarks;
+  landmarks.fileName = what;
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    Eigen::Vector3d position;
+    points->GetPoint(i, position.data());
+    landmarks.points.push_back(
+      {names->GetVariantValue(i).ToString(), position, "point " + std::to_string(i)});
+  }
+  landmarks.closedCurves = closedCurves(points->GetFieldData(), points->GetNumberOfPoints(), what);
+  checkMeshLandmarks(landmarks);
+  return landmarks;
+}
+
+std::optional<MeshLandmarks> readLandmarkPort(
+  vtkInformationVector** inputVector, int port, const std::string& what)
+{
+  if (inputVector[port]->GetNumberOfInformationObjects() == 0)
+  {
+    return std::nullopt;
+  }
+  vtkDataSet* points = vtkDataSet::GetData(inputVector[port], 0);
+  if (!points)
+  {
+    throw Error(what + ": is not a data set of points");
+  }
+  return readLandmarkSet(points, what);
 }
 
 PairInputs readPairInputs(vtkInformationVector** inputVector)

@@ -14,6 +14,7 @@
 #include "densecorr/CorrespondenceMap.h"
 #include "densecorr/DeformByCages.h"
 #include "densecorr/FlattenParts.h"
+#include "densecorr/MarkupsLandmarks.h"
 #include "densecorr/MeshMap.h"
 #include "densecorr/PartPairing.h"
 #include "densecorr/RefineMaps.h"
@@ -22,9 +23,11 @@
 
 #include <vtkSmartPointer.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
+class vtkDataSet;
 class vtkFieldData;
 class vtkInformationVector;
 class vtkPolyData;
@@ -58,6 +61,12 @@ inline constexpr char ToLandmark[] = "ToLandmark";
 inline constexpr char Length[] = "Length";
 inline constexpr char ClosedPaths[] = "ClosedPaths";
 inline constexpr char ClosedPathsOffsets[] = "ClosedPathsOffsets";
+///@}
+///@{
+/// Landmarks as data (one mesh's; docs/FORMATS.md, "Landmarks as VTK
+/// data"): point data with each point's name, and field data with the closed
+/// paths as lists of point indices (ClosedPaths, ClosedPathsOffsets).
+inline constexpr char LandmarkName[] = "LandmarkName";
 ///@}
 ///@{
 /// Stage 2, the flattening.
@@ -133,6 +142,20 @@ inline constexpr char BoundaryPointCount[] = "BoundaryPointCount";
 inline constexpr char OffPatchPointCount[] = "OffPatchPointCount";
 inline constexpr char MaxOutsideDistance[] = "MaxOutsideDistance";
 ///@}
+
+/// Fills `output` with one mesh's landmarks: a point and a vertex cell each,
+/// their names, and the closed paths.
+DENSECORRCOMMON_EXPORT void writeLandmarkSet(const MeshLandmarks& landmarks, vtkPolyData* output);
+
+/// The landmarks of one mesh from a point set (writeLandmarkSet()'s output,
+/// or any points with a LandmarkName point array, e.g. picked points), checked
+/// by checkMeshLandmarks(); `what` names it in messages.
+DENSECORRCOMMON_EXPORT MeshLandmarks readLandmarkSet(vtkDataSet* points, const std::string& what);
+
+/// The landmarks on input `port` of a filter, or none when nothing is
+/// connected there; `what` names the port in messages.
+DENSECORRCOMMON_EXPORT std::optional<MeshLandmarks> readLandmarkPort(
+  vtkInformationVector** inputVector, int port, const std::string& what);
 
 /// Adds stage 1's arrays to `segmented` (which has the segmentation's points
 /// and triangles) and fills `paths` with its geodesics.

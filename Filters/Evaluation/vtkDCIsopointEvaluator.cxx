@@ -8,6 +8,7 @@
 #include "densecorr/GroundTruth.h"
 #include "densecorr/Isopoints.h"
 #include "densecorr/Landmarks.h"
+#include "densecorr/MarkupsLandmarks.h"
 #include "densecorr/MeshValidation.h"
 
 #include <vtkCellArray.h>
@@ -15,6 +16,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
@@ -133,8 +135,19 @@ void addValue(vtkFieldData* field, const char* name, double value)
 
 vtkDCIsopointEvaluator::vtkDCIsopointEvaluator()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(4);
+}
+
+int vtkDCIsopointEvaluator::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port < 2)
+  {
+    return this->Superclass::FillInputPortInformation(port, info);
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 vtkDCIsopointEvaluator::~vtkDCIsopointEvaluator()
@@ -144,47 +157,69 @@ vtkDCIsopointEvaluator::~vtkDCIsopointEvaluator()
   this->SetGroundTruthFileName(nullptr);
 }
 
-densecorr::SurfacePoint vtkDCIsopointEvaluator::Seed(const TriangleMesh& source) const
+namespace
+{
+densecorr::SurfacePoint seedAtVertex(const TriangleMesh& source, vtkIdType vertex)
 {
   densecorr::SurfacePoint seed;
-  const bool landmarks = this->LandmarkFileName && *this->LandmarkFileName;
-  if (this->SeedVertex >= 0 || !landmarks)
+  seed.vertex = static_cast<int>(std::max<vtkIdType>(vertex, 0));
+  if (seed.vertex >= source.vertexCount())
   {
-    seed.vertex = static_cast<int>(std::max<vtkIdType>(this->SeedVertex, 0));
-    if (seed.vertex >= source.vertexCount())
-    {
-      throw Error("vtkDCIsopointEvaluator: SeedVertex " + std::to_string(seed.vertex) +
-        " is not a point of the source (" + std::to_string(source.vertexCount()) + " points)");
-    }
-    for (int f = 0; f < source.triangleCount() && seed.triangle < 0; ++f)
-    {
-      if ((source.triangles.row(f).array() == seed.vertex).any())
-      {
-        seed.triangle = f;
-      }
-    }
-    if (seed.triangle < 0)
-    {
-      throw Error("vtkDCIsopointEvaluator: seed vertex " + std::to_string(seed.vertex) +
-        " is used by no triangle of the source");
-    }
-    return seed;
+    throw Error("vtkDCIsopointEvaluator: SeedVertex " + std::to_string(seed.vertex) +
+      " is not a point of the source (" + std::to_string(source.vertexCount()) + " points)");
   }
-  const auto file = densecorr::readLandmarks(this->LandmarkFileName);
-  if (file.landmarks.empty())
+  for (int f = 0; f < source.triangleCount() && seed.triangle < 0; ++f)
   {
-    throw Error(std::string(this->LandmarkFileName) + ": no landmark to use as the seed");
+    if ((source.triangles.row(f).array() == seed.vertex).any())
+    {
+      seed.triangle = f;
+    }
+  }
+  if (seed.triangle < 0)
+  {
+    throw Error("vtkDCIsopointEvaluator: seed vertex " + std::to_string(seed.vertex) +
+      " is used by no triangle of the source");
+  }
+  return seed;
+}
+} // namespace
+
+std::optional<densecorr::LandmarkFile> vtkDCIsopointEvaluator::SeedLandmarks(
+  vtkInformationVector** inputVector) const
+{
+  if (const auto onPort = densecorr::vtk::schema::readLandmarkPort(
+        inputVector, 2, "vtkDCIsopointEvaluator: the source landmarks (input 2)"))
+  {
+    return densecorr::landmarkFileOf(*onPort);
+  }
+  if (this->LandmarkFileName && *this->LandmarkFileName)
+  {
+    return densecorr::readLandmarks(this->LandmarkFileName);
+  }
+  return std::nullopt;
+}
+
+densecorr::SurfacePoint vtkDCIsopointEvaluator::Seed(
+  const TriangleMesh& source, vtkInformationVector** inputVector) const
+{
+  const auto file = this->SeedLandmarks(inputVector);
+  if (this->SeedVertex >= 0 || !file)
+  {
+    return seedAtVertex(source, this->SeedVertex);
+  }
+  if (file->landmarks.empty())
+  {
+    throw Error(file->fileName + ": no landmark to use as the seed");
   }
   const std::string name =
-    this->SeedLandmark && *this->SeedLandmark ? this->SeedLandmark : file.landmarks.front().name;
-  const int index = file.indexOf(name);
+    this->SeedLandmark && *this->SeedLandmark ? this->SeedLandmark : file->landmarks.front().name;
+  const int index = file->indexOf(name);
   if (index < 0)
   {
-    throw Error(
-      std::string(this->LandmarkFileName) + ": has no landmark '" + name + "' (SeedLandmark)");
+    throw Error(file->fileName + ": has no landmark '" + name + "' (SeedLandmark)");
   }
   return densecorr::resolveLandmarks(
-    file, densecorr::Side::Source, source, "source_to_target")[index];
+    *file, densecorr::Side::Source, source, "source_to_target")[index];
 }
 
 namespace
@@ -308,7 +343,7 @@ void vtkDCIsopointEvaluator::ExecuteData(
     targetData, "Source", source.triangleCount(), "target_to_source");
   densecorr::requireUsableMesh(source, "source_to_target");
   densecorr::requireUsableMesh(target, "target_to_source");
-  const densecorr::SurfacePoint seed = this->Seed(source);
+  const densecorr::SurfacePoint seed = this->Seed(source, inputVector);
   this->UpdateProgress(0.05);
   this->CheckAbortOrThrow();
 

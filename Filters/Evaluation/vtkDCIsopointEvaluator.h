@@ -49,8 +49,11 @@
 #include "DenseCorrEvaluationModule.h"
 #include "vtkDCAlgorithm.h"
 
+#include <optional>
+
 namespace densecorr
 {
+struct LandmarkFile;
 struct SurfacePoint;
 struct TriangleMesh;
 } // namespace densecorr
@@ -63,9 +66,20 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The landmark file (FORMATS.md) that names the seed; empty: none.
+  /// The landmark file (FORMATS.md) that names the seed; empty: none. The
+  /// source mesh's landmarks may instead come as data on input 2
+  /// (vtkDCLandmarkReader, vtkDCPickedLandmarks), used in place of the file.
   vtkSetStringMacro(LandmarkFileName);
   vtkGetStringMacro(LandmarkFileName);
+  ///@}
+
+  ///@{
+  /// The source's landmarks as data (input 2), in place of LandmarkFileName.
+  void SetSourceLandmarksConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
+  void SetSourceLandmarksData(vtkDataObject* landmarks) { this->SetInputData(2, landmarks); }
   ///@}
 
   ///@{
@@ -122,11 +136,17 @@ protected:
   vtkDCIsopointEvaluator();
   ~vtkDCIsopointEvaluator() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 private:
-  /// The seed on the source, from SeedVertex or the landmark file.
-  densecorr::SurfacePoint Seed(const densecorr::TriangleMesh& source) const;
+#ifndef __VTK_WRAP__
+  /// The landmarks that name the seed: input 2's, else the file's, else none.
+  std::optional<densecorr::LandmarkFile> SeedLandmarks(vtkInformationVector** inputVector) const;
+  /// The seed on the source, from SeedVertex or the landmarks.
+  densecorr::SurfacePoint Seed(
+    const densecorr::TriangleMesh& source, vtkInformationVector** inputVector) const;
+#endif
 
   char* LandmarkFileName = nullptr;
   char* SeedLandmark = nullptr;

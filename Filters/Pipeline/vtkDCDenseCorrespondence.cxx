@@ -8,16 +8,21 @@
 #include "vtkDCMapRefiner.h"
 #include "vtkDCPathCutter.h"
 
+#include "vtkDCSchema.h"
+
 #include "densecorr/MapPair.h"
+#include "densecorr/MarkupsLandmarks.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
+#include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <string>
@@ -40,6 +45,11 @@ struct vtkDCDenseCorrespondence::Internals
   std::array<double, NUMBER_OF_STAGES> Seconds{};
   /// The stage running now.
   int Running = 0;
+  /// The landmarks of inputs 2 and 3, paired, and the time of those inputs
+  /// they were paired at: paired again only when either changed, so that
+  /// changing a later stage's parameter does not cut both meshes again.
+  std::shared_ptr<const densecorr::LandmarkFile> PairedInputLandmarks;
+  vtkMTimeType PairedInputTime = 0;
 
   Internals()
   {
@@ -100,6 +110,7 @@ densecorr::MapStage mapStage(int stage)
 vtkDCDenseCorrespondence::vtkDCDenseCorrespondence()
   : Stages(std::make_unique<Internals>())
 {
+  this->SetNumberOfInputPorts(4);
   this->Stages->Progress->SetClientData(this);
   this->Stages->Progress->SetCallback(&vtkDCDenseCorrespondence::OnStageProgress);
   // The stages' warnings become this filter's, so that whoever watches it
@@ -120,6 +131,51 @@ vtkDCDenseCorrespondence::vtkDCDenseCorrespondence()
 vtkDCDenseCorrespondence::~vtkDCDenseCorrespondence()
 {
   this->SetLandmarkFileName(nullptr);
+}
+
+int vtkDCDenseCorrespondence::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port < 2)
+  {
+    return this->Superclass::FillInputPortInformation(port, info);
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::LandmarksOf(
+  vtkInformationVector** inputVector)
+{
+  vtkDataObject* source = vtkDataObject::GetData(inputVector[2], 0);
+  vtkDataObject* target = vtkDataObject::GetData(inputVector[3], 0);
+  if (!source && !target)
+  {
+    if (!this->Landmarks && (!this->LandmarkFileName || !*this->LandmarkFileName))
+    {
+      throw densecorr::Error("vtkDCDenseCorrespondence: no landmarks: give LandmarkFileName, or "
+                             "each mesh's landmarks on inputs 2 (source) and 3 (target)");
+    }
+    return this->Landmarks;
+  }
+  if (!source || !target)
+  {
+    throw densecorr::Error(std::string("vtkDCDenseCorrespondence: the ") +
+      (source ? "source" : "target") + " mesh's landmarks are connected (input " +
+      (source ? "2" : "3") + "), the " + (source ? "target" : "source") +
+      " mesh's are not: connect both");
+  }
+  Internals& stages = *this->Stages;
+  const vtkMTimeType time = std::max(source->GetMTime(), target->GetMTime());
+  if (!stages.PairedInputLandmarks || time != stages.PairedInputTime)
+  {
+    using densecorr::vtk::schema::readLandmarkPort;
+    stages.PairedInputLandmarks = std::make_shared<const densecorr::LandmarkFile>(
+      densecorr::pairMeshLandmarks(*readLandmarkPort(inputVector, 2, "the landmarks on input 2"),
+        *readLandmarkPort(inputVector, 3, "the landmarks on input 3")));
+    stages.PairedInputTime = time;
+  }
+  return stages.PairedInputLandmarks;
 }
 
 void vtkDCDenseCorrespondence::SetLandmarks(
@@ -183,10 +239,7 @@ vtkPolyData* vtkDCDenseCorrespondence::GetAlignedTarget()
 void vtkDCDenseCorrespondence::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  if (!this->Landmarks && (!this->LandmarkFileName || !*this->LandmarkFileName))
-  {
-    throw densecorr::Error("vtkDCDenseCorrespondence: no LandmarkFileName given");
-  }
+  const auto landmarks = this->LandmarksOf(inputVector);
   Internals& stages = *this->Stages;
   vtkNew<vtkPolyData> source;
   source->ShallowCopy(vtkPolyData::GetData(inputVector[0], 0));
@@ -199,7 +252,7 @@ void vtkDCDenseCorrespondence::ExecuteData(
   for (vtkDCPathCutter* cutter : {stages.CutSource.Get(), stages.CutTarget.Get()})
   {
     cutter->SetLandmarkFileName(this->LandmarkFileName);
-    cutter->SetLandmarks(this->Landmarks);
+    cutter->SetLandmarks(landmarks);
     cutter->SetGeodesicMethod(this->GeodesicMethod);
     cutter->SetAllowNonDiskParts(this->AllowNonDiskParts);
     cutter->SetFillHoles(this->FillHoles);

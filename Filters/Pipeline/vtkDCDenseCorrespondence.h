@@ -4,7 +4,10 @@
  * @brief   the whole densecorr job: from two meshes and landmarks to the map
  *
  * Runs stages 1-5 on the source (input 0) and the target (input 1) with the
- * landmarks and closed paths of LandmarkFileName: vtkDCPathCutter on each
+ * landmarks and closed paths of LandmarkFileName, or of each mesh's
+ * landmarks as data on inputs 2 (source) and 3 (target: vtkDCLandmarkReader
+ * or vtkDCPickedLandmarks outputs, paired by name as per-mesh landmark
+ * files are, FORMATS.md): vtkDCPathCutter on each
  * side, vtkDCABFFlattener on each side, vtkDCBoundaryTransfer,
  * vtkDCCageDeformer, vtkDCMapRefiner (when Refine is on) and
  * vtkDCCorrespondenceExtractor. Output 0 is the source
@@ -39,9 +42,24 @@ public:
   vtkGetStringMacro(LandmarkFileName);
   ///@}
 
+  ///@{
+  /// Each mesh's landmarks as data (inputs 2 and 3), in place of
+  /// LandmarkFileName; connect both or neither.
+  void SetSourceLandmarksConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
+  }
+  void SetTargetLandmarksConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(3, output);
+  }
+  void SetSourceLandmarksData(vtkDataObject* landmarks) { this->SetInputData(2, landmarks); }
+  void SetTargetLandmarksData(vtkDataObject* landmarks) { this->SetInputData(3, landmarks); }
+  ///@}
+
 #ifndef __VTK_WRAP__
   /// The landmarks as data instead of a file (vtkDCPathCutter::SetLandmarks),
-  /// for both cutters.
+  /// for both cutters; inputs 2 and 3 come first.
   void SetLandmarks(std::shared_ptr<const densecorr::LandmarkFile> landmarks);
 #endif
 
@@ -209,9 +227,15 @@ protected:
   vtkDCDenseCorrespondence();
   ~vtkDCDenseCorrespondence() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 private:
+#ifndef __VTK_WRAP__
+  /// The landmarks of inputs 2 and 3 paired, else those of SetLandmarks(),
+  /// else none (the cutters read LandmarkFileName).
+  std::shared_ptr<const densecorr::LandmarkFile> LandmarksOf(vtkInformationVector** inputVector);
+#endif
   /// Throws the stage's error, named after it, if its last update failed.
   void RequireSuccess(int stage);
   int StageOf(vtkObject* caller) const;

@@ -5,6 +5,7 @@
 #include "vtkDCSchema.h"
 
 #include "densecorr/Landmarks.h"
+#include "densecorr/MarkupsLandmarks.h"
 #include "densecorr/SegmentMesh.h"
 
 #include <vtkCellData.h>
@@ -78,7 +79,38 @@ void carryInputData(vtkPolyData* input, const densecorr::SegmentedMesh& cut, vtk
 
 vtkDCPathCutter::vtkDCPathCutter()
 {
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+}
+
+int vtkDCPathCutter::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    return this->Superclass::FillInputPortInformation(port, info);
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+densecorr::LandmarkFile vtkDCPathCutter::ReadLandmarks(vtkInformationVector** inputVector) const
+{
+  if (const auto onPort = densecorr::vtk::schema::readLandmarkPort(
+        inputVector, 1, "vtkDCPathCutter: the landmarks (input 1)"))
+  {
+    return densecorr::landmarkFileOf(*onPort);
+  }
+  if (this->Landmarks)
+  {
+    return *this->Landmarks;
+  }
+  if (!this->LandmarkFileName || !*this->LandmarkFileName)
+  {
+    throw densecorr::Error(
+      "vtkDCPathCutter: no landmarks: give LandmarkFileName or connect them on input 1");
+  }
+  return densecorr::readLandmarks(this->LandmarkFileName);
 }
 
 vtkDCPathCutter::~vtkDCPathCutter()
@@ -104,16 +136,11 @@ void vtkDCPathCutter::ExecuteData(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* rawInput = vtkPolyData::GetData(inputVector[0], 0);
-  if (!this->Landmarks && (!this->LandmarkFileName || !*this->LandmarkFileName))
-  {
-    throw densecorr::Error("vtkDCPathCutter: no LandmarkFileName given");
-  }
+  const auto file = this->ReadLandmarks(inputVector);
   const auto side = this->Side == SOURCE ? densecorr::Side::Source : densecorr::Side::Target;
   const std::string meshName = std::string(densecorr::sideName(side)) + " mesh";
   auto input = densecorr::vtk::triangulateInOrder(rawInput);
   const auto mesh = densecorr::vtk::toTriangleMesh(input, meshName);
-  const auto file =
-    this->Landmarks ? *this->Landmarks : densecorr::readLandmarks(this->LandmarkFileName);
   const auto landmarks = densecorr::makeCutInput(file, side, mesh, meshName);
 
   densecorr::SegmentOptions options;

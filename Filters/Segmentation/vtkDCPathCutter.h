@@ -4,7 +4,9 @@
  * @brief   cuts a mesh along closed geodesic paths into disk-like parts
  *
  * Stage 1 of densecorr. Reads the landmarks and closed paths of a
- * `*.landmarks.json` file (FORMATS.md) for one side of the pair, makes every
+ * `*.landmarks.json` file (FORMATS.md) for one side of the pair, or takes
+ * this mesh's landmarks as data on input 1 (vtkDCLandmarkReader,
+ * vtkDCPickedLandmarks), makes every
  * landmark a vertex, joins consecutive landmarks of each path by a geodesic,
  * splits the triangles the geodesics cross and cuts the mesh along them. A
  * geodesic that would touch another (the two out to a fingertip or hoof and
@@ -64,9 +66,18 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The `*.landmarks.json` file with the landmarks and closed paths.
+  /// The `*.landmarks.json` file with the landmarks and closed paths. The
+  /// landmarks may instead come as data on input 1 (vtkDCLandmarkReader's
+  /// or vtkDCPickedLandmarks' output: this mesh's landmarks, whichever
+  /// Side), which is then used in place of the file.
   vtkSetStringMacro(LandmarkFileName);
   vtkGetStringMacro(LandmarkFileName);
+  ///@}
+
+  ///@{
+  /// This mesh's landmarks as data (input 1), in place of LandmarkFileName.
+  void SetLandmarksConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetLandmarksData(vtkDataObject* landmarks) { this->SetInputData(1, landmarks); }
   ///@}
 
 #ifndef __VTK_WRAP__
@@ -147,9 +158,15 @@ protected:
   vtkDCPathCutter();
   ~vtkDCPathCutter() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 private:
+#ifndef __VTK_WRAP__
+  /// The landmarks: input 1's, else those of SetLandmarks(), else the file's.
+  densecorr::LandmarkFile ReadLandmarks(vtkInformationVector** inputVector) const;
+#endif
+
   char* LandmarkFileName = nullptr;
 #ifndef __VTK_WRAP__
   std::shared_ptr<const densecorr::LandmarkFile> Landmarks;

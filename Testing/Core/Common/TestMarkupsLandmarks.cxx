@@ -442,19 +442,147 @@ TEST(MarkupsLandmarks, ClosedCurvesMustMatchInLabelsAndCyclicOrder)
               .find("is (r, q, p, s) in t (target, markup \"curve0\"), which runs the other way "
                     "round: a closed curve must"),
     std::string::npos);
-  // The same labels, but on no curve of the target.
+  // The same labels, but on no curve of a target that draws another curve.
   std::string points;
   for (const char* label : {"p", "q", "r", "s"})
   {
     points += (points.empty() ? "" : ", ") + controlPoint(label, "[0, 0, 0]");
   }
-  const auto noCurve = parsed(markupsFile(fiducials("LPS", points)), markups, "t");
-  EXPECT_EQ(pairingErrorOf(source, noCurve),
-    "s (source): markup \"curve0\": the closed curve (p, q, r, s) has no counterpart in t "
+  const auto twoCurves = parsed(curvesFile({{"p", "q", "r"}, {"s", "t", "u"}}), markups, "s");
+  const auto otherCurve =
+    parsed(markupsFile(closedCurve("curve0", {"s", "t", "u"}) + ", " +
+             fiducials("LPS",
+               controlPoint("p", "[0, 0, 0]") + ", " + controlPoint("q", "[0, 1, 0]") + ", " +
+                 controlPoint("r", "[1, 0, 0]"))),
+      markups, "t");
+  EXPECT_EQ(pairingErrorOf(twoCurves, otherCurve),
+    "s (source): markup \"curve0\": the closed curve (p, q, r) has no counterpart in t "
     "(target): no closed curve there passes through \"p\"");
-  EXPECT_EQ(pairingErrorOf(noCurve, source),
-    "s (target): markup \"curve0\": the closed curve (p, q, r, s) has no counterpart in t "
+  EXPECT_EQ(pairingErrorOf(otherCurve, twoCurves),
+    "s (target): markup \"curve0\": the closed curve (p, q, r) has no counterpart in t "
     "(source)");
+}
+
+TEST(MarkupsLandmarks, AMeshThatDrawsNoCurveTakesTheOthers)
+{
+  const auto curves = parsed(curvesFile({{"p", "q", "r"}, {"s", "t", "u"}}), markups, "s");
+  std::string points;
+  for (const char* label : {"u", "t", "s", "r", "q", "p"})
+  {
+    points += (points.empty() ? "" : ", ") + controlPoint(label, "[0, 0, 0]");
+  }
+  const auto noCurve = parsed(markupsFile(fiducials("LPS", points)), markups, "t");
+  // Either way round, the paths are the curves', in the source's landmark order.
+  const LandmarkFile forwards = densecorr::pairMeshLandmarks(curves, noCurve);
+  ASSERT_EQ(forwards.closedPaths.size(), 2u);
+  EXPECT_EQ(forwards.closedPaths[0], (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(forwards.closedPaths[1], (std::vector<int>{3, 4, 5}));
+  const LandmarkFile backwards = densecorr::pairMeshLandmarks(noCurve, curves);
+  ASSERT_EQ(backwards.closedPaths.size(), 2u);
+  EXPECT_EQ(backwards.closedPaths[0], (std::vector<int>{5, 4, 3}));
+  EXPECT_EQ(backwards.closedPaths[1], (std::vector<int>{2, 1, 0}));
+}
+
+TEST(MarkupsLandmarks, CurvesThatShareAPointPairOneToOne)
+{
+  // Data from VTK may put one landmark on two paths (a file's labels cannot).
+  densecorr::MeshLandmarks source;
+  source.fileName = "s";
+  for (const char* label : {"a", "b", "c", "d", "e"})
+  {
+    source.points.push_back({label, Eigen::Vector3d::Zero(), label});
+  }
+  source.closedCurves = {{{0, 1, 2}, "one"}, {{0, 3, 4}, "two"}};
+  densecorr::MeshLandmarks target = source;
+  target.fileName = "t";
+  target.closedCurves = {{{4, 0, 3}, "two"}, {{1, 2, 0}, "one"}};
+  densecorr::checkMeshLandmarks(source);
+  const LandmarkFile file = densecorr::pairMeshLandmarks(source, target);
+  ASSERT_EQ(file.closedPaths.size(), 2u);
+  EXPECT_EQ(file.closedPaths[1], (std::vector<int>{0, 3, 4}));
+  target.closedCurves[0].points = {0, 4, 3};
+  EXPECT_NE(pairingErrorOf(source, target).find("runs the other way round"), std::string::npos);
+}
+
+TEST(MarkupsLandmarks, LandmarksAsDataAreCheckedAsFilesAre)
+{
+  densecorr::MeshLandmarks landmarks;
+  landmarks.fileName = "picked";
+  landmarks.points = {
+    {"a", {0, 0, 0}, "point 0"}, {"b", {1, 0, 0}, "point 1"}, {"c", {0, 1, 0}, "point 2"}};
+  densecorr::checkMeshLandmarks(landmarks);
+  const auto errorOf = [](const densecorr::MeshLandmarks& bad)
+  {
+    try
+    {
+      densecorr::checkMeshLandmarks(bad);
+    }
+    catch (const densecorr::Error& error)
+    {
+      return std::string(error.what());
+    }
+    return std::string("(no error)");
+  };
+  auto bad = landmarks;
+  bad.points[2].label = "a";
+  EXPECT_NE(errorOf(bad).find("picked: point 2 (\"a\"): the label \"a\" is repeated (point 0"),
+    std::string::npos)
+    << errorOf(bad);
+  bad = landmarks;
+  bad.points[1].position.y() = std::nan("");
+  EXPECT_EQ(errorOf(bad), "picked: point 1 (\"b\"): has a coordinate that is not a finite number");
+  bad = landmarks;
+  bad.closedCurves = {{{0, 1, 3}, "closed path 0"}};
+  EXPECT_EQ(errorOf(bad), "picked: closed path 0: names a point outside 0..2");
+  bad.closedCurves = {{{0, 1, 1}, "closed path 0"}};
+  EXPECT_NE(errorOf(bad).find("passes through \"b\" twice"), std::string::npos);
+  bad = landmarks;
+  bad.points.clear();
+  EXPECT_EQ(errorOf(bad), "picked: holds no landmark");
+}
+
+TEST(MarkupsLandmarks, OneSideOfAFileAsTheLandmarksOfItsMesh)
+{
+  densecorr::TriangleMesh square;
+  square.points.resize(4, 3);
+  square.points << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  square.triangles.resize(2, 3);
+  square.triangles << 0, 1, 2, 0, 2, 3;
+  const LandmarkFile file = densecorr::parseLandmarks(R"({"format": "densecorr-landmarks",
+    "version": 1, "landmarks": [
+    {"name": "a", "source": {"vertex": 2}, "target": {"point": [0.5, 0.5, 3]}},
+    {"name": "b", "source": {"face": 1, "barycentric": [0.5, 0.5, 0]}, "target": {"point": [1, 0, 0]}},
+    {"name": "c", "source": {"vertex": 3}, "target": {"point": [0, 1, 0]}}],
+    "closed_paths": [["a", "b", "c"]]})",
+    "pair.json");
+  const auto source = densecorr::meshLandmarksOf(file, densecorr::Side::Source, &square, "square");
+  EXPECT_EQ(source.points[0].position, Eigen::Vector3d(1, 1, 0));
+  EXPECT_EQ(source.points[1].position, Eigen::Vector3d(0.5, 0.5, 0));
+  ASSERT_EQ(source.closedCurves.size(), 1u);
+  EXPECT_EQ(source.closedCurves[0].points, (std::vector<int>{0, 1, 2}));
+  // A point location is snapped onto the mesh when there is one, else kept.
+  const auto onSquare = densecorr::meshLandmarksOf(file, densecorr::Side::Target, &square, "sq");
+  EXPECT_EQ(onSquare.points[0].position, Eigen::Vector3d(0.5, 0.5, 0));
+  const auto asWritten = densecorr::meshLandmarksOf(file, densecorr::Side::Target, nullptr, "");
+  EXPECT_EQ(asWritten.points[0].position, Eigen::Vector3d(0.5, 0.5, 3));
+  try
+  {
+    densecorr::meshLandmarksOf(file, densecorr::Side::Source, nullptr, "the source mesh");
+    ADD_FAILURE() << "a vertex location was placed without its mesh";
+  }
+  catch (const densecorr::Error& error)
+  {
+    EXPECT_NE(std::string(error.what())
+                .find("pair.json (source): landmark \"a\": is given as a "
+                      "vertex of the mesh, so it can only be placed with "
+                      "the mesh: give the source mesh"),
+      std::string::npos)
+      << error.what();
+  }
+  const LandmarkFile same = densecorr::landmarkFileOf(source);
+  ASSERT_EQ(same.landmarks.size(), 3u);
+  EXPECT_EQ(same.landmarks[1].target.point, Eigen::Vector3d(0.5, 0.5, 0));
+  EXPECT_EQ(same.closedPaths, file.closedPaths);
 }
 
 TEST(MarkupsLandmarks, PairedPointsSnapOntoTheMeshByTheUsualResolution)
@@ -481,4 +609,46 @@ TEST(MarkupsLandmarks, PairedPointsSnapOntoTheMeshByTheUsualResolution)
   EXPECT_EQ(onTarget[0].vertex, 0);
   EXPECT_EQ(onTarget[1].vertex, 2);
   EXPECT_EQ(onTarget[2].vertex, 3);
+}
+
+TEST(MarkupsLandmarks, WrittenFilesReadBackToTheLastBit)
+{
+  densecorr::MeshLandmarks landmarks;
+  landmarks.fileName = "picked";
+  landmarks.points = {{"tip, left", {0.1, 1.0 / 3.0, -2e-17}, "point 0"},
+    {"say \"b\"", {1e300, -0.0, 7}, "point 1"}, {" c", {0, 1, 0}, "point 2"},
+    {"d", {5, 5, 5}, "point 3"}};
+  const auto roundTrip = [&](const densecorr::MeshLandmarks& written, MeshLandmarkFormat format)
+  {
+    return densecorr::parseMeshLandmarks(
+      densecorr::formatMeshLandmarks(written, format, "out"), format, "out");
+  };
+  for (const auto format : {MeshLandmarkFormat::Csv, MeshLandmarkFormat::SlicerMarkups})
+  {
+    const auto read = roundTrip(landmarks, format);
+    ASSERT_EQ(read.points.size(), landmarks.points.size());
+    for (std::size_t i = 0; i < read.points.size(); ++i)
+    {
+      EXPECT_EQ(read.points[i].label, landmarks.points[i].label);
+      EXPECT_EQ(read.points[i].position, landmarks.points[i].position);
+    }
+  }
+  auto withCurve = landmarks;
+  withCurve.closedCurves = {{{3, 0, 2}, "closed path 0"}};
+  const auto read = roundTrip(withCurve, MeshLandmarkFormat::SlicerMarkups);
+  ASSERT_EQ(read.closedCurves.size(), 1u);
+  // The point list comes first (the free point), then the curve's points.
+  ASSERT_EQ(read.points.size(), 4u);
+  EXPECT_EQ(read.points[0].label, landmarks.points[1].label);
+  std::vector<std::string> curve;
+  for (const int point : read.closedCurves[0].points)
+  {
+    curve.push_back(read.points[point].label);
+  }
+  EXPECT_EQ(curve, (std::vector<std::string>{"d", "tip, left", " c"}));
+  withCurve.closedCurves.push_back({{1, 0, 2}, "closed path 1"});
+  EXPECT_THROW(densecorr::formatMeshLandmarks(withCurve, MeshLandmarkFormat::SlicerMarkups, "o"),
+    densecorr::Error);
+  EXPECT_THROW(
+    densecorr::formatMeshLandmarks(withCurve, MeshLandmarkFormat::Csv, "o"), densecorr::Error);
 }

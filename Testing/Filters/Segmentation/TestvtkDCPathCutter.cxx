@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DenseCorrTestData.h"
+#include "vtkDCLandmarkReader.h"
 #include "vtkDCMeshReader.h"
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
@@ -17,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace
@@ -73,6 +76,41 @@ TEST(vtkDCPathCutter, SegmentsTheSphereWithAllArrays)
   cutter->Print(print);
   EXPECT_NE(print.str().find("LandmarkFileName: "), std::string::npos);
   EXPECT_NE(print.str().find("GeodesicMethod: smooth"), std::string::npos);
+}
+
+TEST(vtkDCPathCutter, CutsAsTheFileDoesWithLandmarksOnItsInput)
+{
+  const std::string fileName = densecorr::testing::testingDataPath("sphere.landmarks.json");
+  auto mesh = sphere();
+  vtkNew<vtkDCPathCutter> fromFile;
+  fromFile->SetInputData(mesh);
+  fromFile->SetLandmarkFileName(fileName.c_str());
+  fromFile->Update();
+  vtkNew<vtkDCLandmarkReader> reader;
+  reader->SetFileName(fileName.c_str());
+  reader->SetInputData(mesh);
+  vtkNew<vtkDCPathCutter> fromData;
+  fromData->SetInputData(mesh);
+  fromData->SetLandmarksConnection(reader->GetOutputPort());
+  // The data wins over a file that is set too (and does not exist).
+  fromData->SetLandmarkFileName("/nonexistent.landmarks.json");
+  fromData->Update();
+  ASSERT_STREQ(fromData->GetLastError(), "");
+  vtkPolyData* a = fromFile->GetOutput(0);
+  vtkPolyData* b = fromData->GetOutput(0);
+  ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+  ASSERT_EQ(a->GetNumberOfCells(), b->GetNumberOfCells());
+  double largest = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    double p[3], q[3];
+    a->GetPoint(i, p);
+    b->GetPoint(i, q);
+    largest =
+      std::max({largest, std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])});
+  }
+  EXPECT_LT(largest, 1e-12);
+  EXPECT_EQ(fromData->GetPaths()->GetNumberOfCells(), fromFile->GetPaths()->GetNumberOfCells());
 }
 
 TEST(vtkDCPathCutter, BadLandmarkFileFailsTheUpdateWithItsName)

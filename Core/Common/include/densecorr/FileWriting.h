@@ -15,6 +15,11 @@ namespace densecorr
 void writeWholeFile(
   const std::string& fileName, const std::string& bytes, const std::string& shownName);
 
+/// Writes `bytes` as file `fileName` all at once: to a temporary beside it,
+/// renamed into place only when whole, so that a failure leaves what was
+/// at fileName (or nothing) as it was. Errors as writeWholeFile()'s.
+void replaceWholeFile(const std::string& fileName, const std::string& bytes);
+
 } // namespace densecorr
 
 #endif

@@ -78,12 +78,47 @@ MeshLandmarks readMeshLandmarks(const std::string& fileName);
 /// location a point, snapped to its mesh by resolveLandmarks(). Each closed
 /// curve of the source becomes a closed path; the target must have the same
 /// closed curves, each naming the same labels in the same cyclic order (it
-/// may start at another of them). The result's fileName names both files.
+/// may start at another of them), or none at all: a mesh that draws no
+/// closed curve takes the other's, so that paths picked or typed once serve
+/// both meshes. The result's fileName names both files.
 ///
 /// Throws densecorr::Error naming the file and the labels at fault when a
 /// label is on one mesh only, or a closed curve has no counterpart on the
 /// other mesh or names its labels in another order.
 LandmarkFile pairMeshLandmarks(const MeshLandmarks& source, const MeshLandmarks& target);
+
+/// The text of a file of one mesh's landmarks in `format`, as
+/// readMeshLandmarks() reads it back (positions to the last bit):
+/// SlicerMarkups writes the points on no closed curve as one point list and
+/// each closed curve as a closed-curve markup, in LPS; Csv writes `name,x,y,z`
+/// and has no closed curves. Throws densecorr::Error, naming fileName, for
+/// what the format cannot hold: closed curves in a CSV, a point on two
+/// closed curves in 3D Slicer's markups (whose labels are unique within a
+/// file), any .fcsv (write .mrk.json, which 3D Slicer reads too).
+std::string formatMeshLandmarks(
+  const MeshLandmarks& landmarks, MeshLandmarkFormat format, const std::string& fileName);
+
+/// Checks landmarks that come as data rather than from a file (a VTK point
+/// set), as the readers check a file: at least one point, each with a label
+/// that is unique, finite coordinates, and closed curves of at least 3
+/// distinct points in range. Throws densecorr::Error starting with the
+/// landmarks' fileName and naming the point (its `where`) or the curve.
+void checkMeshLandmarks(const MeshLandmarks& landmarks);
+
+/// One side of a landmark file as the landmarks of its mesh: each landmark
+/// a labelled point at its position, each closed path a closed curve.
+///
+/// With a mesh, positions are where resolveLandmarks() places the landmarks
+/// on it (a point location snapped to the surface); without one (nullptr),
+/// only point locations can be given, as they are written, and a vertex or
+/// face location is a densecorr::Error naming the landmark and the side.
+MeshLandmarks meshLandmarksOf(
+  const LandmarkFile& file, Side side, const TriangleMesh* mesh, const std::string& meshName);
+
+/// The landmarks of one mesh as a landmark file whose source and target are
+/// both them, each landmark a point: what a stage that works on that one
+/// mesh (the path cutter, the evaluator's seed) reads, on either side.
+LandmarkFile landmarkFileOf(const MeshLandmarks& landmarks);
 
 /// readMeshLandmarks() on both files, paired by pairMeshLandmarks().
 LandmarkFile readLandmarkPair(const std::string& sourceFile, const std::string& targetFile);

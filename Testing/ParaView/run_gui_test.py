@@ -21,7 +21,9 @@ result_file = os.path.join(OUTPUT, "result.json")
 environment = dict(os.environ, DENSECORR_GUI_RESULT=result_file,
                    DENSECORR_GUI_BASELINE=os.path.join(
                        os.environ["DENSECORR_TESTING_DATA"], "baselines", "gui_pipeline.png"),
-                   DENSECORR_GUI_THRESHOLD="15")
+                   DENSECORR_GUI_THRESHOLD="15",
+                   DENSECORR_GUI_MACRO=os.path.join(HERE, "..", "..", "Wrapping", "ParaView",
+                                                    "Macros", "DC_Add_Landmark.py"))
 run = subprocess.run([xvfb, "-a", "-s", "-screen 0 1280x1024x24", paraview,
                       "--script=" + os.path.join(HERE, "gui", "pipeline_in_gui.py"), "--exit"],
                      env=environment, capture_output=True, text=True, timeout=300)

@@ -13,3 +13,10 @@ paraview_plugin_build(
 set(DENSECORR_PLUGIN_PATH
   "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/DenseCorrespondence/DenseCorrespondence.so"
   CACHE INTERNAL "The built ParaView plugin")
+
+# The GUI macros (Macros > Import new macro...), beside the plugin in the
+# build tree and installed with it.
+set(densecorr_macros "${CMAKE_CURRENT_SOURCE_DIR}/Macros/DC_Add_Landmark.py")
+file(COPY ${densecorr_macros}
+  DESTINATION "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_DATADIR}/densecorr/paraview-macros")
+install(FILES ${densecorr_macros} DESTINATION "${CMAKE_INSTALL_DATADIR}/densecorr/paraview-macros")

@@ -3,6 +3,9 @@ paraview_add_plugin(DenseCorrespondence
   MODULES ${densecorr_modules}
   SERVER_MANAGER_XML
     vtkDCMeshReader.xml
+    vtkDCLandmarkReader.xml
+    vtkDCPickedLandmarks.xml
+    vtkDCLandmarkWriter.xml
     vtkDCPathCutter.xml
     vtkDCABFFlattener.xml
     vtkDCBoundaryTransfer.xml

@@ -31,6 +31,32 @@
         </DataTypeDomain>
         <Documentation>The target mesh.</Documentation>
       </InputProperty>
+      <InputProperty name="SourceLandmarks" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The source mesh's landmarks as data (DC Landmark Reader, DC Picked Landmarks), in place of LandmarkFileName; connect TargetLandmarks too. The two are paired by name; closed paths given on one mesh only serve both.</Documentation>
+      </InputProperty>
+      <InputProperty name="TargetLandmarks" port_index="3" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The target mesh's landmarks as data, paired with SourceLandmarks by name.</Documentation>
+      </InputProperty>
       <StringVectorProperty name="LandmarkFileName" command="SetLandmarkFileName" number_of_elements="1">
         <FileListDomain name="files"/>
         <Hints>

@@ -44,6 +44,19 @@
           (target_to_source.vtp).
         </Documentation>
       </InputProperty>
+      <InputProperty name="SourceLandmarks" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>The source mesh's landmarks as data, in place of LandmarkFileName, to name the seed.</Documentation>
+      </InputProperty>
       <StringVectorProperty name="LandmarkFileName" command="SetLandmarkFileName" number_of_elements="1">
         <FileListDomain name="files"/>
         <Hints>

@@ -22,6 +22,19 @@
         </DataTypeDomain>
         <Documentation>The triangle mesh to cut (polygons are fanned from their first corner).</Documentation>
       </InputProperty>
+      <InputProperty name="Landmarks" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>This mesh's landmarks as data (DC Landmark Reader, DC Picked Landmarks), used in place of LandmarkFileName when connected.</Documentation>
+      </InputProperty>
       <StringVectorProperty name="LandmarkFileName" command="SetLandmarkFileName" number_of_elements="1">
         <FileListDomain name="files"/>
         <Hints>

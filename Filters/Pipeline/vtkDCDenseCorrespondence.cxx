@@ -170,9 +170,11 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::Landmar
   if (!stages.PairedInputLandmarks || time != stages.PairedInputTime)
   {
     using densecorr::vtk::schema::readLandmarkPort;
-    stages.PairedInputLandmarks = std::make_shared<const densecorr::LandmarkFile>(
-      densecorr::pairMeshLandmarks(*readLandmarkPort(inputVector, 2, "the landmarks on input 2"),
-        *readLandmarkPort(inputVector, 3, "the landmarks on input 3")));
+    // One after the other: an error names the source's before the target's.
+    const auto sourceLandmarks = readLandmarkPort(inputVector, 2, "the landmarks on input 2");
+    stages.PairedInputLandmarks =
+      std::make_shared<const densecorr::LandmarkFile>(densecorr::pairMeshLandmarks(
+        *sourceLandmarks, *readLandmarkPort(inputVector, 3, "the landmarks on input 3")));
     stages.PairedInputTime = time;
   }
   return stages.PairedInputLandmarks;

@@ -1,3 +1,5 @@
 vtk_module_add_module(DenseCorr::Pipeline
-  CLASSES vtkDCDenseCorrespondence)
-vtk_module_link(DenseCorr::Pipeline PRIVATE DenseCorr::Core)
+  CLASSES vtkDCDenseCorrespondence
+  SOURCES vtkDCJobReport.cxx
+  NOWRAP_HEADERS vtkDCJobReport.h)
+vtk_module_link(DenseCorr::Pipeline PRIVATE DenseCorr::Core nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include "vtkDCMapRefiner.h"
 #include "vtkDCPathCutter.h"
 
+#include "vtkDCJobReport.h"
 #include "vtkDCSchema.h"
 
 #include "densecorr/MapPair.h"
@@ -188,6 +189,16 @@ void vtkDCDenseCorrespondence::SetLandmarks(
     this->Landmarks = std::move(landmarks);
     this->Modified();
   }
+}
+
+std::string vtkDCDenseCorrespondence::GetReport()
+{
+  vtkPolyData* mapped = this->GetSourceOutput();
+  if (*this->GetLastError() || !mapped || mapped->GetNumberOfPoints() == 0)
+  {
+    return "";
+  }
+  return densecorr::vtk::jobReport(this).dump();
 }
 
 const char* vtkDCDenseCorrespondence::GetStageName(int stage)

@@ -28,6 +28,7 @@
 #include "vtkDCPathCutter.h" // for GeodesicMethodType
 
 #include <memory>
+#include <string>
 
 class DENSECORRPIPELINE_EXPORT vtkDCDenseCorrespondence : public vtkDCPairAlgorithm
 {
@@ -41,6 +42,11 @@ public:
   vtkSetStringMacro(LandmarkFileName);
   vtkGetStringMacro(LandmarkFileName);
   ///@}
+
+  /// The report of the last update as JSON text (FORMATS.md, "report.json",
+  /// less the mesh and landmark files and the total time, which only the
+  /// caller knows); "" before a successful update.
+  std::string GetReport();
 
   ///@{
   /// Each mesh's landmarks as data (inputs 2 and 3), in place of

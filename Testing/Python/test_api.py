@@ -48,9 +48,38 @@ class ApiTest(unittest.TestCase):
         self.assertEqual(len(names), result.job.NUMBER_OF_STAGES)
         self.assertIn("cut source", names)
         self.assertGreater(sum(stage["seconds"] for stage in result.report["stages"]), 0)
-        self.assertEqual(result.report["parameters"], {"maximum_steps": 500})
+        self.assertEqual(result.report["parameters"]["maximum_steps"], 500)
+        self.assertEqual(result.report["parameters"]["reference"], "lower-distortion")
         self.assertEqual(result.job.GetMaximumSteps(), 500)
         self.assertIsInstance(result.report["warnings"], list)
+        self.assertEqual(result.report["source"]["file"], SPHERE)
+        self.assertEqual(result.report["landmarks"], LANDMARKS)
+        self.assertEqual(result.report["source"]["points"], 162)
+        # The parts as report.json gives them: two, each with its figures.
+        parts = result.report["parts"]
+        self.assertEqual(len(parts), 2)
+        self.assertEqual(parts[0]["cage"]["flipped"], 0)
+        self.assertIn(parts[0]["source_flattening"]["method"], ("ABF++", "LSCM", "common disk"))
+        self.assertEqual(result.report["flipped_triangles"], {"source": 0, "target": 0})
+
+    def test_report_is_what_the_command_line_writes(self):
+        import json
+        import subprocess
+        import tempfile
+
+        with tempfile.TemporaryDirectory() as scratch:
+            output = os.path.join(scratch, "map")
+            subprocess.run([os.environ["DENSECORR_APP"], "map", SPHERE, ELLIPSOID, "--landmarks",
+                            LANDMARKS, "--output", output], check=True, capture_output=True)
+            with open(os.path.join(output, "report.json")) as f:
+                written = json.load(f)
+        report = dict(self.result.report)
+        self.assertEqual(set(report) - {"warnings"}, set(written) - {"total_seconds"})
+        for key in ("parameters", "flipped_triangles", "source", "target"):
+            self.assertEqual(report[key], written[key], key)
+        for part, written_part in zip(report["parts"], written["parts"]):
+            self.assertEqual(part["cage"]["steps"], written_part["cage"]["steps"])
+            self.assertEqual(part["landmarks"], written_part["landmarks"])
 
     def test_transfer_and_morph(self):
         points = vtk_to_numpy(densecorr.read_mesh(SPHERE).GetPoints().GetData())

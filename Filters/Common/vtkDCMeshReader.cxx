@@ -12,15 +12,19 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCommand.h>
+#include <vtkDoubleArray.h>
 #include <vtkExecutive.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtksys/SystemTools.hxx>
 
@@ -979,6 +983,37 @@ vtkSmartPointer<vtkPolyData> readWithVTK(const std::string& fileName, const std:
   return mesh;
 }
 
+/// An .obj file's mesh with its texture coordinates as point TCoords where
+/// its faces give each vertex one, or else the reason they do not in field
+/// data: only a user who asks for them needs to hear it.
+vtkSmartPointer<vtkPolyData> readTexturedOBJ(const std::string& fileName)
+{
+  const densecorr::TexturedOBJ obj = densecorr::readTexturedOBJ(fileName);
+  vtkSmartPointer<vtkPolyData> mesh = densecorr::vtk::toPolyData(obj.mesh);
+  const auto& uv = obj.textureCoordinates.perVertex;
+  if (uv.rows() > 0)
+  {
+    vtkNew<vtkDoubleArray> tcoords;
+    tcoords->SetName("TCoords");
+    tcoords->SetNumberOfComponents(2);
+    tcoords->SetNumberOfTuples(uv.rows());
+    for (Eigen::Index i = 0; i < uv.rows(); ++i)
+    {
+      const double tuple[2] = {uv(i, 0), uv(i, 1)};
+      tcoords->SetTypedTuple(i, tuple);
+    }
+    mesh->GetPointData()->SetTCoords(tcoords);
+  }
+  else if (!obj.textureCoordinates.problem.empty())
+  {
+    vtkNew<vtkStringArray> problem;
+    problem->SetName(vtkDCMeshReader::GetTextureCoordinatesProblemName());
+    problem->InsertNextValue(obj.textureCoordinates.problem);
+    mesh->GetFieldData()->AddArray(problem);
+  }
+  return mesh;
+}
+
 /// The mesh of a file densecorr reads itself, as vtkPolyData.
 vtkSmartPointer<vtkPolyData> readWithCore(const std::string& fileName, const std::string& extension)
 {
@@ -994,7 +1029,7 @@ vtkSmartPointer<vtkPolyData> readWithCore(const std::string& fileName, const std
   {
     return densecorr::vtk::toPolyData(densecorr::readSTL(fileName));
   }
-  return densecorr::vtk::toPolyData(densecorr::readOBJ(fileName));
+  return readTexturedOBJ(fileName);
 }
 
 bool readByCore(const std::string& extension)
@@ -1011,6 +1046,11 @@ vtkDCMeshReader::vtkDCMeshReader()
 vtkDCMeshReader::~vtkDCMeshReader()
 {
   this->SetFileName(nullptr);
+}
+
+const char* vtkDCMeshReader::GetTextureCoordinatesProblemName()
+{
+  return "TextureCoordinatesProblem";
 }
 
 bool vtkDCMeshReader::CanReadFile(const char* fileName)

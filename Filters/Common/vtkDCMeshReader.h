@@ -10,6 +10,15 @@
  * non-manifold or misoriented edges, non-manifold vertices, degenerate or
  * duplicate triangles fail the update; unreferenced points and several
  * components are reported as warnings and in ValidationSummary.
+ *
+ * Texture coordinates: those of a .vtp or .vtk file are its point data's
+ * TCoords, as VTK reads them. An .obj file whose faces give each vertex one
+ * `vt` has them as point TCoords too, a 2-component vtkDoubleArray named
+ * "TCoords" (vtkOBJReader's name); one whose faces cannot (a texture seam: a
+ * vertex with two different `vt`) has none, and the reason, naming the file,
+ * the line and the vertex, as the one value of a field-data vtkStringArray
+ * named GetTextureCoordinatesProblemName(), for whoever asks for them
+ * (vtkDCAttributeTransfer's TransferTextureCoordinates) to report.
  */
 #ifndef vtkDCMeshReader_h
 #define vtkDCMeshReader_h
@@ -41,6 +50,10 @@ public:
 
   /// The validation report of the last read (counts of every problem found).
   const char* GetValidationSummary() const { return this->ValidationSummary.c_str(); }
+
+  /// The field-data array that says why an .obj file's texture coordinates
+  /// could not be held per point ("TextureCoordinatesProblem").
+  static const char* GetTextureCoordinatesProblemName();
 
   /// Whether FileName has an extension this reader knows.
   static bool CanReadFile(const char* fileName);

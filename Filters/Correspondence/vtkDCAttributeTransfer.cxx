@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkDCAttributeTransfer.h"
 
+#include "vtkDCMeshReader.h"
 #include "vtkDCPolyDataConversion.h"
 #include "vtkDCSchema.h"
 
@@ -8,11 +9,14 @@
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkType.h>
 
 #include <algorithm>
@@ -59,15 +63,19 @@ Eigen::MatrixXd valuesOf(vtkDataArray* array)
   return values;
 }
 
-/// A new array like `like` (name, type, components) holding `values`; NaN
-/// rows become -1 in an integer array.
-vtkSmartPointer<vtkDataArray> arrayLike(vtkDataArray* like, const Eigen::MatrixXd& values)
+/// A new array named and shaped like `like` holding `values`: of its type,
+/// or of doubles where a blend would be rounded (texture coordinates of an
+/// integer type: never labels); NaN rows become -1 in an integer array.
+vtkSmartPointer<vtkDataArray> arrayLike(
+  vtkDataArray* like, const Eigen::MatrixXd& values, bool blended)
 {
-  vtkSmartPointer<vtkDataArray> array = vtkSmartPointer<vtkDataArray>::Take(like->NewInstance());
+  vtkSmartPointer<vtkDataArray> array = blended && holdsIntegers(like)
+    ? vtkSmartPointer<vtkDataArray>(vtkSmartPointer<vtkDoubleArray>::New())
+    : vtkSmartPointer<vtkDataArray>::Take(like->NewInstance());
   array->SetName(like->GetName());
   array->SetNumberOfComponents(like->GetNumberOfComponents());
   array->SetNumberOfTuples(values.rows());
-  const bool integer = holdsIntegers(like);
+  const bool integer = holdsIntegers(array);
   for (Eigen::Index i = 0; i < values.rows(); ++i)
   {
     for (int k = 0; k < like->GetNumberOfComponents(); ++k)
@@ -112,6 +120,46 @@ void keepRole(
   }
 }
 
+/// The point arrays to carry: the texture coordinates when asked for, with
+/// the named arrays (none named: only them); else `chosen`'s.
+std::vector<vtkDataArray*> chosenPointArrays(
+  vtkPointData* data, const std::vector<std::string>& names, bool textureCoordinates)
+{
+  if (!textureCoordinates)
+  {
+    return chosen(data, names);
+  }
+  std::vector<vtkDataArray*> arrays;
+  if (!names.empty())
+  {
+    arrays = chosen(data, names);
+  }
+  if (std::find(arrays.begin(), arrays.end(), data->GetTCoords()) == arrays.end())
+  {
+    arrays.push_back(data->GetTCoords());
+  }
+  return arrays;
+}
+
+/// Texture coordinates asked for must be there; where a reader said why
+/// they are not (an .obj with a texture seam), the error says it too.
+void requireTextureCoordinates(vtkPolyData* mesh)
+{
+  if (mesh->GetPointData()->GetTCoords())
+  {
+    return;
+  }
+  std::string message = "vtkDCAttributeTransfer: the mesh (input 0) has no texture coordinates "
+                        "(point TCoords) to carry";
+  auto* why = vtkStringArray::SafeDownCast(
+    mesh->GetFieldData()->GetAbstractArray(vtkDCMeshReader::GetTextureCoordinatesProblemName()));
+  if (why && why->GetNumberOfValues() > 0)
+  {
+    message += ": " + why->GetValue(0);
+  }
+  throw densecorr::Error(message);
+}
+
 void requireNamedArraysExist(vtkPolyData* mesh, const std::vector<std::string>& names)
 {
   for (const std::string& name : names)
@@ -122,6 +170,32 @@ void requireNamedArraysExist(vtkPolyData* mesh, const std::vector<std::string>& 
       throw densecorr::Error("vtkDCAttributeTransfer: the mesh (input 0) has no numeric point "
                              "or cell array '" +
         name + "' to carry");
+    }
+  }
+}
+
+/// Carries the point arrays of `from` chosen by `names` and
+/// `textureCoordinates` (chosenPointArrays) into `to` through `map`.
+void carryPointArrays(vtkPointData* from, const std::vector<std::string>& names,
+  bool textureCoordinates, const densecorr::Triangles& triangles, const densecorr::MeshMap& map,
+  vtkPointData* to)
+{
+  vtkDataArray* tcoords = from->GetTCoords();
+  for (vtkDataArray* array : chosenPointArrays(from, names, textureCoordinates))
+  {
+    // Texture coordinates are a position in the texture, never labels.
+    const auto rule = holdsIntegers(array) && array != tcoords
+      ? densecorr::TransferRule::NearestCorner
+      : densecorr::TransferRule::Interpolate;
+    const auto carried =
+      arrayLike(array, densecorr::transferPointValues(triangles, valuesOf(array), map, rule),
+        rule == densecorr::TransferRule::Interpolate);
+    to->AddArray(carried);
+    keepRole(from, array, to, carried);
+    if (array == tcoords)
+    {
+      // By the array, not its name: texture coordinates may have none.
+      to->SetTCoords(carried);
     }
   }
 }
@@ -168,6 +242,10 @@ void vtkDCAttributeTransfer::ExecuteData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* mapped = vtkPolyData::GetData(inputVector[1], 0);
   requireNamedArraysExist(input, this->ArrayNames);
+  if (this->TransferTextureCoordinates)
+  {
+    requireTextureCoordinates(input);
+  }
   const densecorr::TriangleMesh from =
     densecorr::vtk::toTriangleMesh(input, "vtkDCAttributeTransfer's mesh (input 0)");
   const std::string what = "vtkDCAttributeTransfer's map (input 1)";
@@ -176,20 +254,18 @@ void vtkDCAttributeTransfer::ExecuteData(
   const densecorr::Triangles toTriangles = densecorr::vtk::toTriangleMesh(mapped, what).triangles;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   output->ShallowCopy(mapped);
-  for (vtkDataArray* array : chosen(input->GetPointData(), this->ArrayNames))
-  {
-    const auto rule = holdsIntegers(array) ? densecorr::TransferRule::NearestCorner
-                                           : densecorr::TransferRule::Interpolate;
-    const auto carried =
-      arrayLike(array, densecorr::transferPointValues(from.triangles, valuesOf(array), map, rule));
-    output->GetPointData()->AddArray(carried);
-    keepRole(input->GetPointData(), array, output->GetPointData(), carried);
-  }
+  carryPointArrays(input->GetPointData(), this->ArrayNames, this->TransferTextureCoordinates,
+    from.triangles, map, output->GetPointData());
   this->CheckAbortOrThrow();
+  // Texture coordinates alone (none named) are only the point TCoords.
+  if (this->TransferTextureCoordinates && this->ArrayNames.empty())
+  {
+    return;
+  }
   for (vtkDataArray* array : chosen(input->GetCellData(), this->ArrayNames))
   {
-    const auto carried =
-      arrayLike(array, densecorr::transferCellValues(from, valuesOf(array), toTriangles, map));
+    const auto carried = arrayLike(
+      array, densecorr::transferCellValues(from, valuesOf(array), toTriangles, map), false);
     output->GetCellData()->AddArray(carried);
     keepRole(input->GetCellData(), array, output->GetCellData(), carried);
   }
@@ -203,5 +279,8 @@ void vtkDCAttributeTransfer::PrintSelf(ostream& os, vtkIndent indent)
   {
     os << " " << name;
   }
-  os << (this->ArrayNames.empty() ? " (all)\n" : "\n");
+  os << (this->ArrayNames.empty() ? (this->TransferTextureCoordinates ? " (none)\n" : " (all)\n")
+                                  : "\n");
+  os << indent
+     << "TransferTextureCoordinates: " << (this->TransferTextureCoordinates ? "on" : "off") << "\n";
 }

@@ -22,6 +22,14 @@
  * Which arrays: those named with AddArrayName (point or cell arrays of
  * input 0); none named, every numeric point and cell array but the map's
  * own. Naming an array input 0 does not have is an error.
+ *
+ * Texture coordinates: with TransferTextureCoordinates on, the active point
+ * TCoords of input 0 are carried (and only they, unless arrays are also
+ * named), always blended barycentrically, even when stored as integers,
+ * and they are the output's active TCoords: a textured mesh gives its
+ * texture to the other. Input 0 without point TCoords is then an error,
+ * which gives vtkDCMeshReader's reason where it left an .obj without them
+ * (a texture seam: a vertex with several `vt`).
  */
 #ifndef vtkDCAttributeTransfer_h
 #define vtkDCAttributeTransfer_h
@@ -56,6 +64,15 @@ public:
   const char* GetArrayName(int i) const;
   ///@}
 
+  ///@{
+  /// Carry the texture coordinates of input 0 (its active point TCoords),
+  /// as the output's texture coordinates; with no array named, only them
+  /// (default off).
+  vtkSetMacro(TransferTextureCoordinates, bool);
+  vtkGetMacro(TransferTextureCoordinates, bool);
+  vtkBooleanMacro(TransferTextureCoordinates, bool);
+  ///@}
+
   vtkDCAttributeTransfer(const vtkDCAttributeTransfer&) = delete;
   void operator=(const vtkDCAttributeTransfer&) = delete;
 
@@ -68,6 +85,7 @@ protected:
 
 private:
   std::vector<std::string> ArrayNames;
+  bool TransferTextureCoordinates = false;
 };
 
 #endif

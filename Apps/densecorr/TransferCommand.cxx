@@ -7,12 +7,15 @@
 #include "Progress.h"
 
 #include "vtkDCAttributeTransfer.h"
+#include "vtkDCMeshReader.h"
 #include "vtkDCMorph.h"
 #include "vtkDCPolyDataConversion.h"
 
 #include <vtkCellData.h>
+#include <vtkFieldData.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +28,7 @@ namespace densecorr::app
 
 const char* const transferUsage =
   "usage: densecorr transfer MAPDIR --from source|target --mesh MESH [--arrays A,B,...]\n"
-  "                          --output OUT.vtp\n"
+  "                          [--uv] --output OUT.vtp\n"
   "\n"
   "Carries point and cell arrays through the map in MAPDIR (as 'densecorr map'\n"
   "writes it) from one mesh to the other. MESH is the --from mesh itself (same\n"
@@ -34,6 +37,10 @@ const char* const transferUsage =
   "arrays, labels, take the nearest corner's value instead: never a blend), cell\n"
   "arrays come from the triangle under the image of each triangle's centre.\n"
   "--arrays names those to carry (default: every numeric point and cell array).\n"
+  "--uv carries MESH's texture coordinates (and only them, unless --arrays names\n"
+  "others), interpolated, as OUT.vtp's texture coordinates: a textured mesh gives\n"
+  "its texture to the other. MESH must have them: point TCoords of a .vtp or .vtk,\n"
+  "or an .obj whose faces give each vertex one vt (not one with texture seams).\n"
   "OUT.vtp is the other mesh with the arrays.\n";
 
 const char* const morphUsage =
@@ -121,6 +128,23 @@ void requireSameMesh(
   }
 }
 
+/// Throws unless `mesh` has texture coordinates for --uv, saying why not
+/// where the reader knows (an .obj with a texture seam).
+void requireTextureCoordinates(vtkPolyData* mesh, const std::string& meshFile)
+{
+  if (mesh->GetPointData()->GetTCoords())
+  {
+    return;
+  }
+  auto* why = vtkStringArray::SafeDownCast(
+    mesh->GetFieldData()->GetAbstractArray(vtkDCMeshReader::GetTextureCoordinatesProblemName()));
+  throw Error(meshFile + " has no texture coordinates (point TCoords) for --uv" +
+    (why && why->GetNumberOfValues() > 0
+        ? ": " + why->GetValue(0)
+        : std::string(": give a .vtp or .vtk with point TCoords, or an .obj whose faces give "
+                      "each vertex one vt")));
+}
+
 std::string directoryArgument(const CommandLine& line)
 {
   if (line.positional().size() != 1)
@@ -133,7 +157,7 @@ std::string directoryArgument(const CommandLine& line)
 
 int runTransfer(const std::vector<std::string>& args)
 {
-  const CommandLine line(args, {"from", "mesh", "arrays", "output"}, {});
+  const CommandLine line(args, {"from", "mesh", "arrays", "output"}, {"uv"});
   const std::string directory = directoryArgument(line);
   line.required("from");
   const std::string from = line.choice("from", {"source", "target"}, "source");
@@ -142,6 +166,11 @@ int runTransfer(const std::vector<std::string>& args)
   StagedOutput output(line.required("output"), StagedOutput::Kind::File);
   vtkNew<vtkDCAttributeTransfer> transfer;
   const auto mesh = densecorr::vtk::readMesh(meshFile);
+  if (line.has("uv"))
+  {
+    requireTextureCoordinates(mesh, meshFile);
+  }
+  transfer->SetTransferTextureCoordinates(line.has("uv"));
   requireSameMesh(mesh, densecorr::vtk::readMesh(mappingFileOf(directory, from)), meshFile, from);
   transfer->SetMeshData(mesh);
   const auto mapped = densecorr::vtk::readMesh(mappingFileOf(directory, otherSide(from)));

@@ -9,6 +9,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import VTK_INT
 
 MESHES = os.environ["DENSECORR_CGAL_MESHES"]
+OUTPUT = os.environ["DENSECORR_TEST_OUTPUT"]
 LANDMARKS = os.path.join(os.environ["DENSECORR_TESTING_DATA"], "sphere_ellipsoid.landmarks.json")
 
 
@@ -53,6 +54,63 @@ class TransferTest(unittest.TestCase):
         self.assertIsNotNone(carried.GetPointData().GetTCoords())
         self.assertEqual(carried.GetPointData().GetTCoords().GetName(), "UV")
         self.assertEqual(carried.GetPointData().GetTCoords().GetNumberOfComponents(), 2)
+
+    def textured_sphere(self):
+        """The sphere with (u, v) = 0.5 + 0.5 (x, y) as its TCoords, and another array."""
+        mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))
+        points = vtk_to_numpy(mesh.GetPoints().GetData())
+        uv = numpy_to_vtk((0.5 + 0.5 * points[:, :2]).copy(), deep=True)
+        uv.SetName("UV")
+        mesh.GetPointData().SetTCoords(uv)
+        other = numpy_to_vtk(points[:, 2].copy(), deep=True)
+        other.SetName("Other")
+        mesh.GetPointData().AddArray(other)
+        return mesh
+
+    def test_uv_carries_only_the_texture_coordinates_blended(self):
+        carried = densecorr.transfer(self.textured_sphere(), self.backward, uv=True)
+        tcoords = carried.GetPointData().GetTCoords()
+        self.assertIsNotNone(tcoords)
+        self.assertEqual(tcoords.GetName(), "UV")
+        self.assertIsNone(carried.GetPointData().GetArray("Other"))
+        # (u, v) is linear on each triangle: the carried value is that of
+        # the point's image, to round-off.
+        images = vtk_to_numpy(self.backward.GetPointData().GetArray("SourcePoint"))
+        self.assertLess(abs(vtk_to_numpy(tcoords) - (0.5 + 0.5 * images[:, :2])).max(), 1e-12)
+        both = densecorr.transfer(self.textured_sphere(), self.backward, arrays=["Other"],
+                                  uv=True)
+        self.assertIsNotNone(both.GetPointData().GetArray("Other"))
+        self.assertEqual(both.GetPointData().GetTCoords().GetName(), "UV")
+        with self.assertRaises(RuntimeError) as raised:
+            densecorr.transfer(densecorr.read_mesh(os.path.join(MESHES, "sphere.off")),
+                               self.backward, uv=True)
+        self.assertIn("no texture coordinates", str(raised.exception))
+
+    def test_map_result_transfer_uv_from_a_textured_obj(self):
+        # The sphere as an .obj whose faces give each vertex its own vt.
+        mesh = self.textured_sphere()
+        points = vtk_to_numpy(mesh.GetPoints().GetData())
+        uv = vtk_to_numpy(mesh.GetPointData().GetTCoords())
+        obj = os.path.join(OUTPUT, "python_sphere_uv.obj")
+        with open(obj, "w") as f:
+            f.writelines("v %r %r %r\n" % tuple(p) for p in points)
+            f.writelines("vt %r %r\n" % tuple(t) for t in uv)
+            for c in range(mesh.GetNumberOfCells()):
+                ids = [mesh.GetCell(c).GetPointId(k) + 1 for k in range(3)]
+                f.write("f %d/%d %d/%d %d/%d\n" % tuple(i for i in ids for _ in (0, 1)))
+        result = densecorr.map(obj, os.path.join(MESHES, "ellipsoid.off"), LANDMARKS)
+        carried = result.transfer(uv=True)
+        self.assertEqual(list(carried), ["TCoords"])
+        self.assertEqual(carried["TCoords"].shape, (self.ellipsoid.GetNumberOfPoints(), 2))
+        images = result.target_to_source.points
+        self.assertLess(abs(carried["TCoords"] - (0.5 + 0.5 * images[:, :2])).max(), 1e-12)
+        heights = result.transfer({"z": points[:, 2].copy()}, uv=True)
+        self.assertEqual(sorted(heights), ["TCoords", "z"])
+        with self.assertRaises(ValueError):
+            result.transfer()
+        with self.assertRaises(ValueError) as raised:
+            result.transfer(uv=True, from_side="target")
+        self.assertIn("no texture coordinates", str(raised.exception))
 
     def test_only_the_named_arrays_are_carried(self):
         mesh = densecorr.read_mesh(os.path.join(MESHES, "sphere.off"))

@@ -9,7 +9,9 @@
         arrays, under the same names and types. Point arrays are interpolated at each image
         (barycentric weights); integer arrays, such as labels, take the value of the nearest
         corner instead and are never blended. Cell arrays come from the triangle under the image
-        of each triangle's centre.
+        of each triangle's centre. With Transfer Texture Coordinates on, the mesh's texture
+        coordinates are carried too (only they, unless arrays are chosen), blended, as the
+        output's texture coordinates: a textured mesh gives its texture to the other.
       </Documentation>
       <InputProperty name="Mesh" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -43,9 +45,25 @@
         </ArrayListDomain>
         <Documentation>
           The point or cell arrays of the mesh to carry; none chosen, every numeric point and cell
-          array but the map's own.
+          array but the map's own (with Transfer Texture Coordinates on, none but the texture
+          coordinates).
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="TransferTextureCoordinates" command="SetTransferTextureCoordinates" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Carry the mesh's texture coordinates (its active point TCoords), interpolated
+          barycentrically, as the output's texture coordinates, so that the mesh's texture shows
+          on the other mesh; only them unless Array Names chooses others too. The mesh must have
+          them: a .vtp or .vtk with point TCoords, or an .obj whose faces give each vertex one vt
+          (an .obj with texture seams, a vertex with several vt, has none per point, and the
+          error says which vertex).
+        </Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Carried Arrays">
+        <Property name="ArrayNames"/>
+        <Property name="TransferTextureCoordinates"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Dense Correspondence"/>
       </Hints>

@@ -22,6 +22,9 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>How far towards the other shape, from 0 (not at all) to 1 (all the way).</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Morph">
+        <Property name="Blend"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Dense Correspondence"/>
       </Hints>

@@ -38,7 +38,8 @@ const Command commands[] = {
     densecorr::app::transferUsage, &densecorr::app::runTransfer},
   {"morph", "one mesh of a map at the other's shape, blended", densecorr::app::morphUsage,
     &densecorr::app::runMorph},
-  {"landmarks", "convert a landmark file per mesh (3D Slicer markups, .fcsv, CSV) into one",
+  {"landmarks",
+    "convert a landmark file per mesh (3D Slicer markups, .fcsv, CSV) into one, and back",
     densecorr::app::landmarksUsage, &densecorr::app::runLandmarks},
 };
 

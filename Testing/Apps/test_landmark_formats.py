@@ -187,6 +187,36 @@ class LandmarkFormatsTest(ScratchTest):
                              self.map(meshes, "--source-landmarks", source_file,
                                       "--target-landmarks", target_file))
 
+    def test_convert_writes_each_side_of_a_json_as_its_meshs_file(self):
+        meshes = [SPHERE, ELLIPSOID]
+        reference = self.map(meshes, "--landmarks", SPHERE_LANDMARKS)
+        (_, target), _ = vertex_landmarks(SPHERE_LANDMARKS, meshes)
+        sides = [self.path("sphere.mrk.json"), self.path("ellipsoid.mrk.json")]
+        for side, mesh, output in zip(("source", "target"), meshes, sides):
+            result = run("landmarks", "convert", "--landmarks", SPHERE_LANDMARKS, "--side", side,
+                         "--mesh", mesh, "--output", output)
+            self.assertEqual(result.returncode, 0, result.stderr)
+        with open(sides[1]) as f:
+            curves = [m for m in json.load(f)["markups"] if m["type"] == "ClosedCurve"]
+        self.assertEqual(len(curves), 1)
+        self.assertEqual(tuple(curves[0]["controlPoints"][0]["position"]), target[0][1])
+        self.assertMapsAgree(self.map(meshes, "--source-landmarks", sides[0],
+                                      "--target-landmarks", sides[1]), reference)
+        # Vertex locations need the mesh; CSV has no room for closed paths,
+        # and nothing is written for either.
+        csv = self.path("sphere.csv")
+        for extra, message in (((), 'landmark "e0": is given as a vertex of the mesh'),
+                               (("--mesh", SPHERE), "a CSV file has no closed paths")):
+            result = run("landmarks", "convert", "--landmarks", SPHERE_LANDMARKS,
+                         "--side", "source", *extra, "--output", csv)
+            self.assertNotEqual(result.returncode, 0)
+            self.assertIn(message, result.stderr)
+            self.assertFalse(os.path.exists(csv))
+        result = run("landmarks", "convert", "--landmarks", SPHERE_LANDMARKS, "--mesh", SPHERE,
+                     "--output", csv)
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("--side source|target", result.stderr)
+
     def pair(self, source_rows, target_rows):
         files = []
         for name, rows in (("s.csv", source_rows), ("t.csv", target_rows)):
@@ -226,7 +256,14 @@ class LandmarkFormatsTest(ScratchTest):
                  "option --output is required"),
                 (["convert", "--output", self.path("l.json")],
                  "options --source-landmarks and --target-landmarks are required"),
-                (["convert", "--landmarks", SPHERE_LANDMARKS], "unknown option --landmarks"),
+                (["convert", "--landmarks", SPHERE_LANDMARKS, "--source-landmarks", source_file,
+                  "--output", self.path("x.csv")],
+                 "--landmarks L.json or --source-landmarks/--target-landmarks, not both"),
+                (["convert", "--source-landmarks", source_file, "--target-landmarks", target_file,
+                  "--side", "source", "--output", self.path("l.json")],
+                 "--side and --mesh go with --landmarks L.json"),
+                (["convert", "--landmarks", SPHERE_LANDMARKS, "--side", "source",
+                  "--output", self.path("l.fcsv")], "written as .mrk.json (3D Slicer markups) or .csv"),
                 (["convert", "--source-landmarks", source_file, "--target-landmarks", target_file,
                   "--output", source_file], "--output '%s' is also --source-landmarks"
                  % source_file)]:

@@ -1,6 +1,8 @@
 """pvbatch: DC Landmark Reader on each mesh feeding DC Dense Correspondence's
-landmark inputs maps as the landmark file does; the example state file
+landmark inputs maps as the landmark file does, and so do points picked on
+the bundled heads (selected, extracted, named); the example state file
 (Data/heads/heads_pipeline.pvsm) opens and runs its pipeline."""
+import json
 import os
 import sys
 
@@ -47,6 +49,30 @@ if not difference <= 1e-9:
 names = servermanager.Fetch(landmarks[0]).GetPointData().GetAbstractArray("LandmarkName")
 if names is None or names.GetValue(5) != "north":
     failures.append("DC Landmark Reader gives no LandmarkName 'north' at landmark 5")
+
+# Points picked in ParaView: the heads' landmark vertices selected in a view,
+# extracted (Extract Selection orders them by id) and named, map the bundled
+# example as its landmark file does.
+with open(os.path.join(HEADS, "heads.landmarks.json")) as f:
+    entries = json.load(f)["landmarks"]
+heads = [DCMeshReader(FileName=os.path.join(HEADS, name))  # noqa: F405
+         for name in ("lion-head.off", "mannequin-devil.off")]
+picked = []
+for mesh, side in zip(heads, ("source", "target")):
+    # The selection a pick in the view makes (pvbatch has no display to pick in).
+    by_id = sorted(entries, key=lambda entry: entry[side]["vertex"])
+    selection = IDSelectionSource(  # noqa: F405
+        IDs=[value for entry in by_id for value in (0, entry[side]["vertex"])], FieldType="POINT")
+    extracted = ExtractSelection(Input=mesh, Selection=selection)  # noqa: F405
+    picked.append(DCPickedLandmarks(Input=extracted,  # noqa: F405
+                                    LandmarkNames=[entry["name"] for entry in by_id]))
+by_picks = DCDenseCorrespondence(Source=heads[0], Target=heads[1],  # noqa: F405
+                                 SourceLandmarks=picked[0], TargetLandmarks=picked[1])
+by_heads_file = DCDenseCorrespondence(Source=heads[0], Target=heads[1],  # noqa: F405
+                                      LandmarkFileName=os.path.join(HEADS, "heads.landmarks.json"))
+difference = largest_difference(by_picks, by_heads_file)
+if not difference <= 1e-9:
+    failures.append("points picked on the heads map %g away from heads.landmarks.json" % difference)
 
 ResetSession()  # noqa: F405
 LoadPlugin(os.environ["DENSECORR_PLUGIN"], remote=False, ns=globals())

@@ -85,7 +85,7 @@
           distance from the seed.
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="DistanceMethod" command="SetDistanceMethod" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="DistanceMethod" command="SetDistanceMethod" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Automatic"/>
           <Entry value="1" text="Exact"/>
@@ -109,7 +109,7 @@
           distance on the target between its image and its true point, over sqrt(target area).
         </Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="GroundTruthSampleSize" command="SetGroundTruthSampleSize" number_of_elements="1" default_values="1000">
+      <IntVectorProperty name="GroundTruthSampleSize" command="SetGroundTruthSampleSize" number_of_elements="1" default_values="1000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Source vertices measured against ground truth at most; beyond it a reproducible random
@@ -117,6 +117,19 @@
           over a patch as large as the error (milliseconds for small errors).
         </Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Seed">
+        <Property name="LandmarkFileName"/>
+        <Property name="SeedLandmark"/>
+        <Property name="SeedVertex"/>
+      </PropertyGroup>
+      <PropertyGroup label="Isocurves">
+        <Property name="NumberOfIsocurves"/>
+        <Property name="DistanceMethod"/>
+      </PropertyGroup>
+      <PropertyGroup label="Ground Truth">
+        <Property name="GroundTruthFileName"/>
+        <Property name="GroundTruthSampleSize"/>
+      </PropertyGroup>
       <OutputPort name="source_isopoints" index="0"/>
       <OutputPort name="target_isopoints" index="1"/>
       <OutputPort name="deformed_target" index="2"/>

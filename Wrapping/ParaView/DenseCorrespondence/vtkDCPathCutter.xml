@@ -84,6 +84,16 @@
           nearby edge instead of splitting its triangle; keeps needle triangles out of the mesh.
         </Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Landmarks">
+        <Property name="LandmarkFileName"/>
+        <Property name="Side"/>
+      </PropertyGroup>
+      <PropertyGroup label="Cut">
+        <Property name="GeodesicMethod"/>
+        <Property name="FillHoles"/>
+        <Property name="AllowNonDiskParts"/>
+        <Property name="Snap"/>
+      </PropertyGroup>
       <OutputPort name="Segmented Mesh" index="0"/>
       <OutputPort name="Paths" index="1"/>
       <Hints>

@@ -525,6 +525,24 @@ const char* sideName(Side side)
   return side == Side::Source ? "source" : "target";
 }
 
+namespace
+{
+bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b)
+{
+  return a.kind == b.kind && a.surface.vertex == b.surface.vertex &&
+    a.surface.triangle == b.surface.triangle && a.surface.barycentric == b.surface.barycentric &&
+    a.point == b.point;
+}
+} // namespace
+
+bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side)
+{
+  return a.landmarks.size() == b.landmarks.size() && a.closedPaths == b.closedPaths &&
+    std::equal(a.landmarks.begin(), a.landmarks.end(), b.landmarks.begin(),
+      [side](const Landmark& x, const Landmark& y)
+      { return x.name == y.name && sameLocation(x.on(side), y.on(side)); });
+}
+
 int LandmarkFile::indexOf(const std::string& name) const
 {
   const auto found = std::find_if(

@@ -51,6 +51,39 @@ struct vtkDCDenseCorrespondence::Internals
   /// changing a later stage's parameter does not cut both meshes again.
   std::shared_ptr<const densecorr::LandmarkFile> PairedInputLandmarks;
   vtkMTimeType PairedInputTime = 0;
+  /// What each cutter reads, kept while its own side is unchanged: a new
+  /// target (a batch's next), or a later stage's parameter, then leaves the
+  /// template's cut and flattening as they are instead of running them again.
+  std::array<vtkNew<vtkPolyData>, 2> Inputs;
+  std::array<vtkMTimeType, 2> InputTimes{};
+  std::array<std::shared_ptr<const densecorr::LandmarkFile>, 2> CutterLandmarks;
+
+  vtkDCPathCutter* cutter(int side) const
+  {
+    return side == 0 ? this->CutSource.Get() : this->CutTarget.Get();
+  }
+
+  void setInput(int side, vtkPolyData* input)
+  {
+    // The MTime is a global counter: another object has another time.
+    if (input->GetMTime() != this->InputTimes[side])
+    {
+      this->Inputs[side]->ShallowCopy(input);
+      this->InputTimes[side] = input->GetMTime();
+    }
+    this->cutter(side)->SetInputData(this->Inputs[side]);
+  }
+
+  void setLandmarks(int side, std::shared_ptr<const densecorr::LandmarkFile> landmarks)
+  {
+    auto& kept = this->CutterLandmarks[side];
+    const auto meshSide = side == 0 ? densecorr::Side::Source : densecorr::Side::Target;
+    if (!kept || !landmarks || !densecorr::sameSide(*kept, *landmarks, meshSide))
+    {
+      kept = std::move(landmarks);
+    }
+    this->cutter(side)->SetLandmarks(kept);
+  }
 
   Internals()
   {
@@ -254,18 +287,14 @@ void vtkDCDenseCorrespondence::ExecuteData(
 {
   const auto landmarks = this->LandmarksOf(inputVector);
   Internals& stages = *this->Stages;
-  vtkNew<vtkPolyData> source;
-  source->ShallowCopy(vtkPolyData::GetData(inputVector[0], 0));
-  vtkNew<vtkPolyData> target;
-  target->ShallowCopy(vtkPolyData::GetData(inputVector[1], 0));
-  stages.CutSource->SetInputData(source);
-  stages.CutTarget->SetInputData(target);
   // Every parameter reaches its stage here (the stages only re-run when one
-  // of theirs changed).
-  for (vtkDCPathCutter* cutter : {stages.CutSource.Get(), stages.CutTarget.Get()})
+  // of theirs, or their input, changed).
+  for (int side = 0; side < 2; ++side)
   {
+    stages.setInput(side, vtkPolyData::GetData(inputVector[side], 0));
+    stages.setLandmarks(side, landmarks);
+    vtkDCPathCutter* cutter = stages.cutter(side);
     cutter->SetLandmarkFileName(this->LandmarkFileName);
-    cutter->SetLandmarks(landmarks);
     cutter->SetGeodesicMethod(this->GeodesicMethod);
     cutter->SetAllowNonDiskParts(this->AllowNonDiskParts);
     cutter->SetFillHoles(this->FillHoles);

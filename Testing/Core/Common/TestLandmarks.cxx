@@ -661,3 +661,31 @@ TEST(ResolveLandmarks, ManyDistinctLandmarksResolveAndACoincidentOneIsFound)
     std::string::npos)
     << message;
 }
+
+TEST(Landmarks, SameSideComparesOneSideOnly)
+{
+  const std::string text = R"({"format": "densecorr-landmarks", "version": 1, "landmarks": [
+    {"name": "a", "source": {"vertex": 1}, "target": {"vertex": 5}},
+    {"name": "b", "source": {"face": 2, "barycentric": [0.5, 0.5, 0]}, "target": {"vertex": 6}},
+    {"name": "c", "source": {"point": [1, 2, 3]}, "target": {"vertex": 7}}],
+    "closed_paths": [["a", "b", "c"]]})";
+  const auto first = densecorr::parseLandmarks(text, "one.json");
+  auto second = densecorr::parseLandmarks(text, "two.json");
+  second.landmarks[0].target.surface.vertex = 9;
+  EXPECT_TRUE(densecorr::sameSide(first, second, densecorr::Side::Source));
+  EXPECT_FALSE(densecorr::sameSide(first, second, densecorr::Side::Target));
+  for (const auto& change :
+    std::vector<std::function<void(densecorr::LandmarkFile&)>>{[](densecorr::LandmarkFile& f)
+      { f.landmarks[2].source.point.z() = 3.0000000001; },
+      [](densecorr::LandmarkFile& f) { f.landmarks[1].source.surface.barycentric[0] = 0.4; },
+      [](densecorr::LandmarkFile& f) { f.landmarks[0].name = "z"; },
+      [](densecorr::LandmarkFile& f) {
+        f.closedPaths[0] = {0, 2, 1};
+      },
+      [](densecorr::LandmarkFile& f) { f.landmarks.pop_back(); }})
+  {
+    auto changed = first;
+    change(changed);
+    EXPECT_FALSE(densecorr::sameSide(first, changed, densecorr::Side::Source));
+  }
+}

@@ -4,6 +4,7 @@
 // stage that uses it; and the composite, whose stages are each a conversion
 // and a call to Core, maps a pair exactly as Core's mapPair does.
 #include "DenseCorrTestData.h"
+#include "densecorr/Landmarks.h"
 #include "densecorr/MapPair.h"
 #include "vtkDCABFFlattener.h"
 #include "vtkDCBoundaryTransfer.h"
@@ -22,6 +23,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <sstream>
 
 namespace
@@ -263,4 +265,55 @@ TEST(vtkDCDenseCorrespondence, DefaultsMapTheSpheresAndPrint)
   job->Print(print);
   EXPECT_NE(print.str().find("OutsideTolerance: off"), std::string::npos) << print.str();
   EXPECT_NE(print.str().find("Reference: lower distortion"), std::string::npos) << print.str();
+}
+
+TEST(vtkDCDenseCorrespondence, RunsOnlyTheStagesWhoseInputsChanged)
+{
+  const auto read = []
+  {
+    return std::make_shared<densecorr::LandmarkFile>(
+      densecorr::readLandmarks(dt::testingDataPath("sphere_ellipsoid.landmarks.json")));
+  };
+  vtkNew<Job> job;
+  sphereAndEllipsoid(job);
+  job->SetLandmarks(read());
+  job->Update();
+  ASSERT_STREQ(job->GetLastError(), "");
+  const auto timeOf = [&](int stage)
+  { return job->GetStage(stage)->GetOutputDataObject(0)->GetMTime(); };
+  const vtkMTimeType cutSource = timeOf(Job::CUT_SOURCE);
+  const vtkMTimeType flatSource = timeOf(Job::FLATTEN_SOURCE);
+  const vtkMTimeType cutTarget = timeOf(Job::CUT_TARGET);
+  // A later stage's parameter: no cut or flattening runs again.
+  job->SetMaximumSteps(job->GetMaximumSteps() + 1);
+  job->Update();
+  ASSERT_STREQ(job->GetLastError(), "");
+  EXPECT_EQ(timeOf(Job::CUT_SOURCE), cutSource);
+  EXPECT_EQ(timeOf(Job::FLATTEN_SOURCE), flatSource);
+  EXPECT_EQ(timeOf(Job::CUT_TARGET), cutTarget);
+  // A new target with landmarks whose source side is the same (a batch's
+  // next target): the template's cut and flattening are kept, the target's
+  // run, and the map is the one a fresh job makes.
+  job->SetLandmarks(read());
+  vtkNew<vtkPolyData> target;
+  target->DeepCopy(job->GetInputDataObject(1, 0));
+  job->SetTargetData(target);
+  job->Update();
+  ASSERT_STREQ(job->GetLastError(), "");
+  EXPECT_EQ(timeOf(Job::CUT_SOURCE), cutSource);
+  EXPECT_EQ(timeOf(Job::FLATTEN_SOURCE), flatSource);
+  EXPECT_GT(timeOf(Job::CUT_TARGET), cutTarget);
+  vtkNew<Job> fresh;
+  sphereAndEllipsoid(fresh);
+  fresh->Update();
+  vtkDataArray* reused = job->GetSourceOutput()->GetPointData()->GetArray("TargetPoint");
+  vtkDataArray* made = fresh->GetSourceOutput()->GetPointData()->GetArray("TargetPoint");
+  ASSERT_EQ(reused->GetNumberOfTuples(), made->GetNumberOfTuples());
+  for (vtkIdType i = 0; i < made->GetNumberOfTuples(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ASSERT_EQ(reused->GetComponent(i, k), made->GetComponent(i, k));
+    }
+  }
 }

@@ -76,6 +76,13 @@ struct LandmarkFile
   std::vector<bool> boundaryLandmarks() const;
 };
 
+/// Whether `a` and `b` give the same landmarks on `side`: the same names in
+/// the same order, each at the same location there (to the bit), and the
+/// same closed paths; the other side and the file names are not compared.
+/// A stage that works on that side's mesh only gives the same result for
+/// both.
+bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side);
+
 /// Reads and checks a landmark file. Throws densecorr::Error, starting with
 /// fileName and naming the offending entry, on anything FORMATS.md forbids.
 LandmarkFile readLandmarks(const std::string& fileName);

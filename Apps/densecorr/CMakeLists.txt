@@ -9,6 +9,7 @@ add_executable(densecorr
   LandmarkInputs.cxx
   LandmarksCommand.cxx
   MapCommand.cxx
+  MapJob.cxx
   MapPictures.cxx
   Messages.cxx
   Output.cxx

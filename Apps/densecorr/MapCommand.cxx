@@ -3,13 +3,12 @@
 #include "CommandLine.h"
 #include "Commands.h"
 #include "LandmarkInputs.h"
+#include "MapJob.h"
 #include "MapPictures.h"
 #include "Output.h"
-#include "Progress.h"
 #include "StageOptions.h"
 
 #include "vtkDCDenseCorrespondence.h"
-#include "vtkDCJobReport.h"
 #include "vtkDCPolyDataConversion.h"
 
 #include "densecorr/Parallel.h"
@@ -22,9 +21,6 @@
 
 #include <array>
 #include <chrono>
-#include <filesystem>
-#include <iomanip>
-#include <iostream>
 #include <memory>
 #include <utility>
 
@@ -52,57 +48,6 @@ namespace
 {
 using json = nlohmann::json;
 
-json report(
-  vtkDCDenseCorrespondence* job, const CommandLine& line, const json& landmarks, double seconds)
-{
-  json figures = densecorr::vtk::jobReport(job);
-  figures["source"]["file"] = line.positional()[0];
-  figures["target"]["file"] = line.positional()[1];
-  figures["landmarks"] = landmarks;
-  figures["total_seconds"] = seconds;
-  return figures;
-}
-
-void printSummary(vtkDCDenseCorrespondence* job, const json& summary)
-{
-  std::cout << std::fixed << std::setprecision(3);
-  for (int s = 0; s < vtkDCDenseCorrespondence::NUMBER_OF_STAGES; ++s)
-  {
-    std::cout << std::setw(26) << std::left << vtkDCDenseCorrespondence::GetStageName(s)
-              << std::right << std::setw(8) << job->GetStageSeconds(s) << " s\n";
-  }
-  std::cout << std::setw(26) << std::left << "total" << std::right << std::setw(8)
-            << summary["total_seconds"].get<double>() << " s\n";
-  for (const auto& part : summary["parts"])
-  {
-    std::cout << "part " << part["source_part"] << " <-> " << part["target_part"] << ": stretch L2 "
-              << part["source_flattening"].value("stretch_l2", 0.0) << " / "
-              << part["target_flattening"].value("stretch_l2", 0.0) << ", boundary from "
-              << part["boundary_from"].get<std::string>() << ", cage folds "
-              << part["cage"].value("flipped", 0) << "\n";
-  }
-  std::cout << "flipped triangles: source " << summary["flipped_triangles"]["source"] << ", target "
-            << summary["flipped_triangles"]["target"] << "\n";
-}
-
-void applyOptions(vtkDCDenseCorrespondence* job, const CutOptions& cut,
-  const FlattenOptions& flatten, const AlignOptions& align)
-{
-  job->SetGeodesicMethod(cut.geodesicMethod);
-  job->SetAllowNonDiskParts(cut.allowNonDiskParts);
-  job->SetFillHoles(cut.fillHoles);
-  job->SetSnap(cut.snap);
-  job->SetMaximumIterations(flatten.maximumIterations);
-  job->SetMinimumAngle(flatten.minimumAngle);
-  job->SetMaximumAngle(flatten.maximumAngle);
-  job->SetReference(align.reference);
-  job->SetMaximumSteps(align.maximumSteps);
-  job->SetRefine(align.refine);
-  job->SetRefinementMaximumIterations(align.refinementMaximumIterations);
-  job->SetRefinementRelativeDecrease(align.refinementRelativeDecrease);
-  job->SetOutsideTolerance(align.outsideTolerance);
-}
-
 /// SOURCE, TARGET and the landmark files must not be --output.
 void requireDistinctPaths(const CommandLine& line, const LandmarkInputs& landmarks)
 {
@@ -111,32 +56,6 @@ void requireDistinctPaths(const CommandLine& line, const LandmarkInputs& landmar
   const auto files = landmarks.files();
   inputs.insert(inputs.end(), files.begin(), files.end());
   requireDistinctFiles(inputs, {{"--output", line.required("output")}});
-}
-
-void writeMaps(vtkDCDenseCorrespondence* job, const StagedOutput& output)
-{
-  const std::array<std::pair<vtkPolyData*, std::string>, 2> maps{
-    {{job->GetSourceOutput(), "source_to_target.vtp"},
-      {job->GetTargetOutput(), "target_to_source.vtp"}}};
-  densecorr::parallelFor(2,
-    [&](int side)
-    {
-      const auto& [mesh, name] = maps[side];
-      densecorr::vtk::writePolyData(mesh, output.file(name).string(), output.shownName(name));
-    });
-}
-
-/// Runs the job; its error is a densecorr::Error.
-void run(vtkDCDenseCorrespondence* job)
-{
-  Progress progress;
-  progress.watch(job, "mapping");
-  job->Update();
-  progress.finish();
-  if (*job->GetLastError())
-  {
-    throw Error(job->GetLastError());
-  }
 }
 } // namespace
 
@@ -172,11 +91,12 @@ int runMap(const std::vector<std::string>& args)
   job->SetLandmarkFileName(landmarks.landmarkFile().c_str());
   job->SetLandmarks(paired);
   applyOptions(job, cut, flatten, align);
-  run(job);
+  runJob(job, "mapping");
   writeMaps(job, output);
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  json summary = report(job, line, landmarks.reportValue(), seconds);
+  json summary =
+    mapReport(job, line.positional()[0], line.positional()[1], landmarks.reportValue(), seconds);
   if (line.has("pictures"))
   {
     summary["pictures"] = drawPictures(job, output.staging());

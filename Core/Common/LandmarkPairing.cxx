@@ -267,6 +267,166 @@ MeshLandmarks meshLandmarksOf(
   return landmarks;
 }
 
+namespace
+{
+using NameList = std::vector<std::string>;
+
+/// Names in a message: the first ten, and how many more.
+std::string shownNames(const NameList& names)
+{
+  constexpr std::size_t shownAtMost = 10;
+  std::string text;
+  for (std::size_t i = 0; i < names.size() && i < shownAtMost; ++i)
+  {
+    text += (i ? ", " : "") + inQuotes(names[i]);
+  }
+  if (names.size() > shownAtMost)
+  {
+    text += " and " + std::to_string(names.size() - shownAtMost) + " more";
+  }
+  return text;
+}
+
+NameList pathNames(const LandmarkFile& file, const std::vector<int>& path)
+{
+  NameList names;
+  for (const int index : path)
+  {
+    names.push_back(file.landmarks[index].name);
+  }
+  return names;
+}
+
+bool sameCycleOfNames(const NameList& a, const NameList& b)
+{
+  if (a.size() != b.size() || a.empty())
+  {
+    return a.size() == b.size();
+  }
+  const auto start = std::find(b.begin(), b.end(), a.front());
+  const std::size_t offset = static_cast<std::size_t>(start - b.begin());
+  for (std::size_t k = 0; start != b.end() && k < a.size(); ++k)
+  {
+    if (a[k] != b[(offset + k) % b.size()])
+    {
+      return false;
+    }
+  }
+  return start != b.end();
+}
+
+/// A target's closed paths, when it draws any, must be the template's.
+void requireTemplatePaths(
+  const LandmarkFile& templateFile, const std::vector<NameList>& paths, const std::string& target)
+{
+  std::vector<NameList> expected;
+  for (const std::vector<int>& path : templateFile.closedPaths)
+  {
+    expected.push_back(pathNames(templateFile, path));
+  }
+  for (const NameList& path : paths)
+  {
+    if (std::none_of(expected.begin(), expected.end(),
+          [&](const NameList& other) { return sameCycleOfNames(path, other); }))
+    {
+      fail(target, "",
+        "the closed path (" + shownNames(path) + ") is none of " + templateFile.fileName +
+          "'s (the template's): a target's closed paths, if it gives any, are the template's");
+    }
+  }
+  if (!paths.empty() && paths.size() != expected.size())
+  {
+    fail(target, "",
+      "gives " + std::to_string(paths.size()) + " closed paths, the template " +
+        templateFile.fileName + " " + std::to_string(expected.size()));
+  }
+}
+
+/// The template's landmarks with their target locations from `targetOf`.
+LandmarkFile withTargetLocations(const LandmarkFile& templateFile,
+  const std::unordered_map<std::string, LandmarkLocation>& targetOf, const std::string& target)
+{
+  LandmarkFile pair = templateFile;
+  pair.fileName = templateFile.fileName + " and " + target;
+  NameList missing;
+  for (Landmark& landmark : pair.landmarks)
+  {
+    const auto found = targetOf.find(landmark.name);
+    if (found == targetOf.end())
+    {
+      missing.push_back(landmark.name);
+      continue;
+    }
+    landmark.target = found->second;
+  }
+  if (!missing.empty())
+  {
+    fail(target, "",
+      "has no landmark" + std::string(missing.size() == 1 ? " " : "s ") + shownNames(missing) +
+        " of the template " + templateFile.fileName +
+        ": each target gives every template landmark");
+  }
+  NameList extra;
+  for (const auto& [name, location] : targetOf)
+  {
+    if (templateFile.indexOf(name) < 0)
+    {
+      extra.push_back(name);
+    }
+  }
+  std::sort(extra.begin(), extra.end());
+  if (!extra.empty())
+  {
+    fail(target, "",
+      "has landmarks the template " + templateFile.fileName + " lacks: " + shownNames(extra));
+  }
+  return pair;
+}
+} // namespace
+
+LandmarkFile pairWithTemplate(const LandmarkFile& templateFile, const LandmarkFile& target)
+{
+  std::unordered_map<std::string, LandmarkLocation> targetOf;
+  for (const Landmark& landmark : target.landmarks)
+  {
+    const int index = templateFile.indexOf(landmark.name);
+    if (index >= 0 && !sameLocation(landmark.source, templateFile.landmarks[index].source))
+    {
+      fail(target.fileName, "landmark " + inQuotes(landmark.name),
+        "its source location is not the template's in " + templateFile.fileName +
+          ": a target's landmark file, if it gives the source side, gives the template's");
+    }
+    targetOf.emplace(landmark.name, landmark.target);
+  }
+  std::vector<NameList> paths;
+  for (const std::vector<int>& path : target.closedPaths)
+  {
+    paths.push_back(pathNames(target, path));
+  }
+  requireTemplatePaths(templateFile, paths, target.fileName);
+  return withTargetLocations(templateFile, targetOf, target.fileName);
+}
+
+LandmarkFile pairWithTemplate(const LandmarkFile& templateFile, const MeshLandmarks& target)
+{
+  std::unordered_map<std::string, LandmarkLocation> targetOf;
+  for (const MeshLandmarks::Point& point : target.points)
+  {
+    targetOf.emplace(point.label, pointLocation(point.position));
+  }
+  std::vector<NameList> paths;
+  for (const MeshLandmarks::ClosedCurve& curve : target.closedCurves)
+  {
+    paths.emplace_back();
+    for (const int point : curve.points)
+    {
+      paths.back().push_back(target.points[point].label);
+    }
+  }
+  requireTemplatePaths(templateFile, paths, target.fileName);
+  return withTargetLocations(templateFile, targetOf, target.fileName);
+}
+
 LandmarkFile readLandmarkPair(const std::string& sourceFile, const std::string& targetFile)
 {
   // One after the other: an error names the source's file before the target's.

@@ -525,15 +525,12 @@ const char* sideName(Side side)
   return side == Side::Source ? "source" : "target";
 }
 
-namespace
-{
 bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b)
 {
   return a.kind == b.kind && a.surface.vertex == b.surface.vertex &&
     a.surface.triangle == b.surface.triangle && a.surface.barycentric == b.surface.barycentric &&
     a.point == b.point;
 }
-} // namespace
 
 bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side)
 {

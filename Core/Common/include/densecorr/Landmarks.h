@@ -76,6 +76,9 @@ struct LandmarkFile
   std::vector<bool> boundaryLandmarks() const;
 };
 
+/// Whether two locations are the same, to the bit.
+bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b);
+
 /// Whether `a` and `b` give the same landmarks on `side`: the same names in
 /// the same order, each at the same location there (to the bit), and the
 /// same closed paths; the other side and the file names are not compared.

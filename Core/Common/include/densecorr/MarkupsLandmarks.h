@@ -120,6 +120,20 @@ MeshLandmarks meshLandmarksOf(
 /// mesh (the path cutter, the evaluator's seed) reads, on either side.
 LandmarkFile landmarkFileOf(const MeshLandmarks& landmarks);
 
+/// A batch's landmark file for one target: the template's landmarks and
+/// closed paths (the source side of `templateFile`, as they are) with each
+/// one's location on the target from `target`, matched by name.
+///
+/// `target` is the target's densecorr landmark file, whose source
+/// locations must be the template's (a file written for this pair), or the
+/// target's own landmarks (a file per mesh, each a point). Either may draw
+/// closed paths, which must then be the template's (each starting anywhere).
+/// The result's fileName names both files. Throws densecorr::Error naming the
+/// files and the landmarks at fault: a name on one side only, a source
+/// location that is not the template's, a closed path the template lacks.
+LandmarkFile pairWithTemplate(const LandmarkFile& templateFile, const LandmarkFile& target);
+LandmarkFile pairWithTemplate(const LandmarkFile& templateFile, const MeshLandmarks& target);
+
 /// readMeshLandmarks() on both files, paired by pairMeshLandmarks().
 LandmarkFile readLandmarkPair(const std::string& sourceFile, const std::string& targetFile);
 

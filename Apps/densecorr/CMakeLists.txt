@@ -1,6 +1,9 @@
 # The command-line app: build/bin/densecorr.
 add_executable(densecorr
   main.cxx
+  BatchCommand.cxx
+  BatchManifest.cxx
+  BatchShapeModel.cxx
   BenchmarkCommand.cxx
   CommandLine.cxx
   CutCommand.cxx

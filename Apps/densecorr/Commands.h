@@ -37,6 +37,8 @@ int runMorph(const std::vector<std::string>& args);
 extern const char* const morphUsage;
 int runLandmarks(const std::vector<std::string>& args);
 extern const char* const landmarksUsage;
+int runBatch(const std::vector<std::string>& args);
+extern const char* const batchUsage;
 
 } // namespace densecorr::app
 

@@ -6,6 +6,7 @@
 
 #include <vtkActor.h>
 #include <vtkActor2D.h>
+#include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
 #include <vtkDataArray.h>
@@ -17,10 +18,12 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPolyDataMapper2D.h>
+#include <vtkProperty.h>
 #include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -196,6 +199,55 @@ void writeMeshPicture(const std::string& fileName, vtkPolyData* mesh, const std:
   addText(renderer, title, 0.5, 0.94, 18, VTK_TEXT_CENTERED);
   renderer->ResetCamera();
   render(renderer, fileName);
+}
+
+void writeMeshGrid(const std::string& fileName,
+  const std::vector<std::vector<vtkPolyData*>>& meshes,
+  const std::vector<std::vector<std::string>>& labels)
+{
+  constexpr int cell = 300;
+  const int rows = static_cast<int>(meshes.size());
+  const int columns = rows ? static_cast<int>(meshes.front().size()) : 0;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(columns * cell, rows * cell);
+  vtkCamera* shared = nullptr;
+  std::vector<vtkSmartPointer<vtkRenderer>> renderers;
+  for (int r = 0; r < rows; ++r)
+  {
+    for (int c = 0; c < columns; ++c)
+    {
+      vtkNew<vtkRenderer> renderer;
+      renderer->SetBackground(1.0, 1.0, 1.0);
+      renderer->SetViewport(static_cast<double>(c) / columns,
+        1.0 - static_cast<double>(r + 1) / rows, static_cast<double>(c + 1) / columns,
+        1.0 - static_cast<double>(r) / rows);
+      vtkNew<vtkPolyDataMapper> mapper;
+      mapper->SetInputData(meshes[r][c]);
+      vtkNew<vtkActor> actor;
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(0.85, 0.8, 0.7);
+      renderer->AddActor(actor);
+      addText(renderer, labels[r][c], 0.5, 0.9, 14, VTK_TEXT_CENTERED);
+      if (!shared)
+      {
+        // From above the side, so that a change of height or of width shows.
+        renderer->GetActiveCamera()->Elevation(60.0);
+        renderer->GetActiveCamera()->OrthogonalizeViewUp();
+        renderer->ResetCamera();
+        shared = renderer->GetActiveCamera();
+      }
+      renderer->SetActiveCamera(shared);
+      window->AddRenderer(renderer);
+      renderers.push_back(renderer);
+    }
+  }
+  for (vtkRenderer* renderer : renderers)
+  {
+    // Each its own mesh's depth: the shared camera was fitted to the first.
+    renderer->ResetCameraClippingRange();
+  }
+  writeWindowPNG(window, fileName);
 }
 
 } // namespace densecorr::app

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 class vtkRenderWindow;
@@ -30,6 +31,12 @@ void writePlot(const std::string& fileName, const Eigen::VectorXd& x, const Eige
 /// array as RGB, any other through a blue-to-red map with a scalar bar.
 void writeMeshPicture(const std::string& fileName, vtkPolyData* mesh, const std::string& array,
   const std::string& title);
+
+/// Meshes in a grid of viewports, `meshes[row][column]`, each labelled, all
+/// seen from one camera (the first mesh's fit) so that sizes compare.
+void writeMeshGrid(const std::string& fileName,
+  const std::vector<std::vector<vtkPolyData*>>& meshes,
+  const std::vector<std::vector<std::string>>& labels);
 
 } // namespace densecorr::app
 

@@ -41,6 +41,8 @@ const Command commands[] = {
   {"landmarks",
     "convert a landmark file per mesh (3D Slicer markups, .fcsv, CSV) into one, and back",
     densecorr::app::landmarksUsage, &densecorr::app::runLandmarks},
+  {"batch", "map one template to many targets, the template cut and flattened once",
+    densecorr::app::batchUsage, &densecorr::app::runBatch},
 };
 
 void printHelp(std::ostream& out)

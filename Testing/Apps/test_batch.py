@@ -1,0 +1,177 @@
+"""densecorr batch: a template (the sphere) mapped to targets made from it
+by known warps, each at its own pose: every target mapped close to the
+truth, the template cut and flattened once, a failing target reported while
+the others go on, a rerun resuming, and the shape model's first mode the
+generating warp's direction."""
+import csv
+import json
+import math
+import os
+import shutil
+
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+from hostile import SPHERE, SPHERE_LANDMARKS, ScratchTest, run
+from test_landmark_formats import off_points
+
+AMPLITUDES = [-0.3, -0.15, 0.1, 0.2, 0.35]
+
+
+def warped(point, amplitude):
+    """The generating warp: stretched along z, thinned across."""
+    x, y, z = point
+    return (x * (1 - amplitude / 2), y * (1 - amplitude / 2), z * (1 + amplitude))
+
+
+def posed(point, angle, shift):
+    """A rotation about z and a shift: each target at a pose of its own."""
+    x, y, z = point
+    c, s = math.cos(angle), math.sin(angle)
+    return (c * x - s * y + shift, s * x + c * y, z - shift)
+
+
+def read_points(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    mesh = reader.GetOutput()
+    return mesh, [mesh.GetPoint(i) for i in range(mesh.GetNumberOfPoints())]
+
+
+def mapped_images(path):
+    mesh, _ = read_points(path)
+    images = mesh.GetPointData().GetArray("TargetPoint")
+    return [images.GetTuple3(i) for i in range(images.GetNumberOfTuples())]
+
+
+def cosine(a, b):
+    dot = sum(x * y for x, y in zip(a, b))
+    return dot / math.sqrt(sum(x * x for x in a) * sum(y * y for y in b))
+
+
+class BatchTest(ScratchTest):
+    def setUp(self):
+        super().setUp()
+        self.template_landmarks = self.path("template.landmarks.json")
+        with open(SPHERE_LANDMARKS) as f:
+            landmarks = json.load(f)
+        # The sphere's loop and poles, and every 7th vertex as an interior
+        # landmark: a warp that changes areas by a third leaves the map
+        # within a few percent of the truth only where it is pinned often.
+        used = {e["source"]["vertex"] for e in landmarks["landmarks"]}
+        landmarks["landmarks"] += [{"name": "v%d" % v, "source": {"vertex": v},
+                                    "target": {"vertex": v}}
+                                   for v in range(0, 162, 7) if v not in used]
+        with open(self.template_landmarks, "w") as f:
+            json.dump(landmarks, f)
+        with open(SPHERE) as f:
+            header, counts, *rest = [line for line in f if line.strip()]
+        self.vertex_count = int(counts.split()[0])
+        faces = rest[self.vertex_count:]
+        self.truth = {}
+        rows = []
+        for k, amplitude in enumerate(AMPLITUDES):
+            name = "t%d" % k
+            points = [posed(warped(p, amplitude), 0.4 * k, 0.1 * k) for p in off_points(SPHERE)]
+            self.truth[name] = points
+            with open(self.path(name + ".off"), "w") as f:
+                f.write("OFF\n%s" % counts)
+                f.writelines("%.17g %.17g %.17g\n" % p for p in points)
+                f.writelines(faces)
+            rows.append((name + ".off", self.target_landmarks(name, k, points), name))
+        self.manifest = self.path("targets.csv")
+        with open(self.manifest, "w") as f:
+            f.write("mesh,landmarks,id\n")
+            f.writelines("%s,%s,%s\n" % row for row in rows)
+
+    def target_landmarks(self, name, k, points):
+        """The sphere's landmark file (the same vertices on every target) for
+        most; a CSV of the positions for one; one without "south" fails."""
+        with open(self.template_landmarks) as f:
+            landmarks = json.load(f)
+        if k == 2:
+            with open(self.path(name + ".csv"), "w") as f:
+                f.write("name,x,y,z\n")
+                f.writelines("%s,%.17g,%.17g,%.17g\n" % ((e["name"],) + points[e["target"]["vertex"]])
+                             for e in landmarks["landmarks"])
+            return name + ".csv"
+        if k == 3:
+            landmarks["landmarks"] = [e for e in landmarks["landmarks"] if e["name"] != "south"]
+        with open(self.path(name + ".landmarks.json"), "w") as f:
+            json.dump(landmarks, f)
+        return name + ".landmarks.json"
+
+    def batch(self, *extra):
+        return run("batch", SPHERE, "--landmarks", self.template_landmarks, "--targets", self.manifest,
+                   "--output", self.path("out"), *extra)
+
+    def table(self):
+        with open(self.path("out", "batch.csv")) as f:
+            return {row["id"]: row for row in csv.DictReader(f)}
+
+    def test_maps_every_target_reuses_the_template_and_goes_on_past_a_failure(self):
+        result = self.batch()
+        self.assertEqual(result.returncode, 1, result.stderr)
+        self.assertIn('targets.csv:5 (t3): ', result.stderr)
+        self.assertIn('has no landmark "south"', result.stderr)
+        table = self.table()
+        self.assertEqual([table[t]["status"] for t in sorted(table)],
+                         ["mapped", "mapped", "mapped", "failed", "mapped"])
+        self.assertFalse(os.path.exists(self.path("out", "t3")))
+        for name in ("t0", "t1", "t2", "t4"):
+            images = mapped_images(self.path("out", name, "source_to_target.vtp"))
+            error = sum(math.dist(a, b) for a, b in zip(images, self.truth[name])) / len(images)
+            # The sphere's radius is 0.5: within 8% of it, on a warp that
+            # stretches by up to 35% (measured: 0.008 to 0.031).
+            self.assertLess(error, 0.04, name)
+            with open(self.path("out", name, "report.json")) as f:
+                self.assertEqual(json.load(f)["flipped_triangles"], {"source": 0, "target": 0})
+        # The template's cut and flattening ran for the first target only.
+        first = float(table["t0"]["template_seconds"])
+        self.assertGreater(first, 0.0)
+        for name in ("t1", "t2", "t4"):
+            self.assertLess(float(table[name]["template_seconds"]), 0.1 * first, name)
+        with open(self.path("out", "batch_summary.json")) as f:
+            summary = json.load(f)
+        self.assertEqual((summary["mapped"], summary["failed"], summary["template_reused_by"]),
+                         (4, 1, 3))
+        self.assertGreater(summary["saved_seconds"], 2.5 * first)
+
+    def test_a_rerun_resumes_and_the_shape_model_finds_the_warp(self):
+        self.batch()
+        shutil.rmtree(self.path("out", "t1"))  # as if the run had stopped before it
+        os.replace(self.path("t0.landmarks.json"), self.path("t3.landmarks.json"))
+        result = self.batch("--shape-model")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        table = self.table()
+        self.assertEqual([table[t]["status"] for t in sorted(table)],
+                         ["done earlier", "mapped", "done earlier", "mapped", "done earlier"])
+        for variant in ("rigid", "similarity"):
+            model = self.path("out", "shape_model", variant)
+            _, mean = read_points(os.path.join(model, "mean.vtp"))
+            _, minus = read_points(os.path.join(model, "mode_1_minus_2sd.vtp"))
+            _, plus = read_points(os.path.join(model, "mode_1_plus_2sd.vtp"))
+            mode = [b - a for p, q in zip(minus, plus) for a, b in zip(p, q)]
+            centre = [sum(p[k] for p in mean) / len(mean) for k in range(3)]
+            warp = [d for p in mean for d in warped([p[k] - centre[k] for k in range(3)], 1.0)]
+            warp = [w - m for w, m in zip(warp, [c for p in mean for c in
+                                                   [p[k] - centre[k] for k in range(3)]])]
+            self.assertGreater(abs(cosine(mode, warp)), 0.95, variant)
+            with open(os.path.join(model, "scores.csv")) as f:
+                scores = {row["id"]: float(row["mode_1"]) for row in csv.DictReader(f)}
+            order = sorted(scores, key=scores.get)
+            self.assertIn(order, (["t0", "t1", "t2", "t3", "t4"], ["t4", "t3", "t2", "t1", "t0"]))
+
+    def test_bad_batches_name_what_is_wrong_and_touch_nothing(self):
+        os.makedirs(self.path("out"))
+        with open(self.path("out", "notes.txt"), "w") as f:
+            f.write("the user's\n")
+        result = self.batch()
+        self.assertFailsCleanly(result, "is not a densecorr batch directory")
+        self.assertEqual(os.listdir(self.path("out")), ["notes.txt"])
+        with open(self.manifest, "a") as f:
+            f.write("t0.off,t0.landmarks.json,t0\n")
+        result = self.batch()
+        self.assertFailsCleanly(result, 'targets.csv:7: the id "t0" is', "targets.csv:2's too")
+        result = self.batch("--pictures")
+        self.assertFailsCleanly(result, "--pictures draws the shape model's modes", code=2)

@@ -10,7 +10,7 @@ apt-get install -y -q --no-install-recommends \
   libqt5opengl5-dev qtxmlpatterns5-dev-tools \
   libhdf5-dev libnetcdf-dev libgdal-dev libgl2ps-dev libglew-dev \
   libexpat1-dev libfreetype-dev libjpeg-dev liblz4-dev liblzma-dev \
-  libxml2-dev libopenmpi-dev libpng-dev libtiff-dev libtheora-dev \
+  libxml2-dev libopenmpi-dev openmpi-bin libpng-dev libtiff-dev libtheora-dev \
   libx11-dev zlib1g-dev libdouble-conversion-dev python3-mpi4py \
   libutfcpp-dev libavcodec-dev libavformat-dev libavutil-dev \
   libswscale-dev python3-dev python3-numpy libgl-dev libboost-dev \

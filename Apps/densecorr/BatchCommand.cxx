@@ -2,6 +2,7 @@
 // densecorr batch: one template mapped to many targets, the template's cut
 // and flattening made once.
 #include "BatchManifest.h"
+#include "BatchRanks.h"
 #include "BatchShapeModel.h"
 #include "CommandLine.h"
 #include "Commands.h"
@@ -167,6 +168,10 @@ void writeBatchTable(const fs::path& directory, const std::vector<BatchTarget>& 
   for (std::size_t t = 0; t < results.size(); ++t)
   {
     const TargetResult& r = results[t];
+    if (r.status.empty())
+    {
+      continue;
+    }
     table << csvField(targets[t].id) << "," << r.status << "," << csvField(targets[t].mesh) << ","
           << csvField(targets[t].landmarks) << "," << r.seconds << "," << r.templateSeconds << ","
           << r.flippedSource << "," << r.flippedTarget << "," << csvField(r.error) << "\n";
@@ -178,25 +183,31 @@ json batchSummary(const std::vector<TargetResult>& results, const std::string& t
   const LandmarkFile& templateFile, double seconds)
 {
   json counts = {{"mapped", 0}, {"done earlier", 0}, {"failed", 0}};
-  double firstTemplateSeconds = 0.0;
-  double laterTemplateSeconds = 0.0;
-  int mapped = 0;
+  double templateSeconds = 0.0;
   for (const TargetResult& result : results)
   {
     counts[result.status] = counts[result.status].get<int>() + 1;
+    templateSeconds = std::max(templateSeconds, result.templateSeconds);
+  }
+  // Each rank cuts and flattens the template for its first target; every
+  // other target would have spent as long on it, had it not been reused.
+  int paid = 0;
+  double spent = 0.0;
+  for (const TargetResult& result : results)
+  {
     if (result.status == "mapped")
     {
-      (mapped++ == 0 ? firstTemplateSeconds : laterTemplateSeconds) += result.templateSeconds;
+      paid += result.templateSeconds > 0.5 * templateSeconds ? 1 : 0;
+      spent += result.templateSeconds;
     }
   }
-  // What each later target would have spent on the template, had it not
-  // been reused, less what it did spend.
-  const double saved = std::max(0, mapped - 1) * firstTemplateSeconds - laterTemplateSeconds;
+  const int reusedBy = counts["mapped"].get<int>() - paid;
+  const double saved = std::max(0.0, (reusedBy + paid) * templateSeconds - spent);
   return {{"format", "densecorr-batch"}, {"version", 1}, {"template", templateMesh},
     {"landmarks", templateFile.fileName}, {"targets", results.size()}, {"mapped", counts["mapped"]},
     {"done_earlier", counts["done earlier"]}, {"failed", counts["failed"]},
-    {"total_seconds", seconds}, {"template_seconds", firstTemplateSeconds},
-    {"template_reused_by", std::max(0, mapped - 1)}, {"saved_seconds", saved}};
+    {"total_seconds", seconds}, {"template_seconds", templateSeconds},
+    {"template_reused_by", reusedBy}, {"saved_seconds", saved}};
 }
 
 /// The shape model of the targets mapped (now or earlier), or the reason
@@ -254,52 +265,64 @@ TargetResult runTarget(vtkDCDenseCorrespondence* job, const LandmarkFile& templa
 }
 } // namespace
 
-int runBatch(const std::vector<std::string>& args)
+namespace
 {
-  const CommandLine line(args,
-    join({{"output", "landmarks", "targets"}, CutOptions::options, FlattenOptions::options,
-      AlignOptions::options}),
-    join({{"shape-model", "pictures"}, CutOptions::flags, AlignOptions::flags}));
-  const CutOptions cut(line);
-  const FlattenOptions flatten(line);
-  const AlignOptions align(line);
-  if (line.positional().size() != 1)
+/// What one rank maps: the targets the counter hands it, one at a time.
+void mapHandedTargets(BatchRanks& ranks, vtkDCDenseCorrespondence* job,
+  const LandmarkFile& templateFile, const std::vector<BatchTarget>& targets,
+  const fs::path& directory, const std::string& templateMesh, std::vector<TargetResult>& results)
+{
+  const int count = static_cast<int>(targets.size());
+  int done = 0;
+  for (int t = ranks.nextTarget(); t < count; t = ranks.nextTarget())
   {
-    throw UsageError{"expected one template mesh: TEMPLATE"};
+    results[t] = runTarget(job, templateFile, targets[t], directory, templateMesh);
+    std::cout << (ranks.size() > 1 ? "[rank " + std::to_string(ranks.rank()) + "] " : "") << "["
+              << ++done << "/" << count << "] " << targets[t].id << ": " << results[t].status
+              << " (" << results[t].seconds << " s)" << std::endl;
+    if (ranks.size() == 1)
+    {
+      // An interrupted batch leaves a table of what it did.
+      writeBatchTable(directory, targets, results);
+    }
   }
-  const bool shapeModel = line.has("shape-model");
-  if (line.has("pictures") && !shapeModel)
+}
+
+json resultsText(const std::vector<TargetResult>& results)
+{
+  json mine = json::array();
+  for (std::size_t t = 0; t < results.size(); ++t)
   {
-    throw UsageError{"--pictures draws the shape model's modes: it goes with --shape-model"};
+    const TargetResult& r = results[t];
+    if (!r.status.empty())
+    {
+      mine.push_back(
+        {t, r.status, r.seconds, r.templateSeconds, r.flippedSource, r.flippedTarget, r.error});
+    }
   }
-  const std::string templateMesh = line.positional()[0];
-  const fs::path directory = fs::absolute(line.required("output"));
-  requireDistinctFiles({{"TEMPLATE", templateMesh}, {"--landmarks", line.required("landmarks")},
-                         {"--targets", line.required("targets")}},
-    {{"--output", directory.string()}});
-  const LandmarkFile templateFile = readTemplateLandmarks(line.required("landmarks"));
-  const std::vector<BatchTarget> targets = readBatchManifest(line.required("targets"));
-  if (line.has("pictures"))
+  return mine;
+}
+
+/// Every rank's results, on rank 0.
+void gatherResults(const BatchRanks& ranks, std::vector<TargetResult>& results)
+{
+  for (const std::string& text : ranks.gather(resultsText(results).dump()))
   {
-    requireDisplay();
+    for (const json& r : json::parse(text))
+    {
+      results[r[0].get<std::size_t>()] = {r[1], r[2], r[3], r[4], r[5], r[6]};
+    }
   }
-  prepareBatchDirectory(directory);
-  const auto start = std::chrono::steady_clock::now();
-  const vtkSmartPointer<vtkPolyData> templatePolyData = densecorr::vtk::readMesh(templateMesh);
-  vtkNew<vtkDCDenseCorrespondence> job;
-  job->SetSourceData(templatePolyData);
-  applyOptions(job, cut, flatten, align);
-  std::vector<TargetResult> results;
-  for (const BatchTarget& target : targets)
-  {
-    results.push_back(runTarget(job, templateFile, target, directory, templateMesh));
-    std::cout << "[" << results.size() << "/" << targets.size() << "] " << target.id << ": "
-              << results.back().status << " (" << results.back().seconds << " s)" << std::endl;
-    writeBatchTable(directory, targets, results);
-  }
-  json summary = batchSummary(results, templateMesh, templateFile,
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  if (shapeModel)
+}
+
+/// Rank 0's end of the batch: the table, the summary and the shape model.
+int finishBatch(const CommandLine& line, const fs::path& directory,
+  const std::vector<BatchTarget>& targets, const std::vector<TargetResult>& results,
+  const LandmarkFile& templateFile, vtkPolyData* templatePolyData, double seconds)
+{
+  writeBatchTable(directory, targets, results);
+  json summary = batchSummary(results, line.positional()[0], templateFile, seconds);
+  if (line.has("shape-model"))
   {
     summary["shape_model"] =
       shapeModelOf(directory, targets, results, templatePolyData, line.has("pictures"));
@@ -309,8 +332,67 @@ int runBatch(const std::vector<std::string>& args)
             << summary["failed"] << " failed; the template's cut and flattening ("
             << summary["template_seconds"] << " s) reused by " << summary["template_reused_by"]
             << " targets, saving " << summary["saved_seconds"] << " s\n";
-  const bool modelFailed = shapeModel && summary["shape_model"].contains("error");
+  const bool modelFailed =
+    summary.contains("shape_model") && summary["shape_model"].contains("error");
   return summary["failed"].get<int>() == 0 && !modelFailed ? 0 : 1;
+}
+
+/// The command line, checked before any work.
+CommandLine batchCommandLine(const std::vector<std::string>& args)
+{
+  CommandLine line(args,
+    join({{"output", "landmarks", "targets"}, CutOptions::options, FlattenOptions::options,
+      AlignOptions::options}),
+    join({{"shape-model", "pictures"}, CutOptions::flags, AlignOptions::flags}));
+  if (line.positional().size() != 1)
+  {
+    throw UsageError{"expected one template mesh: TEMPLATE"};
+  }
+  if (line.has("pictures") && !line.has("shape-model"))
+  {
+    throw UsageError{"--pictures draws the shape model's modes: it goes with --shape-model"};
+  }
+  requireDistinctFiles(
+    {{"TEMPLATE", line.positional()[0]}, {"--landmarks", line.required("landmarks")},
+      {"--targets", line.required("targets")}},
+    {{"--output", fs::absolute(line.required("output")).string()}});
+  return line;
+}
+} // namespace
+
+int runBatch(const std::vector<std::string>& args)
+{
+  const CommandLine line = batchCommandLine(args);
+  const CutOptions cut(line);
+  const FlattenOptions flatten(line);
+  const AlignOptions align(line);
+  BatchRanks ranks;
+  const std::string templateMesh = line.positional()[0];
+  const fs::path directory = fs::absolute(line.required("output"));
+  const LandmarkFile templateFile = readTemplateLandmarks(line.required("landmarks"));
+  const std::vector<BatchTarget> targets = readBatchManifest(line.required("targets"));
+  if (line.has("pictures"))
+  {
+    requireDisplay();
+  }
+  if (ranks.rank() == 0)
+  {
+    prepareBatchDirectory(directory);
+  }
+  ranks.barrier();
+  const auto start = std::chrono::steady_clock::now();
+  const vtkSmartPointer<vtkPolyData> templatePolyData = densecorr::vtk::readMesh(templateMesh);
+  vtkNew<vtkDCDenseCorrespondence> job;
+  job->SetSourceData(templatePolyData);
+  applyOptions(job, cut, flatten, align);
+  std::vector<TargetResult> results(targets.size());
+  mapHandedTargets(ranks, job, templateFile, targets, directory, templateMesh, results);
+  gatherResults(ranks, results);
+  const int status = ranks.rank() != 0
+    ? 0
+    : finishBatch(line, directory, targets, results, templateFile, templatePolyData,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return ranks.broadcast(status);
 }
 
 } // namespace densecorr::app

@@ -3,6 +3,7 @@ add_executable(densecorr
   main.cxx
   BatchCommand.cxx
   BatchManifest.cxx
+  BatchRanks.cxx
   BatchShapeModel.cxx
   BenchmarkCommand.cxx
   CommandLine.cxx
@@ -39,6 +40,15 @@ target_link_libraries(densecorr PRIVATE
   VTK::RenderingFreeType
   VTK::InteractionStyle
   VTK::RenderingOpenGL2)
+# densecorr batch on MPI (mpirun -np N densecorr batch ...); the same binary
+# runs without mpirun.
+find_package(MPI COMPONENTS C)
+option(DENSECORR_USE_MPI "Distribute densecorr batch's targets over MPI ranks" ${MPI_C_FOUND})
+if(DENSECORR_USE_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_link_libraries(densecorr PRIVATE MPI::MPI_C)
+  target_compile_definitions(densecorr PRIVATE DENSECORR_USE_MPI)
+endif()
 vtk_module_autoinit(TARGETS densecorr
   MODULES ${densecorr_app_modules} VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 install(TARGETS densecorr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

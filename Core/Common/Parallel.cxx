@@ -94,10 +94,14 @@ ScopedSetting singleThreadedOpenMP()
   return {"omp_get_max_active_levels", "omp_set_max_active_levels", 0};
 }
 
+/// setThreadsPerProcess()'s count; 0: the hardware's.
+std::atomic<int> threadsPerProcess{0};
+
 int threadCount(int requested, int count)
 {
   const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min(requested > 0 ? requested : hardware, count));
+  const int fallback = threadsPerProcess.load() > 0 ? threadsPerProcess.load() : hardware;
+  return std::max(1, std::min(requested > 0 ? requested : fallback, count));
 }
 
 using Clock = std::chrono::steady_clock;
@@ -398,6 +402,20 @@ void parallelForParts(int count,
       report();
     },
     0, report);
+}
+
+void setThreadsPerProcess(int threads)
+{
+  threadsPerProcess = std::max(0, threads);
+  const int count =
+    threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (const char* setter : {"openblas_set_num_threads", "omp_set_num_threads"})
+  {
+    if (const auto set = reinterpret_cast<void (*)(int)>(findSymbol(setter)))
+    {
+      set(count);
+    }
+  }
 }
 
 } // namespace densecorr

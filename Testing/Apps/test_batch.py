@@ -8,10 +8,11 @@ import json
 import math
 import os
 import shutil
+import subprocess
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
-from hostile import SPHERE, SPHERE_LANDMARKS, ScratchTest, run
+from hostile import APP, SPHERE, SPHERE_LANDMARKS, ScratchTest, run
 from test_landmark_formats import off_points
 
 AMPLITUDES = [-0.3, -0.15, 0.1, 0.2, 0.35]
@@ -175,3 +176,26 @@ class BatchTest(ScratchTest):
         self.assertFailsCleanly(result, 'targets.csv:7: the id "t0" is', "targets.csv:2's too")
         result = self.batch("--pictures")
         self.assertFailsCleanly(result, "--pictures draws the shape model's modes", code=2)
+
+    def test_two_mpi_ranks_map_as_one_does(self):
+        mpirun = shutil.which("mpirun")
+        if not mpirun:
+            self.skipTest("no mpirun")
+        self.batch()
+        os.rename(self.path("out"), self.path("one"))
+        result = subprocess.run(
+            [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", APP, "batch", SPHERE,
+             "--landmarks", self.template_landmarks, "--targets", self.manifest,
+             "--output", self.path("out")], capture_output=True, text=True, timeout=120)
+        if "built without MPI" in result.stderr:
+            self.skipTest("densecorr was built without MPI")
+        self.assertIn("[rank 1]", result.stdout, result.stderr)
+        self.assertIn("4 mapped, 0 done earlier, 1 failed", result.stdout)
+        with open(self.path("out", "batch.csv")) as f:
+            statuses = {row["id"]: row["status"] for row in csv.DictReader(f)}
+        self.assertEqual(statuses, {"t0": "mapped", "t1": "mapped", "t2": "mapped",
+                                    "t3": "failed", "t4": "mapped"})
+        for name in ("t0", "t1", "t2", "t4"):
+            one = mapped_images(self.path("one", name, "source_to_target.vtp"))
+            two = mapped_images(self.path("out", name, "source_to_target.vtp"))
+            self.assertLessEqual(max(math.dist(a, b) for a, b in zip(one, two)), 1e-9, name)

@@ -48,6 +48,13 @@ void parallelFor(int count, const std::function<void(int)>& task,
   const std::function<void(int)>& finished = {}, int threads = 0,
   const std::function<void()>& poll = {});
 
+/// Sets how many threads this process uses where none is asked for: the
+/// default of parallelFor's `threads`, and OpenBLAS's and OpenMP's counts
+/// (as CHOLMOD's factorisations use them). For processes that share the
+/// machine's cores, e.g. the ranks of an MPI job on one node: ranks x
+/// threads = cores. `threads` < 1 restores the default, all the hardware's.
+void setThreadsPerProcess(int threads);
+
 /// How often parallelFor calls its `poll`.
 constexpr double pollSeconds = 0.05;
 

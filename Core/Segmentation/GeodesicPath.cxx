@@ -16,6 +16,8 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <queue>
@@ -198,6 +200,48 @@ PathPoint edgePoint(const HalfedgeTopology& topology, int h, double t)
 }
 } // namespace
 
+namespace
+{
+/// The labels of one A* search through the Steiner graph, kept from search
+/// to search so that a search costs what it explores rather than the graph's
+/// size: at a million vertices the graph has about ten million nodes, and
+/// allocating and clearing fresh labels for each segment of a path was most
+/// of the cut's time. Only the nodes a search reached are reset after it.
+struct SteinerSearch
+{
+  std::vector<double> distance;
+  std::vector<int> parent;
+  std::vector<char> settled;
+  std::vector<int> reached;
+
+  explicit SteinerSearch(std::size_t nodes)
+    : distance(nodes, std::numeric_limits<double>::infinity())
+    , parent(nodes, -1)
+    , settled(nodes, 0)
+  {
+  }
+  void label(int node, double d, int from)
+  {
+    if (distance[node] == std::numeric_limits<double>::infinity())
+    {
+      reached.push_back(node);
+    }
+    distance[node] = d;
+    parent[node] = from;
+  }
+  void reset()
+  {
+    for (const int node : reached)
+    {
+      distance[node] = std::numeric_limits<double>::infinity();
+      parent[node] = -1;
+      settled[node] = 0;
+    }
+    reached.clear();
+  }
+};
+} // namespace
+
 struct GeodesicPathFinder::Impl
 {
   TriangleMesh mesh;
@@ -217,6 +261,10 @@ struct GeodesicPathFinder::Impl
   /// vertexFaceBegin[v+1]] (all of them, also at non-manifold vertices).
   std::vector<int> vertexFaceBegin;
   std::vector<int> vertexFaces;
+  /// Labels of finished searches, for the next ones (find() is thread-safe:
+  /// each running search holds its own).
+  mutable std::mutex searchesMutex;
+  mutable std::vector<std::unique_ptr<SteinerSearch>> idleSearches;
 
   Impl(const TriangleMesh& m, const HalfedgeTopology& t, const GeodesicPathOptions& o);
   void buildEdgeGraph();
@@ -247,6 +295,8 @@ struct GeodesicPathFinder::Impl
   template <typename Visit>
   void forEachNeighbour(int n, const Blocked& blocked, Visit&& visit) const;
   std::vector<int> steinerPath(int from, int to, const Blocked& blocked) const;
+  std::unique_ptr<SteinerSearch> takeSearch() const;
+  void returnSearch(std::unique_ptr<SteinerSearch> search) const;
 
   // Strips.
   int otherEdgeAt(int h, int w) const;
@@ -554,6 +604,27 @@ void GeodesicPathFinder::Impl::forEachNeighbour(int n, const Blocked& blocked, V
   }
 }
 
+std::unique_ptr<SteinerSearch> GeodesicPathFinder::Impl::takeSearch() const
+{
+  {
+    const std::lock_guard<std::mutex> lock(searchesMutex);
+    if (!idleSearches.empty())
+    {
+      std::unique_ptr<SteinerSearch> search = std::move(idleSearches.back());
+      idleSearches.pop_back();
+      return search;
+    }
+  }
+  return std::make_unique<SteinerSearch>(static_cast<std::size_t>(nodeCount()));
+}
+
+void GeodesicPathFinder::Impl::returnSearch(std::unique_ptr<SteinerSearch> search) const
+{
+  search->reset();
+  const std::lock_guard<std::mutex> lock(searchesMutex);
+  idleSearches.push_back(std::move(search));
+}
+
 /// A* from vertex `from` to vertex `to` through the Steiner graph, whose
 /// segments cross triangles: its path is within a few percent of the exact
 /// geodesic and, unlike an edge path, on the right side of nearly every
@@ -561,50 +632,49 @@ void GeodesicPathFinder::Impl::forEachNeighbour(int n, const Blocked& blocked, V
 std::vector<int> GeodesicPathFinder::Impl::steinerPath(
   int from, int to, const Blocked& blocked) const
 {
-  const auto n = static_cast<std::size_t>(nodeCount());
-  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  std::vector<int> parent(n, -1);
-  std::vector<char> settled(n, 0);
+  // Handed back however the search ends, so that its labels are reset.
+  const auto giveBack = [this](SteinerSearch* search)
+  { returnSearch(std::unique_ptr<SteinerSearch>(search)); };
+  const std::unique_ptr<SteinerSearch, decltype(giveBack)> search(takeSearch().release(), giveBack);
   const Eigen::Vector3d goal = point(to);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  distance[from] = 0.0;
+  search->label(from, 0.0, -1);
   open.emplace((goal - point(from)).norm(), from);
-  while (!open.empty() && !settled[to])
+  while (!open.empty() && !search->settled[to])
   {
     const int u = open.top().second;
     open.pop();
-    if (settled[u])
+    if (search->settled[u])
     {
       continue;
     }
-    settled[u] = 1;
+    search->settled[u] = 1;
     const Eigen::Vector3d at = nodePosition(u);
     forEachNeighbour(u, blocked,
       [&](int v)
       {
-        if (settled[v])
+        if (search->settled[v])
         {
           return;
         }
         const Eigen::Vector3d x = nodePosition(v);
-        const double d = distance[u] + (x - at).norm();
-        if (d < distance[v])
+        const double d = search->distance[u] + (x - at).norm();
+        if (d < search->distance[v])
         {
-          distance[v] = d;
-          parent[v] = u;
+          search->label(v, d, u);
           open.emplace(d + (goal - x).norm(), v);
         }
       });
   }
-  if (!settled[to])
+  if (!search->settled[to])
   {
     throw disconnected(from, to, blocked);
   }
   std::vector<int> path{to};
   while (path.back() != from)
   {
-    path.push_back(parent[path.back()]);
+    path.push_back(search->parent[path.back()]);
   }
   std::reverse(path.begin(), path.end());
   return path;

@@ -16,6 +16,37 @@ std::uint64_t undirectedKey(int a, int b)
   const auto hi = static_cast<std::uint64_t>(std::max(a, b));
   return (hi << 32) | lo;
 }
+
+/// The half-edges keyed by their undirected edge, in the order of std::sort
+/// on (key, half-edge), but bucketed by the edge's larger vertex first, so
+/// that only the few half-edges at one vertex are ever sorted together: a
+/// sort of all of them took a third of the path cutter's time at a million
+/// vertices, and the topology is built several times per mesh.
+std::vector<std::pair<std::uint64_t, int>> sortedByEdge(
+  const std::vector<std::uint64_t>& keyOfHalfedge, int vertexCount)
+{
+  std::vector<int> bucketStart(vertexCount + 1, 0);
+  for (const std::uint64_t key : keyOfHalfedge)
+  {
+    ++bucketStart[(key >> 32) + 1];
+  }
+  for (int v = 0; v < vertexCount; ++v)
+  {
+    bucketStart[v + 1] += bucketStart[v];
+  }
+  std::vector<std::pair<std::uint64_t, int>> keyed(keyOfHalfedge.size());
+  std::vector<int> fill(bucketStart.begin(), bucketStart.end() - 1);
+  for (std::size_t h = 0; h < keyOfHalfedge.size(); ++h)
+  {
+    const std::uint64_t key = keyOfHalfedge[h];
+    keyed[fill[key >> 32]++] = {key, static_cast<int>(h)};
+  }
+  for (int v = 0; v < vertexCount; ++v)
+  {
+    std::sort(keyed.begin() + bucketStart[v], keyed.begin() + bucketStart[v + 1]);
+  }
+  return keyed;
+}
 } // namespace
 
 HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
@@ -24,7 +55,7 @@ HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
   , outgoingOfVertex_(vertexCount, -1)
 {
   const int halfedges = halfedgeCount();
-  std::vector<std::pair<std::uint64_t, int>> keyed(halfedges);
+  std::vector<std::uint64_t> keyOfHalfedge(halfedges);
   for (int h = 0; h < halfedges; ++h)
   {
     const int a = tail(h);
@@ -37,9 +68,9 @@ HalfedgeTopology::HalfedgeTopology(const Triangles& triangles, int vertexCount)
               << " points";
       throw Error(message.str());
     }
-    keyed[h] = {undirectedKey(a, b), h};
+    keyOfHalfedge[h] = undirectedKey(a, b);
   }
-  std::sort(keyed.begin(), keyed.end());
+  const auto keyed = sortedByEdge(keyOfHalfedge, vertexCount);
   for (std::size_t i = 0; i < keyed.size();)
   {
     std::size_t j = i;

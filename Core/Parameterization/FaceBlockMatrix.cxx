@@ -85,7 +85,90 @@ void buildPattern(Eigen::SparseMatrix<double>& matrix, const std::vector<std::ui
   }
   outer[2 * unknownCount] = position;
 }
+/// A fill-reducing ordering of the blocks of `lower` (2 by 2, block c on
+/// rows 2c and 2c + 1), as CHOLMOD chooses it by default (AMD, or METIS when
+/// AMD fills too much), expanded to the rows: block order[k] gives rows
+/// 2k and 2k + 1 of the permuted matrix.
+std::vector<int> blockOrdering(const Eigen::SparseMatrix<double>& lower)
+{
+  const int blocks = static_cast<int>(lower.rows() / 2);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(lower.nonZeros() / 3 + blocks));
+  for (int column = 0; column < lower.outerSize(); column += 2)
+  {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(lower, column); it; ++it)
+    {
+      if (it.row() % 2 == 0)
+      {
+        entries.emplace_back(static_cast<int>(it.row() / 2), column / 2, 1.0);
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> pattern(blocks, blocks);
+  pattern.setFromTriplets(entries.begin(), entries.end());
+  cholmod_common common;
+  cholmod_start(&common);
+  common.supernodal = CHOLMOD_SIMPLICIAL;
+  cholmod_sparse view = Eigen::viewAsCholmod(pattern);
+  view.stype = -1;
+  cholmod_factor* factor = cholmod_analyze(&view, &common);
+  std::vector<int> order;
+  if (factor != nullptr && common.status == CHOLMOD_OK)
+  {
+    const int* perm = static_cast<const int*>(factor->Perm);
+    order.assign(perm, perm + blocks);
+  }
+  cholmod_free_factor(&factor, &common);
+  cholmod_finish(&common);
+  return order;
+}
 } // namespace
+
+SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& lower)
+{
+  analyzePattern(lower);
+  factorize(lower);
+}
+
+void SparseCholesky::analyzePattern(const Eigen::SparseMatrix<double>& lower)
+{
+  const std::vector<int> order = blockOrdering(lower);
+  permutation_.resize(static_cast<int>(lower.rows()));
+  if (order.size() * 2 != static_cast<std::size_t>(lower.rows()))
+  {
+    permutation_.setIdentity(); // CHOLMOD could not order the blocks: let it order the rows
+  }
+  else
+  {
+    for (int k = 0; k < static_cast<int>(order.size()); ++k)
+    {
+      permutation_.indices()[2 * order[k]] = 2 * k;
+      permutation_.indices()[2 * order[k] + 1] = 2 * k + 1;
+    }
+    cholmod_common& common = solver_.cholmod();
+    common.nmethods = 1;
+    common.method[0].ordering = CHOLMOD_NATURAL;
+    common.postorder = 1;
+  }
+  permuted_.resize(lower.rows(), lower.cols());
+  permuted_.selfadjointView<Eigen::Lower>() =
+    lower.selfadjointView<Eigen::Lower>().twistedBy(permutation_);
+  solver_.analyzePattern(permuted_);
+}
+
+void SparseCholesky::factorize(const Eigen::SparseMatrix<double>& lower)
+{
+  permuted_.selfadjointView<Eigen::Lower>() =
+    lower.selfadjointView<Eigen::Lower>().twistedBy(permutation_);
+  solver_.factorize(permuted_);
+}
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& rhs) const
+{
+  const Eigen::VectorXd permutedRhs = permutation_ * rhs;
+  const Eigen::VectorXd permutedSolution = solver_.solve(permutedRhs);
+  return permutation_.inverse() * permutedSolution;
+}
 
 FaceBlockMatrix::FaceBlockMatrix(
   const Triangles& F, const std::vector<int>& unknownOfVertex, int unknownCount)

@@ -16,11 +16,37 @@
 namespace densecorr::detail
 {
 
-/// The sparse Cholesky factorisation of both systems (lower triangles):
-/// CHOLMOD's supernodal one, which with OpenBLAS factorises the ABF++ system
-/// of a 205k-triangle part about 4 times faster than Eigen's simplicial LLT
-/// and grows less with size (measured with BenchmarkABF).
-using SparseCholesky = Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
+/// The sparse Cholesky factorisation of both systems (lower triangles of
+/// FaceBlockMatrix's matrices): CHOLMOD's supernodal one, which with
+/// OpenBLAS factorises the ABF++ system of a 205k-triangle part about 4
+/// times faster than Eigen's simplicial LLT and grows less with size
+/// (measured with BenchmarkABF). Its fill-reducing ordering is found on the
+/// graph of the 2 by 2 blocks (the vertices), which keeps each vertex's two
+/// rows together: CHOLMOD ordering the scalar matrix, twice the nodes and
+/// four times the edges, spent as long in METIS as in the factorisation of
+/// a half-million-vertex part.
+class SparseCholesky
+{
+public:
+  SparseCholesky() = default;
+  /// Analyses and factorises `lower` at once.
+  explicit SparseCholesky(const Eigen::SparseMatrix<double>& lower);
+  SparseCholesky(const SparseCholesky&) = delete;
+  SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+  /// The ordering and symbolic factorisation, kept for every matrix of the
+  /// same pattern that factorize() is given later.
+  void analyzePattern(const Eigen::SparseMatrix<double>& lower);
+  void factorize(const Eigen::SparseMatrix<double>& lower);
+  Eigen::ComputationInfo info() const { return solver_.info(); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
+
+private:
+  /// Rows in the order factorised: P A P^T is what CHOLMOD sees.
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> permutation_;
+  Eigen::SparseMatrix<double> permuted_;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+};
 
 /// Lower triangle of a symmetric sparse matrix with two rows and columns per
 /// unknown vertex (block c owns rows 2c and 2c + 1), summed from one 6 by 6

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <mutex>
 
 namespace densecorr::detail
 {
@@ -86,9 +87,13 @@ void buildPattern(Eigen::SparseMatrix<double>& matrix, const std::vector<std::ui
   outer[2 * unknownCount] = position;
 }
 /// A fill-reducing ordering of the blocks of `lower` (2 by 2, block c on
-/// rows 2c and 2c + 1), as CHOLMOD chooses it by default (AMD, or METIS when
-/// AMD fills too much), expanded to the rows: block order[k] gives rows
-/// 2k and 2k + 1 of the permuted matrix.
+/// rows 2c and 2c + 1) by METIS's nested dissection: block order[k] gives
+/// rows 2k and 2k + 1 of the permuted matrix; empty when CHOLMOD fails.
+/// CHOLMOD's default, AMD unless that fills badly, keeps AMD on the block
+/// graph of a 500k-triangle part and fills 13% more memory for no time saved.
+/// One ordering at a time: METIS's random number generator is global, so
+/// that parts flattened at once got different orderings, and so results
+/// differing in the last bits, from one run to the next.
 std::vector<int> blockOrdering(const Eigen::SparseMatrix<double>& lower)
 {
   const int blocks = static_cast<int>(lower.rows() / 2);
@@ -106,9 +111,13 @@ std::vector<int> blockOrdering(const Eigen::SparseMatrix<double>& lower)
   }
   Eigen::SparseMatrix<double> pattern(blocks, blocks);
   pattern.setFromTriplets(entries.begin(), entries.end());
+  static std::mutex metisMutex;
+  const std::lock_guard<std::mutex> lock(metisMutex);
   cholmod_common common;
   cholmod_start(&common);
   common.supernodal = CHOLMOD_SIMPLICIAL;
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_METIS;
   cholmod_sparse view = Eigen::viewAsCholmod(pattern);
   view.stype = -1;
   cholmod_factor* factor = cholmod_analyze(&view, &common);

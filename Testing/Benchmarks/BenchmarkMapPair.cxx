@@ -23,8 +23,10 @@
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <numeric>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 namespace
@@ -163,12 +165,27 @@ void resetPeakMemory()
   std::ofstream("/proc/self/clear_refs") << "5";
 }
 
+/// CPU seconds (user and system, all threads) the process has used: on a
+/// machine shared with other jobs a steadier measure of work than wall time.
+double cpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+    1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
 struct Measured
 {
   int vertices = 0;
   std::array<double, mapStageCount> seconds{};
+  std::array<double, mapStageCount> cpuSeconds{};
   std::array<double, mapStageCount> peakMB{};
   double totalSeconds = 0.0;
+  /// What the boundary transfer did, which decides its cost: pairs put on a
+  /// common disk, vertices moved by the fold repair.
+  int commonDiskPairs = 0;
+  int repairedVertices = 0;
 };
 
 /// Maps one pair; the stage a progress call belongs to tells when a stage
@@ -179,12 +196,16 @@ Measured measure(int vertices)
   Measured measured;
   measured.vertices = pair.source.vertexCount();
   int current = -1;
+  double cpuAtStart = cpuSeconds();
   auto stageEnds = [&]()
   {
+    const double cpu = cpuSeconds();
     if (current >= 0)
     {
       measured.peakMB[current] = std::max(measured.peakMB[current], peakMemoryMB());
+      measured.cpuSeconds[current] += cpu - cpuAtStart;
     }
+    cpuAtStart = cpu;
     resetPeakMemory();
   };
   MapOptions options;
@@ -208,6 +229,9 @@ Measured measure(int vertices)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stageEnds();
   measured.seconds = result.seconds;
+  measured.commonDiskPairs = static_cast<int>(result.boundaryTransfer.source.commonDisk.sum());
+  measured.repairedVertices = static_cast<int>(
+    result.boundaryTransfer.source.repaired.sum() + result.boundaryTransfer.target.repaired.sum());
   return measured;
 }
 
@@ -233,9 +257,12 @@ void printRow(const char* name, const std::vector<Measured>& runs,
   std::printf("\n");
 }
 
-void printTable(const std::vector<Measured>& runs)
+/// One table: wall (or CPU) seconds and peak memory per stage and size.
+void printTable(const std::vector<Measured>& runs, const char* title,
+  std::array<double, mapStageCount> Measured::*seconds,
+  const std::function<double(const Measured&)>& total)
 {
-  std::printf("%-26s", "stage");
+  std::printf("%-26s", title);
   for (const auto& run : runs)
   {
     std::printf(" %9d vertices", run.vertices);
@@ -248,11 +275,11 @@ void printTable(const std::vector<Measured>& runs)
       continue;
     }
     printRow(
-      mapStageName(static_cast<MapStage>(s)), runs, [s](const Measured& m) { return m.seconds[s]; },
+      mapStageName(static_cast<MapStage>(s)), runs,
+      [s, seconds](const Measured& m) { return (m.*seconds)[s]; },
       [s](const Measured& m) { return m.peakMB[s]; });
   }
-  printRow(
-    "all (mapPair)", runs, [](const Measured& m) { return m.totalSeconds; },
+  printRow("all (mapPair)", runs, total,
     [](const Measured& m) { return *std::max_element(m.peakMB.begin(), m.peakMB.end()); });
 }
 
@@ -262,10 +289,18 @@ int scaling(const std::vector<int>& sizes)
   for (int vertices : sizes)
   {
     runs.push_back(measure(vertices));
-    std::fprintf(
-      stderr, "mapped %d vertices in %.1f s\n", runs.back().vertices, runs.back().totalSeconds);
+    std::fprintf(stderr,
+      "mapped %d vertices in %.1f s (boundary transfer: %d pairs on a common disk, %d vertices "
+      "repaired)\n",
+      runs.back().vertices, runs.back().totalSeconds, runs.back().commonDiskPairs,
+      runs.back().repairedVertices);
   }
-  printTable(runs);
+  std::fflush(stderr);
+  printTable(runs, "wall time, peak memory", &Measured::seconds,
+    [](const Measured& m) { return m.totalSeconds; });
+  printTable(runs, "CPU time, peak memory", &Measured::cpuSeconds,
+    [](const Measured& m)
+    { return std::accumulate(m.cpuSeconds.begin(), m.cpuSeconds.end(), 0.0); });
   return 0;
 }
 } // namespace

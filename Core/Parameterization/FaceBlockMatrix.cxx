@@ -86,6 +86,7 @@ void buildPattern(Eigen::SparseMatrix<double>& matrix, const std::vector<std::ui
   }
   outer[2 * unknownCount] = position;
 }
+
 /// A fill-reducing ordering of the blocks of `lower` (2 by 2, block c on
 /// rows 2c and 2c + 1) by METIS's nested dissection: block order[k] gives
 /// rows 2k and 2k + 1 of the permuted matrix; empty when CHOLMOD fails.

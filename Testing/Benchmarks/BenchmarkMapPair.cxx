@@ -229,6 +229,15 @@ Measured measure(int vertices)
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   stageEnds();
   measured.seconds = result.seconds;
+  for (const MappedSide* side : {&result.source, &result.target})
+  {
+    for (const PartFlattening& part : side->flattening.parts)
+    {
+      std::fprintf(stderr, "  %s part: %.1f s, %d Newton iterations: %s\n",
+        side == &result.source ? "source" : "target", part.flat.seconds, part.flat.iterations,
+        part.flat.note.c_str());
+    }
+  }
   measured.commonDiskPairs = static_cast<int>(result.boundaryTransfer.source.commonDisk.sum());
   measured.repairedVertices = static_cast<int>(
     result.boundaryTransfer.source.repaired.sum() + result.boundaryTransfer.target.repaired.sum());

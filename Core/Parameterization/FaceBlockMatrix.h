@@ -22,9 +22,9 @@ namespace densecorr::detail
 /// times faster than Eigen's simplicial LLT and grows less with size
 /// (measured with BenchmarkABF). Its fill-reducing ordering is found on the
 /// graph of the 2 by 2 blocks (the vertices), which keeps each vertex's two
-/// rows together: CHOLMOD ordering the scalar matrix, twice the nodes and
-/// four times the edges, spent as long in METIS as in the factorisation of
-/// a half-million-vertex part.
+/// rows together. CHOLMOD ordering the scalar matrix (twice the nodes, four
+/// times the edges) put 15% of a 1M-vertex map's CPU time into METIS, over
+/// half as much as went into the BLAS of all factorisations and solves.
 class SparseCholesky
 {
 public:

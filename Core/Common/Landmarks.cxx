@@ -527,9 +527,21 @@ const char* sideName(Side side)
 
 bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b)
 {
-  return a.kind == b.kind && a.surface.vertex == b.surface.vertex &&
-    a.surface.triangle == b.surface.triangle && a.surface.barycentric == b.surface.barycentric &&
-    a.point == b.point;
+  if (a.kind != b.kind)
+  {
+    return false;
+  }
+  switch (a.kind)
+  {
+    case LandmarkLocation::Kind::Vertex:
+      return a.surface.vertex == b.surface.vertex;
+    case LandmarkLocation::Kind::Face:
+      return a.surface.triangle == b.surface.triangle &&
+        a.surface.barycentric == b.surface.barycentric;
+    case LandmarkLocation::Kind::Point:
+      break;
+  }
+  return a.point == b.point;
 }
 
 bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side)

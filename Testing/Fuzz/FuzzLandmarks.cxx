@@ -88,25 +88,6 @@ void checkResolved(const std::vector<densecorr::SurfacePoint>& points,
   }
 }
 
-bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b)
-{
-  if (a.kind != b.kind)
-  {
-    return false;
-  }
-  switch (a.kind)
-  {
-    case LandmarkLocation::Kind::Vertex:
-      return a.surface.vertex == b.surface.vertex;
-    case LandmarkLocation::Kind::Face:
-      return a.surface.triangle == b.surface.triangle &&
-        a.surface.barycentric == b.surface.barycentric;
-    case LandmarkLocation::Kind::Point:
-      return a.point == b.point;
-  }
-  return false;
-}
-
 void checkRoundTrip(const LandmarkFile& file)
 {
   densecorr::fuzz::TempFile scratch(".landmarks.json");
@@ -136,7 +117,8 @@ void checkRoundTrip(const LandmarkFile& file)
   {
     const auto& a = file.landmarks[i];
     const auto& b = back.landmarks[i];
-    if (a.name != b.name || !sameLocation(a.source, b.source) || !sameLocation(a.target, b.target))
+    if (a.name != b.name || !densecorr::sameLocation(a.source, b.source) ||
+      !densecorr::sameLocation(a.target, b.target))
     {
       finding("the round trip changed landmark " + std::to_string(i) + " ('" + a.name + "')");
     }

@@ -76,7 +76,8 @@ struct LandmarkFile
   std::vector<bool> boundaryLandmarks() const;
 };
 
-/// Whether two locations are the same, to the bit.
+/// Whether two locations are the same, to the bit: the same kind, and the
+/// same vertex, triangle and weights, or point, as that kind has.
 bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b);
 
 /// Whether `a` and `b` give the same landmarks on `side`: the same names in

@@ -108,3 +108,10 @@ void vtkDCAlgorithm::CheckAbortOrThrow()
     throw densecorr::Cancelled();
   }
 }
+
+int vtkDCAlgorithm::FillLandmarkPortInformation(vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}

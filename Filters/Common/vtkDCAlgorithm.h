@@ -58,6 +58,10 @@ protected:
   vtkDCAlgorithm() = default;
   ~vtkDCAlgorithm() override = default;
 
+  /// Declares an input port that takes landmarks as data (FORMATS.md,
+  /// "Landmarks as VTK data"): any data set, and nothing connected allowed.
+  static int FillLandmarkPortInformation(vtkInformation* info);
+
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) final;
 

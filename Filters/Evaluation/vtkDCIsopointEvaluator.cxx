@@ -145,9 +145,7 @@ int vtkDCIsopointEvaluator::FillInputPortInformation(int port, vtkInformation* i
   {
     return this->Superclass::FillInputPortInformation(port, info);
   }
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  return 1;
+  return FillLandmarkPortInformation(info);
 }
 
 vtkDCIsopointEvaluator::~vtkDCIsopointEvaluator()

@@ -173,9 +173,7 @@ int vtkDCDenseCorrespondence::FillInputPortInformation(int port, vtkInformation*
   {
     return this->Superclass::FillInputPortInformation(port, info);
   }
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  return 1;
+  return FillLandmarkPortInformation(info);
 }
 
 std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::LandmarksOf(

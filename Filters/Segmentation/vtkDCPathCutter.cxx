@@ -89,9 +89,7 @@ int vtkDCPathCutter::FillInputPortInformation(int port, vtkInformation* info)
   {
     return this->Superclass::FillInputPortInformation(port, info);
   }
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
-  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-  return 1;
+  return FillLandmarkPortInformation(info);
 }
 
 densecorr::LandmarkFile vtkDCPathCutter::ReadLandmarks(vtkInformationVector** inputVector) const

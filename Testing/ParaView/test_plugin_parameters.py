@@ -8,13 +8,9 @@ import sys
 from paraview.simple import *  # noqa: F401,F403
 from paraview import servermanager
 
-LoadPlugin(os.environ["DENSECORR_PLUGIN"], remote=False, ns=globals())
-try:
-    # The client-side objects are then the densecorr classes, methods and all.
-    import densecorr  # noqa: F401
-except ImportError:
-    print("skipped: the densecorr Python package is not on PYTHONPATH")
-    sys.exit(77)
+from plugin_session import load_plugin  # noqa: E402
+
+load_plugin(globals())
 
 MESHES = os.environ["DENSECORR_CGAL_MESHES"]
 LANDMARKS = os.path.join(os.environ["DENSECORR_TESTING_DATA"], "sphere_ellipsoid.landmarks.json")

@@ -4,11 +4,10 @@ arrays, report, transfer and morph) runs in ParaView's Python as it does in
 import os
 import sys
 
-try:
-    import densecorr
-except ImportError:
-    print("skipped: the densecorr Python package is not on PYTHONPATH")
-    sys.exit(77)
+from plugin_session import require_package
+
+require_package()
+import densecorr  # noqa: E402
 import numpy
 
 MESHES = os.environ["DENSECORR_CGAL_MESHES"]

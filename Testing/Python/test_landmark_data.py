@@ -103,6 +103,13 @@ class LandmarkDataTest(unittest.TestCase):
             self.assertLessEqual(largest_difference(densecorr.map(*self.meshes, written),
                                                     by_file), 1e-9)
 
+    def test_a_pair_of_densecorr_files_is_read_onto_the_meshes(self):
+        # The source side of the first, the target side of the second: their
+        # vertex locations need the meshes, which the job has.
+        by_files = densecorr.map(*self.meshes, (SPHERES[2], SPHERES[2]))
+        self.assertLessEqual(largest_difference(by_files, densecorr.map(*self.meshes, SPHERES[2])),
+                             1e-9)
+
     def test_cut_and_the_evaluators_seed_take_landmarks_as_data(self):
         landmarks = densecorr.read_landmarks(SPHERES[2], self.meshes[0], "source")
         by_file, _ = densecorr.cut(self.meshes[0], SPHERES[2])

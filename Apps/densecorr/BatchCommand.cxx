@@ -28,6 +28,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace densecorr::app
@@ -106,18 +107,26 @@ std::shared_ptr<const LandmarkFile> pairedLandmarks(
       : pairWithTemplate(templateFile, readLandmarks(targetFile)));
 }
 
-/// A target mapped earlier (its report.json is there): its figures.
-TargetResult doneEarlier(const fs::path& report)
+/// A target mapped earlier: its figures from its report.json, or none when
+/// that is not a densecorr report (then the target is mapped again).
+std::optional<TargetResult> doneEarlier(const fs::path& report)
 {
   std::ifstream in(report);
   const json figures = json::parse(in, nullptr, false);
-  TargetResult result{"done earlier"};
-  if (figures.is_object())
+  if (!figures.is_object() || figures.value("format", json()) != "densecorr-report")
   {
-    result.seconds = figures.value("total_seconds", 0.0);
-    result.flippedSource = figures["flipped_triangles"].value("source", 0);
-    result.flippedTarget = figures["flipped_triangles"].value("target", 0);
+    return std::nullopt;
   }
+  const auto number = [](const json& value, const char* key)
+  {
+    const auto found = value.is_object() ? value.find(key) : value.end();
+    return found != value.end() && found->is_number() ? found->get<double>() : 0.0;
+  };
+  const json flipped = figures.value("flipped_triangles", json::object());
+  TargetResult result{"done earlier"};
+  result.seconds = number(figures, "total_seconds");
+  result.flippedSource = static_cast<int>(number(flipped, "source"));
+  result.flippedTarget = static_cast<int>(number(flipped, "target"));
   return result;
 }
 
@@ -248,7 +257,10 @@ TargetResult runTarget(vtkDCDenseCorrespondence* job, const LandmarkFile& templa
   std::error_code error;
   if (fs::exists(directory / target.id / "report.json", error))
   {
-    return doneEarlier(directory / target.id / "report.json");
+    if (const auto earlier = doneEarlier(directory / target.id / "report.json"))
+    {
+      return *earlier;
+    }
   }
   try
   {

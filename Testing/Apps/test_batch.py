@@ -141,12 +141,14 @@ class BatchTest(ScratchTest):
     def test_a_rerun_resumes_and_the_shape_model_finds_the_warp(self):
         self.batch()
         shutil.rmtree(self.path("out", "t1"))  # as if the run had stopped before it
+        with open(self.path("out", "t4", "report.json"), "w") as f:
+            f.write("{ not a report")  # a damaged output is made again
         os.replace(self.path("t0.landmarks.json"), self.path("t3.landmarks.json"))
         result = self.batch("--shape-model")
         self.assertEqual(result.returncode, 0, result.stderr)
         table = self.table()
         self.assertEqual([table[t]["status"] for t in sorted(table)],
-                         ["done earlier", "mapped", "done earlier", "mapped", "done earlier"])
+                         ["done earlier", "mapped", "done earlier", "mapped", "mapped"])
         for variant in ("rigid", "similarity"):
             model = self.path("out", "shape_model", variant)
             _, mean = read_points(os.path.join(model, "mean.vtp"))

@@ -153,21 +153,6 @@ TargetResult mapTarget(vtkDCDenseCorrespondence* job, const LandmarkFile& templa
   return result;
 }
 
-/// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string csvField(const std::string& text)
-{
-  if (text.find_first_of(",\"\r\n") == std::string::npos)
-  {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (const char c : text)
-  {
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return quoted + "\"";
-}
-
 void writeBatchTable(const fs::path& directory, const std::vector<BatchTarget>& targets,
   const std::vector<TargetResult>& results)
 {
@@ -275,10 +260,7 @@ TargetResult runTarget(vtkDCDenseCorrespondence* job, const LandmarkFile& templa
     return result;
   }
 }
-} // namespace
 
-namespace
-{
 /// What one rank maps: the targets the counter hands it, one at a time.
 void mapHandedTargets(BatchRanks& ranks, vtkDCDenseCorrespondence* job,
   const LandmarkFile& templateFile, const std::vector<BatchTarget>& targets,

@@ -5,6 +5,7 @@
 #include "Pictures.h"
 
 #include "vtkDCPolyDataConversion.h"
+#include "vtkDCSchema.h"
 
 #include "densecorr/ShapeModel.h"
 
@@ -13,6 +14,7 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
+#include <limits>
 #include <sstream>
 
 namespace densecorr::app
@@ -27,29 +29,15 @@ using json = nlohmann::json;
 Points registeredShape(const fs::path& directory, const std::string& id)
 {
   const fs::path file = directory / id / "source_to_target.vtp";
-  const auto mapped = densecorr::vtk::readMesh(file.string());
-  vtkDataArray* images = mapped->GetPointData()->GetArray("TargetPoint");
-  if (!images || images->GetNumberOfComponents() != 3)
-  {
-    throw Error(file.string() + ": has no point array TargetPoint (3 components)");
-  }
-  Points shape(images->GetNumberOfTuples(), 3);
-  for (vtkIdType i = 0; i < images->GetNumberOfTuples(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      shape(i, k) = images->GetComponent(i, k);
-    }
-  }
-  return shape;
+  return densecorr::vtk::schema::readMeshMap(densecorr::vtk::readMesh(file.string()), "Target",
+    std::numeric_limits<int>::max(), file.string())
+    .point;
 }
 
 /// The template's mesh with its points moved to `shape`.
-vtkSmartPointer<vtkPolyData> meshAt(vtkPolyData* templateMesh, const Points& shape)
+vtkSmartPointer<vtkPolyData> meshAt(const TriangleMesh& templateMesh, const Points& shape)
 {
-  TriangleMesh mesh = densecorr::vtk::toTriangleMesh(templateMesh, "the template");
-  mesh.points = shape;
-  return densecorr::vtk::toPolyData(mesh);
+  return densecorr::vtk::toPolyData(TriangleMesh{shape, templateMesh.triangles});
 }
 
 std::string modesTable(const ShapeModel& model)
@@ -89,7 +77,8 @@ std::string scoresTable(const ShapeModel& model, const std::vector<std::string>&
 
 /// The mean and the first three modes at -2 and +2 standard deviations, a
 /// mode per row.
-void drawModes(const std::string& fileName, const ShapeModel& model, vtkPolyData* templateMesh)
+void drawModes(
+  const std::string& fileName, const ShapeModel& model, const TriangleMesh& templateMesh)
 {
   std::vector<vtkSmartPointer<vtkPolyData>> kept;
   std::vector<std::vector<vtkPolyData*>> meshes;
@@ -116,8 +105,8 @@ void drawModes(const std::string& fileName, const ShapeModel& model, vtkPolyData
 
 /// One alignment's model, written into `variant` of the staged directory.
 json writeVariant(const StagedOutput& output, const std::string& variant,
-  const std::vector<Points>& shapes, const std::vector<std::string>& ids, vtkPolyData* templateMesh,
-  bool allowScaling, bool pictures)
+  const std::vector<Points>& shapes, const std::vector<std::string>& ids,
+  const TriangleMesh& templateMesh, bool allowScaling, bool pictures)
 {
   ProcrustesOptions procrustes;
   procrustes.allowScaling = allowScaling;
@@ -155,7 +144,7 @@ json writeVariant(const StagedOutput& output, const std::string& variant,
 } // namespace
 
 json writeShapeModel(const fs::path& directory, const std::vector<std::string>& mappedIds,
-  vtkPolyData* templateMesh, bool pictures)
+  vtkPolyData* templatePolyData, bool pictures)
 {
   if (mappedIds.size() < 2)
   {
@@ -167,6 +156,8 @@ json writeShapeModel(const fs::path& directory, const std::vector<std::string>& 
   {
     shapes.push_back(registeredShape(directory, id));
   }
+  const TriangleMesh templateMesh =
+    densecorr::vtk::toTriangleMesh(templatePolyData, "the template");
   StagedOutput output(directory / "shape_model", StagedOutput::Kind::Directory);
   json figures = {{"shapes", mappedIds.size()},
     {"rigid", writeVariant(output, "rigid", shapes, mappedIds, templateMesh, false, pictures)},

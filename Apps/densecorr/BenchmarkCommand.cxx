@@ -254,21 +254,6 @@ std::string markdownTable(const std::vector<CaseResult>& results)
   return out.str();
 }
 
-/// A CSV field: quoted when it holds a comma, a quote or a line break.
-std::string csvField(const std::string& text)
-{
-  if (text.find_first_of(",\"\n\r") == std::string::npos)
-  {
-    return text;
-  }
-  std::string quoted = "\"";
-  for (const char c : text)
-  {
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  }
-  return quoted + "\"";
-}
-
 std::string csvTable(const std::vector<CaseResult>& results)
 {
   std::ostringstream out;

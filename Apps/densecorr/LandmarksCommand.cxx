@@ -113,10 +113,7 @@ std::string oneSideText(const CommandLine& line, const std::string& destination)
     meshLandmarksOf(file, side, mesh ? &*mesh : nullptr, meshFile.empty() ? "--mesh" : meshFile),
     *format, destination);
 }
-} // namespace
 
-namespace
-{
 int convertOneSide(const CommandLine& line, const std::string& destination)
 {
   if (line.has("source-landmarks") || line.has("target-landmarks"))

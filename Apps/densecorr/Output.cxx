@@ -369,4 +369,18 @@ void removeStagedOutputsOnSignals()
   std::thread(&removeStagedOutputsAndExit, ends[0]).detach();
 }
 
+std::string csvField(const std::string& text)
+{
+  if (text.find_first_of(",\"\r\n") == std::string::npos)
+  {
+    return text;
+  }
+  std::string quoted = "\"";
+  for (const char c : text)
+  {
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return quoted + "\"";
+}
+
 } // namespace densecorr::app

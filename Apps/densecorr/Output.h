@@ -53,6 +53,9 @@ private:
   bool committed_ = false;
 };
 
+/// A CSV field: quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& text);
+
 /// Throws UsageError when two of `files` (option name, path) are the same
 /// file, or an output would overwrite an input: e.g. `--output` naming the
 /// landmark file. Paths that do not exist yet compare by their spelling.

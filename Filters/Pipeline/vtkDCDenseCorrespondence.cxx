@@ -23,7 +23,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPolyData.h>
 
-#include <algorithm>
 #include <array>
 #include <chrono>
 #include <string>
@@ -46,11 +45,6 @@ struct vtkDCDenseCorrespondence::Internals
   std::array<double, NUMBER_OF_STAGES> Seconds{};
   /// The stage running now.
   int Running = 0;
-  /// The landmarks of inputs 2 and 3, paired, and the time of those inputs
-  /// they were paired at: paired again only when either changed, so that
-  /// changing a later stage's parameter does not cut both meshes again.
-  std::shared_ptr<const densecorr::LandmarkFile> PairedInputLandmarks;
-  vtkMTimeType PairedInputTime = 0;
   /// What each cutter reads, kept while its own side is unchanged: a new
   /// target (a batch's next), or a later stage's parameter, then leaves the
   /// template's cut and flattening as they are instead of running them again.
@@ -197,19 +191,13 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::Landmar
       (source ? "2" : "3") + "), the " + (source ? "target" : "source") +
       " mesh's are not: connect both");
   }
-  Internals& stages = *this->Stages;
-  const vtkMTimeType time = std::max(source->GetMTime(), target->GetMTime());
-  if (!stages.PairedInputLandmarks || time != stages.PairedInputTime)
-  {
-    using densecorr::vtk::schema::readLandmarkPort;
-    // One after the other: an error names the source's before the target's.
-    const auto sourceLandmarks = readLandmarkPort(inputVector, 2, "the landmarks on input 2");
-    stages.PairedInputLandmarks =
-      std::make_shared<const densecorr::LandmarkFile>(densecorr::pairMeshLandmarks(
-        *sourceLandmarks, *readLandmarkPort(inputVector, 3, "the landmarks on input 3")));
-    stages.PairedInputTime = time;
-  }
-  return stages.PairedInputLandmarks;
+  using densecorr::vtk::schema::readLandmarkPort;
+  // One after the other: an error names the source's before the target's.
+  // Paired on every update: the cutters keep what they had while their side
+  // is unchanged (Internals::setLandmarks).
+  const auto sourceLandmarks = readLandmarkPort(inputVector, 2, "the landmarks on input 2");
+  return std::make_shared<const densecorr::LandmarkFile>(densecorr::pairMeshLandmarks(
+    *sourceLandmarks, *readLandmarkPort(inputVector, 3, "the landmarks on input 3")));
 }
 
 void vtkDCDenseCorrespondence::SetLandmarks(

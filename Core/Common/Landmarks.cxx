@@ -562,11 +562,14 @@ int LandmarkFile::indexOf(const std::string& name) const
 std::vector<bool> LandmarkFile::boundaryLandmarks() const
 {
   std::vector<bool> onPath(landmarks.size(), false);
-  for (const std::vector<int>& path : closedPaths)
+  for (const auto* paths : {&closedPaths, &openPaths})
   {
-    for (const int index : path)
+    for (const std::vector<int>& path : *paths)
     {
-      onPath[index] = true;
+      for (const int index : path)
+      {
+        onPath[index] = true;
+      }
     }
   }
   return onPath;

@@ -402,6 +402,7 @@ CutInput makeCutInput(
     input.names.push_back(landmark.name);
   }
   input.closedPaths = file.closedPaths;
+  input.openPaths = file.openPaths;
   return input;
 }
 

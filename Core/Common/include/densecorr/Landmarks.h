@@ -66,13 +66,17 @@ struct LandmarkFile
   std::vector<Landmark> landmarks;
   /// Each path lists indices into `landmarks`; the last connects to the first.
   std::vector<std::vector<int>> closedPaths;
+  /// Each open path (a slit) lists indices into `landmarks`, from a landmark
+  /// on a closed path or on an earlier open path to a tip; the cut opens the
+  /// part along it without dividing it (FORMATS.md, `open_paths`).
+  std::vector<std::vector<int>> openPaths;
   /// Where the landmarks came from; every error message starts with it.
   std::string fileName;
 
   /// The index of the landmark called `name`, or -1.
   int indexOf(const std::string& name) const;
-  /// For each landmark, whether it belongs to some closed path (a boundary
-  /// landmark) rather than being an interior landmark.
+  /// For each landmark, whether it belongs to some closed or open path (a
+  /// boundary landmark) rather than being an interior landmark.
   std::vector<bool> boundaryLandmarks() const;
 };
 

@@ -24,6 +24,9 @@ struct CutInput
   std::vector<std::string> names;
   /// Each closed path: a cyclic sequence of landmark indices (>= 3).
   std::vector<std::vector<int>> closedPaths;
+  /// Each open path (slit): landmark indices from a landmark on a closed or
+  /// earlier open path to a tip (>= 2).
+  std::vector<std::vector<int>> openPaths;
 };
 
 /// The landmarks of `file` resolved on `mesh` for `side`; throws

@@ -54,7 +54,8 @@ const char* const batchUsage =
   "generalised Procrustes (rigid, and with scale), their mean, PCA modes and scores in\n"
   "DIR/shape_model/; --pictures draws the first modes at +-2 sd (needs a display).\n"
   "The options are densecorr map's:\n"
-  "\n" DENSECORR_CUT_OPTIONS_HELP DENSECORR_FLATTEN_OPTIONS_HELP DENSECORR_ALIGN_OPTIONS_HELP;
+  "\n" DENSECORR_CUT_OPTIONS_HELP DENSECORR_SLIT_OPTIONS_HELP DENSECORR_FLATTEN_OPTIONS_HELP
+    DENSECORR_ALIGN_OPTIONS_HELP;
 
 namespace
 {
@@ -337,7 +338,8 @@ CommandLine batchCommandLine(const std::vector<std::string>& args)
   CommandLine line(args,
     join({{"output", "landmarks", "targets"}, CutOptions::options, FlattenOptions::options,
       AlignOptions::options}),
-    join({{"shape-model", "pictures"}, CutOptions::flags, AlignOptions::flags}));
+    join(
+      {{"shape-model", "pictures"}, CutOptions::flags, CutOptions::jobFlags, AlignOptions::flags}));
   if (line.positional().size() != 1)
   {
     throw UsageError{"expected one template mesh: TEMPLATE"};

@@ -42,7 +42,8 @@ const char* const mapUsage =
   "headless machine). DIR appears only when the whole job succeeds.\n"
   "The options set the stages' parameters, with the stage filters' defaults\n"
   "(vtkDCDenseCorrespondence's properties of the same names):\n"
-  "\n" DENSECORR_CUT_OPTIONS_HELP DENSECORR_FLATTEN_OPTIONS_HELP DENSECORR_ALIGN_OPTIONS_HELP;
+  "\n" DENSECORR_CUT_OPTIONS_HELP DENSECORR_SLIT_OPTIONS_HELP DENSECORR_FLATTEN_OPTIONS_HELP
+    DENSECORR_ALIGN_OPTIONS_HELP;
 
 namespace
 {
@@ -64,7 +65,7 @@ int runMap(const std::vector<std::string>& args)
   const CommandLine line(args,
     join({{"output"}, LandmarkInputs::options, CutOptions::options, FlattenOptions::options,
       AlignOptions::options}),
-    join({{"pictures"}, CutOptions::flags, AlignOptions::flags}));
+    join({{"pictures"}, CutOptions::flags, CutOptions::jobFlags, AlignOptions::flags}));
   // Every option is checked before any work.
   const CutOptions cut(line);
   const FlattenOptions flatten(line);

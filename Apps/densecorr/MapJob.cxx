@@ -62,6 +62,7 @@ void applyOptions(vtkDCDenseCorrespondence* job, const CutOptions& cut,
   job->SetAllowNonDiskParts(cut.allowNonDiskParts);
   job->SetFillHoles(cut.fillHoles);
   job->SetSnap(cut.snap);
+  job->SetAutomaticSlits(cut.automaticSlits);
   job->SetMaximumIterations(flatten.maximumIterations);
   job->SetMinimumAngle(flatten.minimumAngle);
   job->SetMaximumAngle(flatten.maximumAngle);

@@ -17,6 +17,7 @@ namespace densecorr::app
 const std::set<std::string> CutOptions::options = {"geodesic-method", "snap"};
 const std::set<std::string> CutOptions::flags = {
   "allow-non-disk-parts", "fill-holes", "no-fill-holes"};
+const std::set<std::string> CutOptions::jobFlags = {"automatic-slits", "no-automatic-slits"};
 // The defaults and ranges are the filters' own, read off a new one.
 CutOptions::CutOptions(const CommandLine& line)
 {
@@ -28,6 +29,8 @@ CutOptions::CutOptions(const CommandLine& line)
     : vtkDCPathCutter::EDGE_DIJKSTRA;
   this->allowNonDiskParts = line.has("allow-non-disk-parts");
   this->fillHoles = line.toggle("fill-holes", defaults->GetFillHoles());
+  this->automaticSlits =
+    line.toggle("automatic-slits", vtkNew<vtkDCDenseCorrespondence>()->GetAutomaticSlits());
   this->snap = line.real(
     "snap", defaults->GetSnap(), defaults->GetSnapMinValue(), defaults->GetSnapMaxValue());
 }

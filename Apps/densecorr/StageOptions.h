@@ -28,6 +28,11 @@ class vtkDCPathCutter;
   "                         when it has none; or leave them\n"                                     \
   "  --snap X               barycentric distance in [0, 0.3] below which a landmark\n"             \
   "                         reuses a vertex or an edge (default 0.001)\n"
+#define DENSECORR_SLIT_OPTIONS_HELP                                                                \
+  "  --automatic-slits, --no-automatic-slits\n"                                                    \
+  "                         cut open paths (slits) to the interior landmarks that the\n"           \
+  "                         source's flattening shrinks to nothing: tips of legs, tails,\n"        \
+  "                         horns, fingers (default), or not; report.json lists them\n"
 #define DENSECORR_FLATTEN_OPTIONS_HELP                                                             \
   "flatten options (vtkDCABFFlattener):\n"                                                         \
   "  --maximum-iterations N Newton iterations of ABF++ at most, 0 to 1000 (default\n"              \
@@ -67,9 +72,13 @@ struct CutOptions
   bool allowNonDiskParts;
   bool fillHoles;
   double snap;
+  /// The whole job's only (map, batch): vtkDCDenseCorrespondence's.
+  bool automaticSlits;
 
   static const std::set<std::string> options;
   static const std::set<std::string> flags;
+  /// The flags of the whole job's cut (jobs that run the composite).
+  static const std::set<std::string> jobFlags;
   /// Reads them from `line`; throws UsageError naming the option at fault.
   explicit CutOptions(const CommandLine& line);
   void applyTo(vtkDCPathCutter* cutter) const;

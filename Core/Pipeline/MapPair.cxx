@@ -2,6 +2,7 @@
 #include "densecorr/MapPair.h"
 
 #include <chrono>
+#include <optional>
 
 namespace densecorr
 {
@@ -99,6 +100,57 @@ FlattenedParts flatten(
   applyFlattening(flat, mesh);
   return flat;
 }
+
+/// The progress of a step that takes the share [from, to] of a stage.
+std::function<void(double)> share(
+  const std::function<void(double)>& progress, double from, double to)
+{
+  return [&progress, from, to](double fraction) { progress(from + (to - from) * fraction); };
+}
+
+/// Stage 1 of the source as it was before the slits, kept in case the
+/// other side cannot be cut with them.
+struct UnslitSource
+{
+  Segmentation segmentation;
+  FlattenedParts flattening;
+};
+
+/// Stage 1 of the source with the automatic slits: the source cut with the
+/// slits its flattening asks for (`slits`), which `landmarks` gains for
+/// both sides. `unslit` keeps the cut and flattening they were decided on,
+/// which stage 2 then need not make again where none is needed. Slits that
+/// cannot be cut are left out, and `warnings` says why.
+Segmentation cutSourceWithSlits(const TriangleMesh& mesh, const MapOptions& options,
+  const std::function<void(double)>& progress, LandmarkFile& landmarks,
+  std::vector<AutomaticSlit>& slits, std::optional<UnslitSource>& unslit,
+  std::vector<std::string>& warnings)
+{
+  unslit.emplace();
+  unslit->segmentation = cut(mesh, landmarks, Side::Source, options.cut, share(progress, 0.0, 0.2));
+  unslit->flattening =
+    flatten(unslit->segmentation.mesh, options.flatten, share(progress, 0.2, 0.9));
+  slits = automaticSlits(unslit->segmentation.mesh, landmarks, options.slits);
+  if (slits.empty())
+  {
+    return unslit->segmentation;
+  }
+  try
+  {
+    Segmentation slit =
+      cut(mesh, withSlits(landmarks, slits), Side::Source, options.cut, share(progress, 0.9, 1.0));
+    landmarks = withSlits(landmarks, slits);
+    warnings.push_back(describeSlits(landmarks, slits));
+    return slit;
+  }
+  catch (const Error& error)
+  {
+    warnings.push_back(slitsLeftOut(landmarks, slits, error.what()));
+    slits.clear();
+    return unslit->segmentation;
+  }
+}
+
 CorrespondenceOptions extractionOptions(double outsideTolerance,
   const std::vector<std::string>& landmarkNames, const std::function<void(double)>& progress)
 {
@@ -117,16 +169,46 @@ MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
   StageRunner stages(options.progress, result);
   SegmentedMesh& from = result.source.segmentation.mesh;
   SegmentedMesh& to = result.target.segmentation.mesh;
+  LandmarkFile cutWith = landmarks;
+  std::optional<UnslitSource> unslit;
+  std::vector<std::string> slitWarnings;
   result.source.segmentation = stages.run(MapStage::CutSource,
     [&](const auto& progress)
-    { return cut(source, landmarks, Side::Source, options.cut, progress); });
+    {
+      return options.automaticSlits ? cutSourceWithSlits(source, options, progress, cutWith,
+                                        result.automaticSlits, unslit, slitWarnings)
+                                    : cut(source, cutWith, Side::Source, options.cut, progress);
+    });
   stages.warn(MapStage::CutSource, result.source.segmentation.warnings);
+  stages.warn(MapStage::CutSource, slitWarnings);
   result.target.segmentation = stages.run(MapStage::CutTarget,
     [&](const auto& progress)
-    { return cut(target, landmarks, Side::Target, options.cut, progress); });
+    {
+      try
+      {
+        return cut(target, cutWith, Side::Target, options.cut, progress);
+      }
+      catch (const Error& error)
+      {
+        if (result.automaticSlits.empty())
+        {
+          throw;
+        }
+        result.warnings.push_back(
+          {MapStage::CutTarget, slitsLeftOut(landmarks, result.automaticSlits, error.what())});
+        result.automaticSlits.clear();
+        cutWith = landmarks;
+        result.source.segmentation = unslit->segmentation;
+        return cut(target, cutWith, Side::Target, options.cut, progress);
+      }
+    });
   stages.warn(MapStage::CutTarget, result.target.segmentation.warnings);
   result.source.flattening = stages.run(MapStage::FlattenSource,
-    [&](const auto& progress) { return flatten(from, options.flatten, progress); });
+    [&](const auto& progress)
+    {
+      return unslit && result.automaticSlits.empty() ? std::move(unslit->flattening)
+                                                     : flatten(from, options.flatten, progress);
+    });
   stages.warn(MapStage::FlattenSource, result.source.flattening.warnings);
   result.target.flattening = stages.run(MapStage::FlattenTarget,
     [&](const auto& progress) { return flatten(to, options.flatten, progress); });

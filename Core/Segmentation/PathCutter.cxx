@@ -32,8 +32,13 @@ std::string quoted(const CutInput& input, int landmark)
 std::string describeSegment(const CutInput& input, const CutSegment& segment)
 {
   std::ostringstream text;
-  text << "segment " << quoted(input, segment.from) << "-" << quoted(input, segment.to)
-       << " (closed path";
+  text << "segment " << quoted(input, segment.from) << "-" << quoted(input, segment.to);
+  if (segment.openPath >= 0)
+  {
+    text << " (open path " << segment.openPath << ")";
+    return text.str();
+  }
+  text << " (closed path";
   for (std::size_t i = 0; i < segment.paths.size(); ++i)
   {
     text << (i ? ", " : " ") << segment.paths[i];
@@ -49,7 +54,8 @@ std::string describePoint(const Eigen::Vector3d& x)
   return text.str();
 }
 
-/// The segments of all closed paths; a segment two paths share is one.
+/// The segments of all closed paths, a segment two paths share once, then
+/// those of the open paths.
 std::vector<CutSegment> segmentsOf(const CutInput& input)
 {
   std::vector<CutSegment> segments;
@@ -75,6 +81,18 @@ std::vector<CutSegment> segmentsOf(const CutInput& input)
       {
         paths.push_back(p);
       }
+    }
+  }
+  for (int p = 0; p < static_cast<int>(input.openPaths.size()); ++p)
+  {
+    const auto& path = input.openPaths[p];
+    for (std::size_t k = 1; k < path.size(); ++k)
+    {
+      CutSegment segment;
+      segment.from = path[k - 1];
+      segment.to = path[k];
+      segment.openPath = p;
+      segments.push_back(segment);
     }
   }
   return segments;
@@ -132,14 +150,12 @@ void requireSeparatePaths(const std::vector<GeodesicPath>& geodesics,
     "the geodesics stay apart");
 }
 
-/// The geodesics of all segments, those that would meet others routed round
-/// them (see SegmentRouter); each detour is listed in `warnings`.
-std::vector<GeodesicPath> traceSegments(std::vector<CutSegment>& segments,
-  const TraceContext& context, const CutOptions& options, std::vector<std::string>& warnings)
+/// The geodesic of each closed-path segment, in order.
+std::vector<GeodesicPath> traceClosedSegments(std::vector<CutSegment>& segments,
+  const TraceContext& context, const GeodesicPathFinder& finder, const CutOptions& options)
 {
-  const GeodesicPathFinder finder(context.mesh, context.topology);
   std::vector<GeodesicPath> geodesics;
-  for (std::size_t s = 0; s < segments.size(); ++s)
+  for (std::size_t s = 0; s < segments.size() && segments[s].openPath < 0; ++s)
   {
     auto& segment = segments[s];
     try
@@ -155,21 +171,73 @@ std::vector<GeodesicPath> traceSegments(std::vector<CutSegment>& segments,
     segment.length = geodesics.back().length;
     report(options, 0.1 + 0.4 * static_cast<double>(s + 1) / segments.size());
   }
-  const auto meetings = meetingsOf(pointersTo(geodesics), context);
-  if (!meetings.empty())
+  return geodesics;
+}
+
+/// Appends the route of each open-path segment to `geodesics`: one traced
+/// after every segment before it (traceOpenSegment), or where the paths
+/// leave no room, its geodesic. Returns whether any is a geodesic, which
+/// the other paths may still have to make room for.
+bool traceOpenSegments(std::vector<CutSegment>& segments, std::vector<GeodesicPath>& geodesics,
+  const TraceContext& context, const GeodesicPathFinder& finder, const CutOptions& options)
+{
+  bool unrouted = false;
+  for (std::size_t s = geodesics.size(); s < segments.size(); ++s)
   {
-    for (const int s :
-      separateSegments(geodesics, meetings, context, segments, finder, options.method))
+    auto& segment = segments[s];
+    auto route =
+      traceOpenSegment(static_cast<int>(s), geodesics, context, segments, finder, options.method);
+    if (!route)
     {
-      std::ostringstream message;
-      message << context.meshName << ": " << describeSegment(context.input, segments[s])
-              << " was routed round the paths its geodesic would meet: length "
-              << geodesics[s].length << " instead of " << segments[s].length;
-      warnings.push_back(message.str());
-      segments[s].length = geodesics[s].length;
+      unrouted = true;
+      route = finder.find(context.vertexOfLandmark[segment.from],
+        context.vertexOfLandmark[segment.to], options.method);
     }
-    requireSeparatePaths(geodesics, segments, context);
+    segment.length = route->length;
+    geodesics.push_back(std::move(*route));
+    report(options, 0.1 + 0.4 * static_cast<double>(s + 1) / segments.size());
   }
+  return unrouted;
+}
+
+/// Routes the segments whose geodesics meet others round them (see
+/// SegmentRouter), each detour listed in `warnings`.
+void separateMeetingSegments(std::vector<CutSegment>& segments,
+  std::vector<GeodesicPath>& geodesics, const TraceContext& context,
+  const GeodesicPathFinder& finder, const CutOptions& options, std::vector<std::string>& warnings)
+{
+  const auto meetings = meetingsOf(pointersTo(geodesics), context);
+  if (meetings.empty())
+  {
+    return;
+  }
+  for (const int s :
+    separateSegments(geodesics, meetings, context, segments, finder, options.method))
+  {
+    std::ostringstream message;
+    message << context.meshName << ": " << describeSegment(context.input, segments[s])
+            << " was routed round the paths its geodesic would meet: length " << geodesics[s].length
+            << " instead of " << segments[s].length;
+    warnings.push_back(message.str());
+    segments[s].length = geodesics[s].length;
+  }
+}
+
+/// The geodesics of all segments: those of closed paths, the ones that
+/// would meet others routed round them; then the open paths' routes, which
+/// keep clear of them, or where there is no room, their geodesics with
+/// everything that meets them routed again.
+std::vector<GeodesicPath> traceSegments(std::vector<CutSegment>& segments,
+  const TraceContext& context, const CutOptions& options, std::vector<std::string>& warnings)
+{
+  const GeodesicPathFinder finder(context.mesh, context.topology);
+  std::vector<GeodesicPath> geodesics = traceClosedSegments(segments, context, finder, options);
+  separateMeetingSegments(segments, geodesics, context, finder, options, warnings);
+  if (traceOpenSegments(segments, geodesics, context, finder, options))
+  {
+    separateMeetingSegments(segments, geodesics, context, finder, options, warnings);
+  }
+  requireSeparatePaths(geodesics, segments, context);
   report(options, 0.6);
   return geodesics;
 }

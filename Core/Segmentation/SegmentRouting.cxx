@@ -340,6 +340,21 @@ public:
     return rerouted;
   }
 
+  /// Open segment s traced after the `geodesics` before it: the shortest
+  /// route that keeps off them (see routeAround). It may leave its start
+  /// into any sector between the placed segments there, since only the
+  /// side that holds its tip is open all the way, so it stays in the part
+  /// it opens; none when no route keeps off them.
+  std::optional<GeodesicPath> traceOpen(int s, const std::vector<GeodesicPath>& geodesics) const
+  {
+    Placed placed(segments_.size(), nullptr);
+    for (std::size_t t = 0; t < geodesics.size(); ++t)
+    {
+      placed[t] = &geodesics[t];
+    }
+    return routeAround(s, nullptr, placed);
+  }
+
 private:
   using Placed = std::vector<const GeodesicPath*>;
 
@@ -444,7 +459,7 @@ private:
     {
       const bool meets = meetsPlaced(s, free[s], placed);
       std::optional<GeodesicPath> route =
-        meets ? routeAround(s, free[s], placed) : std::optional<GeodesicPath>{};
+        meets ? routeAround(s, &free[s], placed) : std::optional<GeodesicPath>{};
       trial.rerouted.push_back(route.has_value());
       trial.failures += meets && !route ? 1 : 0;
       trial.routes.push_back(route ? std::move(*route) : free[s]);
@@ -465,7 +480,7 @@ private:
   /// The shortest route that keeps a triangle's gap from the placed
   /// segments, or else one that only does not touch them.
   std::optional<GeodesicPath> routeAround(
-    int s, const GeodesicPath& free, const Placed& placed) const
+    int s, const GeodesicPath* free, const Placed& placed) const
   {
     for (const bool keepGap : {true, false})
     {
@@ -492,9 +507,10 @@ private:
   /// and at other landmarks, and those whose edges placed segments cross;
   /// with keepGap also their neighbours, except round s's own landmarks,
   /// where segments meet; and round those landmarks, the sectors between
-  /// placed segments that s's geodesic does not leave by.
+  /// placed segments that s's geodesic `free` does not leave by (none
+  /// without it).
   std::vector<bool> blockedFor(
-    int s, const GeodesicPath& free, const Placed& placed, bool keepGap) const
+    int s, const GeodesicPath* free, const Placed& placed, bool keepGap) const
   {
     const auto& mesh = context_.mesh;
     const auto& topology = context_.topology;
@@ -545,8 +561,11 @@ private:
     {
       widen(blocked, from, to);
     }
-    blockOtherSectors(s, segments_[s].from, free, placed, blocked);
-    blockOtherSectors(s, segments_[s].to, free, placed, blocked);
+    if (free)
+    {
+      blockOtherSectors(s, segments_[s].from, *free, placed, blocked);
+      blockOtherSectors(s, segments_[s].to, *free, placed, blocked);
+    }
     return blocked;
   }
 
@@ -682,6 +701,13 @@ std::vector<int> separateSegments(std::vector<GeodesicPath>& geodesics,
   const std::vector<CutSegment>& segments, const GeodesicPathFinder& finder, GeodesicMethod method)
 {
   return SegmentRouter(context, segments, finder, method).separate(geodesics, meetings);
+}
+
+std::optional<GeodesicPath> traceOpenSegment(int s, const std::vector<GeodesicPath>& geodesics,
+  const TraceContext& context, const std::vector<CutSegment>& segments,
+  const GeodesicPathFinder& finder, GeodesicMethod method)
+{
+  return SegmentRouter(context, segments, finder, method).traceOpen(s, geodesics);
 }
 
 } // namespace densecorr

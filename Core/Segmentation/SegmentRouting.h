@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ std::vector<Meeting> meetingsOf(
 std::vector<int> separateSegments(std::vector<GeodesicPath>& geodesics,
   const std::vector<Meeting>& meetings, const TraceContext& context,
   const std::vector<CutSegment>& segments, const GeodesicPathFinder& finder, GeodesicMethod method);
+
+/// The route of open-path segment `s` (a slit), traced after segments 0 to
+/// s - 1 (`geodesics`): the shortest that keeps a triangle's gap from them
+/// where there is room, else one that does not touch them, entering no
+/// triangle at another landmark. The closed paths fence it in, so it stays
+/// in the part that holds its tip. None when no such route exists.
+std::optional<GeodesicPath> traceOpenSegment(int s, const std::vector<GeodesicPath>& geodesics,
+  const TraceContext& context, const std::vector<CutSegment>& segments,
+  const GeodesicPathFinder& finder, GeodesicMethod method);
 
 } // namespace densecorr
 

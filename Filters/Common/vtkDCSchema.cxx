@@ -210,7 +210,7 @@ void fillPaths(const std::vector<CutSegment>& segments, vtkPolyData* paths)
   vtkNew<vtkIdTypeArray> uncut;
   uncut->SetName(UncutPointId);
   const auto count = static_cast<Eigen::Index>(segments.size());
-  Indices from(count), to(count);
+  Indices from(count), to(count), openPath(count);
   Eigen::VectorXd length(count);
   for (Eigen::Index s = 0; s < count; ++s)
   {
@@ -225,6 +225,7 @@ void fillPaths(const std::vector<CutSegment>& segments, vtkPolyData* paths)
     from[s] = segment.from;
     to[s] = segment.to;
     length[s] = segment.length;
+    openPath[s] = segment.openPath;
   }
   paths->SetPoints(points);
   paths->SetLines(lines);
@@ -232,6 +233,7 @@ void fillPaths(const std::vector<CutSegment>& segments, vtkPolyData* paths)
   paths->GetCellData()->AddArray(intArray(FromLandmark, from));
   paths->GetCellData()->AddArray(intArray(ToLandmark, to));
   paths->GetCellData()->AddArray(doubleArray(Length, length));
+  paths->GetCellData()->AddArray(intArray(OpenPath, openPath));
   addList(paths->GetFieldData(), ClosedPaths, ClosedPathsOffsets, segments,
     [](const CutSegment& segment) { return segment.paths; });
 }

@@ -59,6 +59,7 @@ inline constexpr char FilledHoleEdges[] = "FilledHoleEdges";
 inline constexpr char FromLandmark[] = "FromLandmark";
 inline constexpr char ToLandmark[] = "ToLandmark";
 inline constexpr char Length[] = "Length";
+inline constexpr char OpenPath[] = "OpenPath";
 inline constexpr char ClosedPaths[] = "ClosedPaths";
 inline constexpr char ClosedPathsOffsets[] = "ClosedPathsOffsets";
 ///@}

@@ -11,6 +11,7 @@
 #include "vtkDCJobReport.h"
 #include "vtkDCSchema.h"
 
+#include "densecorr/AutomaticSlits.h"
 #include "densecorr/MapPair.h"
 #include "densecorr/MarkupsLandmarks.h"
 
@@ -51,6 +52,11 @@ struct vtkDCDenseCorrespondence::Internals
   std::array<vtkNew<vtkPolyData>, 2> Inputs;
   std::array<vtkMTimeType, 2> InputTimes{};
   std::array<std::shared_ptr<const densecorr::LandmarkFile>, 2> CutterLandmarks;
+  /// The automatic slits, and the landmarks and source input they were
+  /// decided for.
+  std::vector<densecorr::AutomaticSlit> Slits;
+  std::shared_ptr<const densecorr::LandmarkFile> SlitFor;
+  vtkMTimeType SlitInputTime = 0;
 
   vtkDCPathCutter* cutter(int side) const
   {
@@ -278,7 +284,6 @@ void vtkDCDenseCorrespondence::ExecuteData(
   for (int side = 0; side < 2; ++side)
   {
     stages.setInput(side, vtkPolyData::GetData(inputVector[side], 0));
-    stages.setLandmarks(side, landmarks);
     vtkDCPathCutter* cutter = stages.cutter(side);
     cutter->SetLandmarkFileName(this->LandmarkFileName);
     cutter->SetGeodesicMethod(this->GeodesicMethod);
@@ -301,6 +306,38 @@ void vtkDCDenseCorrespondence::ExecuteData(
   stages.connectExtractor(this->Refine);
   stages.Extractor->SetOutsideTolerance(this->OutsideTolerance);
   stages.Seconds.fill(0.0);
+  if (!this->AutomaticSlits)
+  {
+    stages.Slits.clear();
+  }
+  this->RunStages(this->AutomaticSlits ? this->WithAutomaticSlits(landmarks) : landmarks);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(stages.Extractor->GetOutput(0));
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(stages.Extractor->GetOutput(1));
+}
+
+void vtkDCDenseCorrespondence::RunStage(int s)
+{
+  Internals& stages = *this->Stages;
+  this->CheckAbortOrThrow();
+  stages.Running = s;
+  stages.stage(s)->SetAbortExecute(0);
+  stages.run(s);
+  if (stages.stage(s)->GetLastUpdateCancelled())
+  {
+    // Aborted through this filter (OnStageProgress): the stage must run
+    // again next time, and nothing after it runs now.
+    stages.stage(s)->Modified();
+    throw densecorr::Cancelled();
+  }
+}
+
+void vtkDCDenseCorrespondence::RunStages(std::shared_ptr<const densecorr::LandmarkFile> landmarks)
+{
+  Internals& stages = *this->Stages;
+  for (int side = 0; side < 2; ++side)
+  {
+    stages.setLandmarks(side, landmarks);
+  }
   // One stage at a time: the flattener's sparse Cholesky already keeps the
   // cores busy (OpenBLAS), and two side by side were measured slower.
   for (int s = 0; s < NUMBER_OF_STAGES; ++s)
@@ -309,21 +346,67 @@ void vtkDCDenseCorrespondence::ExecuteData(
     {
       continue;
     }
-    this->CheckAbortOrThrow();
-    stages.Running = s;
-    stages.stage(s)->SetAbortExecute(0);
-    stages.run(s);
-    if (stages.stage(s)->GetLastUpdateCancelled())
+    this->RunStage(s);
+    const char* error = stages.stage(s)->GetLastError();
+    if (s <= CUT_TARGET && *error && !stages.Slits.empty())
     {
-      // Aborted through this filter (OnStageProgress): the stage must run
-      // again next time, and nothing after it runs now.
-      stages.stage(s)->Modified();
-      throw densecorr::Cancelled();
+      this->Warn(std::string(GetStageName(s)) + ": " +
+        densecorr::slitsLeftOut(*stages.SlitFor, stages.Slits, error));
+      stages.Slits.clear();
+      this->RunStages(stages.SlitFor);
+      return;
     }
     this->RequireSuccess(s);
   }
-  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(stages.Extractor->GetOutput(0));
-  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(stages.Extractor->GetOutput(1));
+}
+
+std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAutomaticSlits(
+  std::shared_ptr<const densecorr::LandmarkFile> landmarks)
+{
+  Internals& stages = *this->Stages;
+  if (!landmarks)
+  {
+    landmarks = std::make_shared<const densecorr::LandmarkFile>(
+      densecorr::readLandmarks(this->LandmarkFileName));
+  }
+  if (!stages.SlitFor || stages.SlitInputTime != stages.InputTimes[0] ||
+    !densecorr::sameSide(*stages.SlitFor, *landmarks, densecorr::Side::Source))
+  {
+    stages.setLandmarks(0, landmarks);
+    for (const int s : {CUT_SOURCE, FLATTEN_SOURCE})
+    {
+      this->RunStage(s);
+      this->RequireSuccess(s);
+    }
+    stages.Slits =
+      densecorr::automaticSlits(densecorr::vtk::schema::readSegmentedMesh(
+                                  stages.FlattenSource->GetOutput(), "the flattened source", true),
+        *landmarks);
+    stages.SlitInputTime = stages.InputTimes[0];
+    const std::string added = densecorr::describeSlits(*landmarks, stages.Slits);
+    if (!added.empty())
+    {
+      this->Warn(std::string(GetStageName(CUT_SOURCE)) + ": " + added);
+    }
+  }
+  stages.SlitFor = landmarks;
+  return stages.Slits.empty() ? landmarks
+                              : std::make_shared<const densecorr::LandmarkFile>(
+                                  densecorr::withSlits(*landmarks, stages.Slits));
+}
+
+std::vector<std::vector<std::string>> vtkDCDenseCorrespondence::GetAutomaticOpenPaths() const
+{
+  std::vector<std::vector<std::string>> paths;
+  for (const auto& slit : this->Stages->Slits)
+  {
+    paths.emplace_back();
+    for (const int landmark : slit.path)
+    {
+      paths.back().push_back(this->Stages->SlitFor->landmarks[landmark].name);
+    }
+  }
+  return paths;
 }
 
 int vtkDCDenseCorrespondence::StageOf(vtkObject* caller) const
@@ -381,6 +464,7 @@ void vtkDCDenseCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GeodesicMethod: "
      << (this->GeodesicMethod == vtkDCPathCutter::SMOOTH ? "smooth" : "edge Dijkstra") << "\n";
   os << indent << "AllowNonDiskParts: " << (this->AllowNonDiskParts ? "on" : "off") << "\n";
+  os << indent << "AutomaticSlits: " << (this->AutomaticSlits ? "on" : "off") << "\n";
   os << indent << "FillHoles: " << (this->FillHoles ? "on" : "off") << "\n";
   os << indent << "Snap: " << this->Snap << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";

@@ -29,6 +29,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 class DENSECORRPIPELINE_EXPORT vtkDCDenseCorrespondence : public vtkDCPairAlgorithm
 {
@@ -95,6 +96,24 @@ public:
   vtkGetMacro(AllowNonDiskParts, bool);
   vtkBooleanMacro(AllowNonDiskParts, bool);
   ///@}
+
+  ///@{
+  /// Cut: add open paths (slits) to the interior landmarks that the source's
+  /// flattening shrinks to nothing, the tips of legs, tails, horns and
+  /// fingers, so that their protrusions flatten as strips instead of
+  /// folding (densecorr::automaticSlits; default on). Decided on the source
+  /// and applied to both sides; GetAutomaticOpenPaths() lists them.
+  vtkSetMacro(AutomaticSlits, bool);
+  vtkGetMacro(AutomaticSlits, bool);
+  vtkBooleanMacro(AutomaticSlits, bool);
+  ///@}
+
+#ifndef __VTK_WRAP__
+  /// The open paths the last update added (AutomaticSlits), each as its
+  /// landmark names from the start to the tip, as a landmark file's
+  /// open_paths lists them.
+  std::vector<std::vector<std::string>> GetAutomaticOpenPaths() const;
+#endif
 
   ///@{
   /// Cut: close the meshes' holes before cutting (default on).
@@ -241,6 +260,16 @@ private:
   /// The landmarks of inputs 2 and 3 paired, else those of SetLandmarks(),
   /// else none (the cutters read LandmarkFileName).
   std::shared_ptr<const densecorr::LandmarkFile> LandmarksOf(vtkInformationVector** inputVector);
+  /// `landmarks` (nullptr: LandmarkFileName's) with the automatic slits
+  /// that the source, cut and flattened with them, asks for; the source's
+  /// stages run for it unless its input and landmarks are as last time.
+  std::shared_ptr<const densecorr::LandmarkFile> WithAutomaticSlits(
+    std::shared_ptr<const densecorr::LandmarkFile> landmarks);
+  /// Runs stage s; throws densecorr::Cancelled when it was aborted.
+  void RunStage(int s);
+  /// Runs every stage in order, cut with `landmarks`; where a cut fails with
+  /// automatic slits, again without them.
+  void RunStages(std::shared_ptr<const densecorr::LandmarkFile> landmarks);
 #endif
   /// Throws the stage's error, named after it, if its last update failed.
   void RequireSuccess(int stage);
@@ -255,6 +284,7 @@ private:
 #endif
   int GeodesicMethod = vtkDCPathCutter::SMOOTH;
   bool AllowNonDiskParts = false;
+  bool AutomaticSlits = true;
   bool FillHoles = true;
   double Snap = 1e-3;
   int MaximumIterations = 20;

@@ -89,6 +89,7 @@ class StageOptionsTest(ScratchTest):
         output = self.path("map")
         result = map_spheres(output, "--geodesic-method", "edge-dijkstra",
                              "--allow-non-disk-parts", "--no-fill-holes", "--snap", "0.05",
+                             "--no-automatic-slits",
                              "--maximum-iterations", "0", "--minimum-angle", "5",
                              "--maximum-angle", "170", "--reference", "source",
                              "--maximum-steps", "777", "--refine",
@@ -100,7 +101,7 @@ class StageOptionsTest(ScratchTest):
             report = json.load(f)
         self.assertEqual(report["parameters"], {
             "geodesic_method": "edge-dijkstra", "allow_non_disk_parts": True,
-            "fill_holes": False, "snap": 0.05, "maximum_iterations": 0, "minimum_angle": 5.0,
+            "automatic_slits": False, "fill_holes": False, "snap": 0.05, "maximum_iterations": 0, "minimum_angle": 5.0,
             "maximum_angle": 170.0, "reference": "source", "maximum_steps": 777,
             "refine": True, "refinement_maximum_iterations": 7,
             "refinement_relative_decrease": 0.25, "outside_tolerance": 0.5})
@@ -124,7 +125,8 @@ class StageOptionsTest(ScratchTest):
         with open(os.path.join(output, "report.json")) as f:
             report = json.load(f)
         self.assertEqual(report["parameters"], {
-            "geodesic_method": "smooth", "allow_non_disk_parts": False, "fill_holes": True,
+            "geodesic_method": "smooth", "allow_non_disk_parts": False,
+            "automatic_slits": True, "fill_holes": True,
             "snap": 0.001, "maximum_iterations": 20, "minimum_angle": 1.0,
             "maximum_angle": 179.0, "reference": "lower-distortion", "maximum_steps": 2000,
             "refine": False, "refinement_maximum_iterations": 20,

@@ -86,7 +86,7 @@ for g in range(sm.GetNumberOfPropertyGroups()):
     groups[group.GetXMLLabel()] = [sm.GetPropertyName(group.GetProperty(p))
                                    for p in range(group.GetNumberOfProperties())]
 check(groups == {
-    "Cut": ["GeodesicMethod", "FillHoles", "AllowNonDiskParts", "Snap"],
+    "Cut": ["GeodesicMethod", "FillHoles", "AutomaticSlits", "AllowNonDiskParts", "Snap"],
     "Flatten": ["MaximumIterations", "MinimumAngle", "MaximumAngle"],
     "Align": ["Reference", "MaximumSteps"],
     "Refine": ["Refine", "RefinementMaximumIterations", "RefinementRelativeDecrease"],
@@ -99,7 +99,7 @@ for name in ("AllowNonDiskParts", "Snap", "MaximumIterations", "MinimumAngle", "
              "OutsideTolerance"):
     check(sm.GetProperty(name).GetPanelVisibility() == "advanced",
           "composite %s is not advanced" % name)
-for name in ("GeodesicMethod", "FillHoles", "Reference", "Refine"):
+for name in ("GeodesicMethod", "FillHoles", "AutomaticSlits", "Reference", "Refine"):
     check(sm.GetProperty(name).GetPanelVisibility() != "advanced",
           "composite %s is advanced" % name)
 from vtkmodules.vtkCommonCore import VTK_DOUBLE_MAX  # noqa: E402
@@ -112,6 +112,7 @@ job.LandmarkFileName = LANDMARKS
 job.GeodesicMethod = "Edge Dijkstra"
 job.AllowNonDiskParts = 1
 job.FillHoles = 0
+job.AutomaticSlits = 0
 job.Snap = 0.05
 job.MaximumIterations = 0
 job.MinimumAngle = 5
@@ -125,6 +126,7 @@ job.OutsideTolerance = 0.5
 job.UpdatePipeline()
 composite = job.GetClientSideObject()
 check(composite.GetLastError() == "", "the map failed: %s" % composite.GetLastError())
+check(not composite.GetAutomaticSlits(), "AutomaticSlits did not reach the composite")
 stages = {
     "GetGeodesicMethod": (0, (0, 1)), "GetAllowNonDiskParts": (True, (0, 1)),
     "GetFillHoles": (False, (0, 1)), "GetSnap": (0.05, (0, 1)),

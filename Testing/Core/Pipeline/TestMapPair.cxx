@@ -171,3 +171,31 @@ TEST(MapPair, AnErrorNamesItsStage)
 }
 
 } // namespace
+
+namespace
+{
+int cageFolds(const MapResult& result)
+{
+  return static_cast<int>(result.cages.table.flipped.sum());
+}
+
+TEST(MapPair, SlitsToTheFingersAndToesLeaveTheCageNoFold)
+{
+  // CGAL's man against Homer, the loop round wrists and ankles: hands and
+  // feet inside one part. Without slits the cage folds there; with the
+  // automatic slits (the default) to the fingertips and toes, nothing folds.
+  const auto source = dt::cgalMesh("man");
+  const auto target = dt::cgalMesh("homer");
+  const auto file = readLandmarks(dt::testingDataPath("man_homer_wrists_fingers.landmarks.json"));
+  MapOptions without;
+  without.automaticSlits = false;
+  const MapResult unslit = mapPair(source, target, file, without);
+  EXPECT_GT(cageFolds(unslit), 0);
+  const MapResult slit = mapPair(source, target, file);
+  EXPECT_EQ(slit.automaticSlits.size(), 4u);
+  EXPECT_EQ(cageFolds(slit), 0);
+  // The man's part with the hands and feet stretches far less.
+  const auto& l2 = slit.source.segmentation.mesh.partStretchL2;
+  EXPECT_LT(l2.maxCoeff(), 0.1 * unslit.source.segmentation.mesh.partStretchL2.maxCoeff());
+}
+} // namespace

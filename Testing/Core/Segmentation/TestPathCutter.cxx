@@ -4,9 +4,11 @@
 #include "densecorr/HalfedgeTopology.h"
 #include "densecorr/Landmarks.h"
 #include "densecorr/PathCutter.h"
+#include "densecorr/SegmentedMesh.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 namespace
@@ -611,6 +613,81 @@ TEST(PathCutter, LoopThroughTheFourHoovesCutsCowAndBullAlike)
       EXPECT_TRUE(part.isDisk());
     }
     expectReroutedApart(mesh, cut, file, 1.2);
+  }
+}
+
+/// The landmarks round the boundary of the part that holds `landmark`, in
+/// loop order.
+std::vector<int> boundaryLandmarksOfPart(const CutResult& cut, int landmark)
+{
+  int part = -1;
+  for (int f = 0; f < cut.mesh.triangleCount() && part < 0; ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      part =
+        cut.landmarkOfPoint[cut.mesh.triangles(f, k)] == landmark ? cut.partOfTriangle[f] : part;
+    }
+  }
+  std::vector<int> rows;
+  for (int f = 0; f < cut.mesh.triangleCount(); ++f)
+  {
+    if (cut.partOfTriangle[f] == part)
+    {
+      rows.push_back(f);
+    }
+  }
+  const PartIndex index = indexPart(cut.mesh.triangles, cut.mesh.vertexCount(), rows);
+  const HalfedgeTopology topology(index.triangles, static_cast<int>(index.globalPoint.size()));
+  int start = -1;
+  for (int h = 0; h < topology.halfedgeCount() && start < 0; ++h)
+  {
+    start = topology.isBoundary(h) ? h : -1;
+  }
+  std::vector<int> landmarks;
+  int h = start;
+  do
+  {
+    const int l = cut.landmarkOfPoint[index.globalPoint[topology.tail(h)]];
+    if (l >= 0)
+    {
+      landmarks.push_back(l);
+    }
+    h = topology.outgoing(topology.head(h));
+  } while (h != start);
+  return landmarks;
+}
+
+TEST(PathCutter, AnOpenPathToTheTailOpensItsPartWithoutDividingIt)
+{
+  // The hooves on the loop, the tail inside: a slit from a hind hoof to the
+  // tail's tip. The part stays one disk, its boundary running up one side of
+  // the slit and back down the other: the hoof twice, the tip once.
+  auto file = readLandmarks(dt::testingDataPath("cow_bull_hooves.landmarks.json"));
+  const int hoof = file.indexOf("hind_b");
+  const int tail = file.indexOf("tail");
+  file.openPaths = {{hoof, tail}};
+  for (const auto side : {Side::Source, Side::Target})
+  {
+    const std::string name = side == Side::Source ? "cow" : "bull";
+    SCOPED_TRACE(name);
+    const auto mesh = dt::cgalMesh(name);
+    const auto cut = cutAlongPaths(mesh, makeCutInput(file, side, mesh, name), {}, name);
+    expectConsistentCut(mesh, cut);
+    ASSERT_EQ(cut.parts.size(), 2u);
+    for (const auto& part : cut.parts)
+    {
+      EXPECT_TRUE(part.isDisk());
+    }
+    ASSERT_EQ(cut.segments.back().openPath, 0);
+    const auto around = boundaryLandmarksOfPart(cut, tail);
+    EXPECT_EQ(std::count(around.begin(), around.end(), tail), 1);
+    EXPECT_EQ(std::count(around.begin(), around.end(), hoof), 2);
+    // Up the slit and straight back down it.
+    const auto at = std::find(around.begin(), around.end(), tail) - around.begin();
+    const auto n = static_cast<long>(around.size());
+    EXPECT_EQ(around[(at + 1) % n], hoof);
+    EXPECT_EQ(around[(at + n - 1) % n], hoof);
   }
 }
 

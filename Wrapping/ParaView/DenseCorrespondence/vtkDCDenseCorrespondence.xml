@@ -83,6 +83,16 @@
           closed paths, all but the longest when it has none. The map is kept off the patches.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="AutomaticSlits" command="SetAutomaticSlits" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Cut open paths (slits) to the interior landmarks that the source's flattening shrinks to
+          nothing, such as the tips of legs, tails, horns and fingers inside a part, so that their
+          protrusions flatten as strips instead of folding. Decided once on the source, applied to
+          both meshes, named in a warning and listed in the report's automatic_open_paths, which
+          can be copied into the landmark file's open_paths.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="AllowNonDiskParts" command="SetAllowNonDiskParts" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
@@ -171,6 +181,7 @@
       <PropertyGroup label="Cut">
         <Property name="GeodesicMethod"/>
         <Property name="FillHoles"/>
+        <Property name="AutomaticSlits"/>
         <Property name="AllowNonDiskParts"/>
         <Property name="Snap"/>
       </PropertyGroup>

@@ -2,6 +2,7 @@
 #ifndef densecorr_MapPair_h
 #define densecorr_MapPair_h
 
+#include "densecorr/AutomaticSlits.h"
 #include "densecorr/CorrespondenceMap.h"
 #include "densecorr/DeformByCages.h"
 #include "densecorr/FlattenParts.h"
@@ -54,6 +55,12 @@ struct MapOptions
 {
   /// Stage 1, both sides (its progress is ignored: see `progress`).
   SegmentOptions cut;
+  /// Stage 1: whether to add slits to the interior landmarks that the
+  /// source's flattening shrinks to nothing (automaticSlits), and the rule.
+  /// The source is then cut and flattened once more with them, and the
+  /// target cut with them.
+  bool automaticSlits = true;
+  SlitOptions slits;
   /// Stage 2, both sides.
   ABFOptions flatten;
   /// Stage 3.
@@ -93,6 +100,8 @@ struct MapResult
 {
   MappedSide source;
   MappedSide target;
+  /// The open paths automaticSlits added, after the landmark file's own.
+  std::vector<AutomaticSlit> automaticSlits;
   PartPairing pairing;
   TransferBoundariesResult boundaryTransfer;
   DeformByCagesResult cages;
@@ -104,7 +113,8 @@ struct MapResult
 };
 
 /// The whole job without VTK (stages 1-5, docs/ARCHITECTURE.md): cuts both
-/// meshes along the closed paths of `landmarks`, flattens every part,
+/// meshes along the closed and open paths of `landmarks` (and the automatic
+/// slits), flattens every part,
 /// aligns each pair (boundary transfer, then cage deformation) and reads the
 /// dense correspondence off the aligned flattenings, both ways. Names for
 /// messages: "source mesh" and "target mesh". Throws densecorr::Error naming

@@ -49,13 +49,15 @@ struct CutOptions
 };
 
 /// One segment of the cut: the geodesic between two consecutive landmarks of
-/// one or more closed paths.
+/// one or more closed paths, or of one open path.
 struct CutSegment
 {
   int from = -1;
   int to = -1;
   /// The closed paths that contain this segment (in either direction).
   std::vector<int> paths;
+  /// The open path it belongs to, or -1 (then `paths` is not empty).
+  int openPath = -1;
   /// 3-D length of the geodesic.
   double length = 0.0;
   /// The geodesic's points, #P by 3, from `from` to `to`.

@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "densecorr/AutomaticSlits.h"
+
+#include "densecorr/GeodesicPath.h"
+#include "densecorr/Geometry.h"
+#include "densecorr/HalfedgeTopology.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace densecorr
+{
+
+namespace
+{
+/// One part of the flattened mesh, as the rule looks at it.
+struct SlitPart
+{
+  TriangleMesh mesh;
+  /// Local vertex of each landmark with a point in the part: those on its
+  /// boundary, and the interior ones with their area scale.
+  std::map<int, int> boundaryLandmarks;
+  std::map<int, int> interiorLandmarks;
+  std::map<int, double> areaScale;
+  std::unique_ptr<GeodesicPathFinder> finder;
+
+  double distance(int from, int to) const
+  {
+    return finder->find(from, to, GeodesicMethod::Smooth).length;
+  }
+};
+
+double triangleArea3(const TriangleMesh& mesh, int f)
+{
+  const Eigen::RowVector3d a = mesh.points.row(mesh.triangles(f, 0));
+  return 0.5 *
+    (mesh.points.row(mesh.triangles(f, 1)) - a)
+      .cross(mesh.points.row(mesh.triangles(f, 2)) - a)
+      .norm();
+}
+
+/// The planar over 3-D area of the triangles round each interior landmark,
+/// over the same ratio for the whole part.
+void measureAreaScales(const Points2& uv, SlitPart& part)
+{
+  const TriangleMesh& mesh = part.mesh;
+  std::vector<double> planar(mesh.vertexCount(), 0.0);
+  std::vector<double> surface(mesh.vertexCount(), 0.0);
+  double planarTotal = 0.0;
+  double surfaceTotal = 0.0;
+  for (int f = 0; f < mesh.triangleCount(); ++f)
+  {
+    const double flat = std::abs(signedArea(mesh.triangles, uv, f));
+    const double area = triangleArea3(mesh, f);
+    planarTotal += flat;
+    surfaceTotal += area;
+    for (int k = 0; k < 3; ++k)
+    {
+      planar[mesh.triangles(f, k)] += flat;
+      surface[mesh.triangles(f, k)] += area;
+    }
+  }
+  const double mean = surfaceTotal > 0.0 ? planarTotal / surfaceTotal : 1.0;
+  for (const auto& [landmark, v] : part.interiorLandmarks)
+  {
+    const double scale = surface[v] > 0.0 && mean > 0.0 ? planar[v] / surface[v] / mean : 0.0;
+    part.areaScale[landmark] = std::isfinite(scale) ? scale : 0.0;
+  }
+}
+
+SlitPart slitPart(const SegmentedMesh& flattened, const PartIndex& index)
+{
+  SlitPart part;
+  part.mesh.points = index.gather(flattened.position);
+  part.mesh.triangles = index.triangles;
+  const HalfedgeTopology topology(part.mesh.triangles, part.mesh.vertexCount());
+  for (int v = 0; v < part.mesh.vertexCount(); ++v)
+  {
+    const int landmark = flattened.landmarkOfPoint[index.globalPoint[v]];
+    if (landmark >= 0)
+    {
+      (topology.isBoundaryVertex(v) ? part.boundaryLandmarks : part.interiorLandmarks)[landmark] =
+        v;
+    }
+  }
+  measureAreaScales(index.gather(flattened.planar), part);
+  return part;
+}
+
+struct Candidate
+{
+  double areaScale;
+  int landmark;
+  int part;
+  bool operator<(const Candidate& other) const
+  {
+    return std::make_pair(areaScale, landmark) < std::make_pair(other.areaScale, other.landmark);
+  }
+};
+
+/// The landmark the slit to `tip` starts at: the closest of `starts`.
+int closestStart(const SlitPart& part, int tip, const std::map<int, int>& starts)
+{
+  int best = -1;
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& [landmark, v] : starts)
+  {
+    const double d = part.distance(part.interiorLandmarks.at(tip), v);
+    if (d < shortest)
+    {
+      shortest = d;
+      best = landmark;
+    }
+  }
+  return best;
+}
+
+/// The slit from `start` to `tip` through the free interior landmarks that
+/// lie along the way, nearest the start first.
+std::vector<int> slitPath(const SlitPart& part, int start, int tip,
+  const std::map<int, int>& starts, const std::vector<bool>& onPath, double tolerance)
+{
+  const int s = starts.at(start);
+  const int t = part.interiorLandmarks.at(tip);
+  const double direct = part.distance(t, s);
+  const auto point = [&](int v) -> Eigen::Vector3d { return part.mesh.points.row(v); };
+  std::vector<std::pair<double, int>> along;
+  for (const auto& [landmark, v] : part.interiorLandmarks)
+  {
+    if (landmark == tip || onPath[landmark] ||
+      (point(v) - point(s)).norm() + (point(v) - point(t)).norm() > (1.0 + tolerance) * direct)
+    {
+      continue;
+    }
+    const double fromStart = part.distance(s, v);
+    if (fromStart + part.distance(v, t) <= (1.0 + tolerance) * direct)
+    {
+      along.emplace_back(fromStart, landmark);
+    }
+  }
+  std::sort(along.begin(), along.end());
+  std::vector<int> path{start};
+  for (const auto& entry : along)
+  {
+    path.push_back(entry.second);
+  }
+  path.push_back(tip);
+  return path;
+}
+} // namespace
+
+std::vector<AutomaticSlit> automaticSlits(
+  const SegmentedMesh& flattened, const LandmarkFile& landmarks, const SlitOptions& options)
+{
+  const auto indices = indexParts(flattened, "the flattened mesh");
+  std::vector<SlitPart> parts;
+  std::vector<Candidate> candidates;
+  for (const auto& index : indices)
+  {
+    parts.push_back(slitPart(flattened, index));
+    for (const auto& [landmark, scale] : parts.back().areaScale)
+    {
+      if (scale < options.areaScale)
+      {
+        candidates.push_back({scale, landmark, static_cast<int>(parts.size()) - 1});
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  std::vector<bool> onPath = landmarks.boundaryLandmarks();
+  std::vector<AutomaticSlit> slits;
+  for (const Candidate& candidate : candidates)
+  {
+    SlitPart& part = parts[candidate.part];
+    if (onPath[candidate.landmark] || part.boundaryLandmarks.empty())
+    {
+      continue;
+    }
+    if (!part.finder)
+    {
+      const HalfedgeTopology topology(part.mesh.triangles, part.mesh.vertexCount());
+      part.finder = std::make_unique<GeodesicPathFinder>(part.mesh, topology);
+    }
+    // Starts: the part's boundary landmarks and those of its slits so far.
+    std::map<int, int> starts = part.boundaryLandmarks;
+    for (const AutomaticSlit& slit : slits)
+    {
+      for (const int landmark : slit.path)
+      {
+        const auto inside = part.interiorLandmarks.find(landmark);
+        if (inside != part.interiorLandmarks.end())
+        {
+          starts.insert(*inside);
+        }
+      }
+    }
+    const int start = closestStart(part, candidate.landmark, starts);
+    AutomaticSlit slit{
+      slitPath(part, start, candidate.landmark, starts, onPath, options.alongTolerance),
+      candidate.areaScale};
+    for (const int landmark : slit.path)
+    {
+      onPath[landmark] = true;
+    }
+    slits.push_back(std::move(slit));
+  }
+  return slits;
+}
+
+LandmarkFile withSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits)
+{
+  LandmarkFile result = landmarks;
+  for (const AutomaticSlit& slit : slits)
+  {
+    result.openPaths.push_back(slit.path);
+  }
+  return result;
+}
+
+namespace
+{
+/// The slits' landmark names, "'a' 'b'; 'c' 'd'".
+std::string slitNames(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits)
+{
+  std::ostringstream text;
+  for (std::size_t s = 0; s < slits.size(); ++s)
+  {
+    text << (s ? "; " : "");
+    for (std::size_t k = 0; k < slits[s].path.size(); ++k)
+    {
+      text << (k ? " '" : "'") << landmarks.landmarks[slits[s].path[k]].name << "'";
+    }
+    text << " (area scale " << slits[s].tipAreaScale << ")";
+  }
+  return text.str();
+}
+} // namespace
+
+std::string describeSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits)
+{
+  if (slits.empty())
+  {
+    return {};
+  }
+  return "added " + std::to_string(slits.size()) + " open path" + (slits.size() == 1 ? "" : "s") +
+    " (slits) to landmarks that their parts' flattening shrinks to nothing, so that the " +
+    "protrusions they end flatten as strips: " + slitNames(landmarks, slits) +
+    ". Copy them into the landmark file's open_paths to keep them, or turn automatic slits off";
+}
+
+std::string slitsLeftOut(
+  const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits, const std::string& why)
+{
+  return "left out the automatic slits " + slitNames(landmarks, slits) +
+    ", which could not be cut: " + why;
+}
+
+} // namespace densecorr

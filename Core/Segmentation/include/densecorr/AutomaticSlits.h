@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef densecorr_AutomaticSlits_h
+#define densecorr_AutomaticSlits_h
+
+#include "densecorr/Landmarks.h"
+#include "densecorr/SegmentedMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace densecorr
+{
+
+struct SlitOptions
+{
+  /// An interior landmark whose flattening shrinks the area round it below
+  /// this fraction of its part's mean gets a slit. A protrusion shrinks
+  /// exponentially along its length in any angle-preserving flattening, so
+  /// the area scale at its tip falls by orders of magnitude where the cage
+  /// folds (1e-10 at the cow's tail, 1e-24 at the bull's horns) and stays
+  /// within one or two of 1 elsewhere (docs/METHOD.md, stage 1).
+  double areaScale = 1e-3;
+  /// An interior landmark lies along the way from the slit's start to its
+  /// tip when going through it is at most this fraction longer.
+  double alongTolerance = 0.1;
+};
+
+/// A slit that automaticSlits() adds, and why.
+struct AutomaticSlit
+{
+  /// Landmark indices from the start (on a cut) to the tip: an open path.
+  std::vector<int> path;
+  /// The area scale at the tip in the flattening it was decided on.
+  double tipAreaScale = 1.0;
+};
+
+/// The open paths (slits) that keep the protrusions of `flattened` (one
+/// side, cut and flattened: stages 1 and 2) from shrinking to nothing: for
+/// every interior landmark whose flattening shrinks the area round it below
+/// options.areaScale, most shrunk first, a path to it from the landmark on
+/// its part's boundary (or on a slit added before, in the same part) that
+/// is geodesically closest inside the part, through the part's interior
+/// landmarks that lie along the way. The rule depends on the surface, not
+/// on its tessellation, so the same landmark paths serve the other side.
+/// Landmark indices are those of `landmarks`, which `flattened` was cut with.
+std::vector<AutomaticSlit> automaticSlits(
+  const SegmentedMesh& flattened, const LandmarkFile& landmarks, const SlitOptions& options = {});
+
+/// `landmarks` with `slits` appended to its open paths.
+LandmarkFile withSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits);
+
+/// The warning that says which slits were added, naming the landmarks, or
+/// empty for none.
+std::string describeSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits);
+
+/// The warning that says the slits were left out because a mesh could not
+/// be cut with them (`why`), naming the landmarks.
+std::string slitsLeftOut(
+  const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits, const std::string& why);
+
+} // namespace densecorr
+
+#endif

@@ -71,10 +71,15 @@ public:
     }
   }
 
+  /// Adds `texts` (but empty ones) to the job's warnings.
   void warn(MapStage stage, const std::vector<std::string>& texts)
   {
     for (const auto& text : texts)
     {
+      if (text.empty())
+      {
+        continue;
+      }
       this->Result.warnings.push_back({stage, text});
     }
   }
@@ -108,48 +113,118 @@ std::function<void(double)> share(
   return [&progress, from, to](double fraction) { progress(from + (to - from) * fraction); };
 }
 
-/// Stage 1 of the source as it was before the slits, kept in case the
-/// other side cannot be cut with them.
-struct UnslitSource
+/// Stage 1 of both sides with the automatic slits (MapOptions::
+/// automaticSlits): the slits that the source's flattening asks for, those
+/// that either side cannot be cut with left out.
+class SlitCutter
 {
-  Segmentation segmentation;
-  FlattenedParts flattening;
-};
+public:
+  SlitCutter(const TriangleMesh& source, const TriangleMesh& target, const LandmarkFile& landmarks,
+    const MapOptions& options, MapResult& result)
+    : Source(source)
+    , Target(target)
+    , Landmarks(landmarks)
+    , Options(options)
+    , Result(result)
+  {
+  }
 
-/// Stage 1 of the source with the automatic slits: the source cut with the
-/// slits its flattening asks for (`slits`), which `landmarks` gains for
-/// both sides. `unslit` keeps the cut and flattening they were decided on,
-/// which stage 2 then need not make again where none is needed. Slits that
-/// cannot be cut are left out, and `warnings` says why.
-Segmentation cutSourceWithSlits(const TriangleMesh& mesh, const MapOptions& options,
-  const std::function<void(double)>& progress, LandmarkFile& landmarks,
-  std::vector<AutomaticSlit>& slits, std::optional<UnslitSource>& unslit,
-  std::vector<std::string>& warnings)
-{
-  unslit.emplace();
-  unslit->segmentation = cut(mesh, landmarks, Side::Source, options.cut, share(progress, 0.0, 0.2));
-  unslit->flattening =
-    flatten(unslit->segmentation.mesh, options.flatten, share(progress, 0.2, 0.9));
-  slits = automaticSlits(unslit->segmentation.mesh, landmarks, options.slits);
-  if (slits.empty())
+  /// The source cut with the slits that its flattening with the file's own
+  /// paths asks for, or without, where they cannot be cut.
+  Segmentation cutSource(const std::function<void(double)>& progress)
   {
-    return unslit->segmentation;
+    if (!this->Options.automaticSlits)
+    {
+      return this->cut(Side::Source, this->Landmarks, progress);
+    }
+    this->Unslit = this->cut(Side::Source, this->Landmarks, share(progress, 0.0, 0.2));
+    this->Flattening =
+      flatten(this->Unslit.mesh, this->Options.flatten, share(progress, 0.2, 0.9));
+    this->Planned = automaticSlits(this->Unslit.mesh, this->Landmarks, this->Options.slits);
+    try
+    {
+      Segmentation slit = this->Planned.empty()
+        ? this->Unslit
+        : this->cut(Side::Source, withSlits(this->Landmarks, this->Planned), share(progress, 0.9, 1.0));
+      this->Result.automaticSlits = this->Planned;
+      return slit;
+    }
+    catch (const Error&)
+    {
+      this->Failed = true;
+      return this->Unslit;
+    }
   }
-  try
+
+  /// The target cut with the source's slits; where a side cannot be cut
+  /// with them all, both sides are cut again with those they can be.
+  Segmentation cutTarget(const std::function<void(double)>& progress)
   {
-    Segmentation slit =
-      cut(mesh, withSlits(landmarks, slits), Side::Source, options.cut, share(progress, 0.9, 1.0));
-    landmarks = withSlits(landmarks, slits);
-    warnings.push_back(describeSlits(landmarks, slits));
-    return slit;
+    auto& slits = this->Result.automaticSlits;
+    if (!this->Failed)
+    {
+      try
+      {
+        return this->cut(Side::Target, withSlits(this->Landmarks, slits), progress);
+      }
+      catch (const Error&)
+      {
+        if (slits.empty())
+        {
+          throw;
+        }
+      }
+    }
+    const auto cutBoth = [this](const LandmarkFile& file)
+    {
+      this->cut(Side::Source, file, {});
+      this->cut(Side::Target, file, {});
+    };
+    slits = slitsThatCut(this->Landmarks, this->Planned, cutBoth, this->Warnings);
+    const LandmarkFile file = withSlits(this->Landmarks, slits);
+    this->Result.source.segmentation =
+      slits.empty() ? this->Unslit : this->cut(Side::Source, file, {});
+    return this->cut(Side::Target, file, progress);
   }
-  catch (const Error& error)
+
+  /// The source's flattening with the file's own paths, where it is that
+  /// of the cut that the job goes on with.
+  std::optional<FlattenedParts> reusableFlattening()
   {
-    warnings.push_back(slitsLeftOut(landmarks, slits, error.what()));
-    slits.clear();
-    return unslit->segmentation;
+    if (!this->Options.automaticSlits || !this->Result.automaticSlits.empty())
+    {
+      return std::nullopt;
+    }
+    return std::move(this->Flattening);
   }
-}
+
+  /// The slits added, and those left out.
+  std::vector<std::string> warnings() const
+  {
+    std::vector<std::string> texts{describeSlits(this->Landmarks, this->Result.automaticSlits)};
+    texts.insert(texts.end(), this->Warnings.begin(), this->Warnings.end());
+    return texts;
+  }
+
+private:
+  Segmentation cut(
+    Side side, const LandmarkFile& file, const std::function<void(double)>& progress) const
+  {
+    return densecorr::cut(side == Side::Source ? this->Source : this->Target, file, side,
+      this->Options.cut, progress);
+  }
+
+  const TriangleMesh& Source;
+  const TriangleMesh& Target;
+  const LandmarkFile& Landmarks;
+  const MapOptions& Options;
+  MapResult& Result;
+  Segmentation Unslit;
+  FlattenedParts Flattening;
+  std::vector<AutomaticSlit> Planned;
+  bool Failed = false;
+  std::vector<std::string> Warnings;
+};
 
 CorrespondenceOptions extractionOptions(double outsideTolerance,
   const std::vector<std::string>& landmarkNames, const std::function<void(double)>& progress)
@@ -169,45 +244,19 @@ MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
   StageRunner stages(options.progress, result);
   SegmentedMesh& from = result.source.segmentation.mesh;
   SegmentedMesh& to = result.target.segmentation.mesh;
-  LandmarkFile cutWith = landmarks;
-  std::optional<UnslitSource> unslit;
-  std::vector<std::string> slitWarnings;
-  result.source.segmentation = stages.run(MapStage::CutSource,
-    [&](const auto& progress)
-    {
-      return options.automaticSlits ? cutSourceWithSlits(source, options, progress, cutWith,
-                                        result.automaticSlits, unslit, slitWarnings)
-                                    : cut(source, cutWith, Side::Source, options.cut, progress);
-    });
+  SlitCutter cutter(source, target, landmarks, options, result);
+  result.source.segmentation = stages.run(
+    MapStage::CutSource, [&](const auto& progress) { return cutter.cutSource(progress); });
+  result.target.segmentation = stages.run(
+    MapStage::CutTarget, [&](const auto& progress) { return cutter.cutTarget(progress); });
   stages.warn(MapStage::CutSource, result.source.segmentation.warnings);
-  stages.warn(MapStage::CutSource, slitWarnings);
-  result.target.segmentation = stages.run(MapStage::CutTarget,
-    [&](const auto& progress)
-    {
-      try
-      {
-        return cut(target, cutWith, Side::Target, options.cut, progress);
-      }
-      catch (const Error& error)
-      {
-        if (result.automaticSlits.empty())
-        {
-          throw;
-        }
-        result.warnings.push_back(
-          {MapStage::CutTarget, slitsLeftOut(landmarks, result.automaticSlits, error.what())});
-        result.automaticSlits.clear();
-        cutWith = landmarks;
-        result.source.segmentation = unslit->segmentation;
-        return cut(target, cutWith, Side::Target, options.cut, progress);
-      }
-    });
+  stages.warn(MapStage::CutSource, cutter.warnings());
   stages.warn(MapStage::CutTarget, result.target.segmentation.warnings);
   result.source.flattening = stages.run(MapStage::FlattenSource,
     [&](const auto& progress)
     {
-      return unslit && result.automaticSlits.empty() ? std::move(unslit->flattening)
-                                                     : flatten(from, options.flatten, progress);
+      auto reused = cutter.reusableFlattening();
+      return reused ? std::move(*reused) : flatten(from, options.flatten, progress);
     });
   stages.warn(MapStage::FlattenSource, result.source.flattening.warnings);
   result.target.flattening = stages.run(MapStage::FlattenTarget,

@@ -254,11 +254,26 @@ std::string describeSlits(const LandmarkFile& landmarks, const std::vector<Autom
     ". Copy them into the landmark file's open_paths to keep them, or turn automatic slits off";
 }
 
-std::string slitsLeftOut(
-  const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits, const std::string& why)
+std::vector<AutomaticSlit> slitsThatCut(const LandmarkFile& landmarks,
+  const std::vector<AutomaticSlit>& planned,
+  const std::function<void(const LandmarkFile&)>& cutBoth, std::vector<std::string>& warnings)
 {
-  return "left out the automatic slits " + slitNames(landmarks, slits) +
-    ", which could not be cut: " + why;
+  std::vector<AutomaticSlit> kept;
+  for (const AutomaticSlit& slit : planned)
+  {
+    kept.push_back(slit);
+    try
+    {
+      cutBoth(withSlits(landmarks, kept));
+    }
+    catch (const Error& error)
+    {
+      kept.pop_back();
+      warnings.push_back("left out the automatic slit " + slitNames(landmarks, {slit}) +
+        ", which could not be cut: " + error.what());
+    }
+  }
+  return kept;
 }
 
 } // namespace densecorr

@@ -52,8 +52,9 @@ struct vtkDCDenseCorrespondence::Internals
   std::array<vtkNew<vtkPolyData>, 2> Inputs;
   std::array<vtkMTimeType, 2> InputTimes{};
   std::array<std::shared_ptr<const densecorr::LandmarkFile>, 2> CutterLandmarks;
-  /// The automatic slits, and the landmarks and source input they were
-  /// decided for.
+  /// The automatic slits the source asks for, those both sides are cut
+  /// with, and the landmarks and source input they were decided for.
+  std::vector<densecorr::AutomaticSlit> Planned;
   std::vector<densecorr::AutomaticSlit> Slits;
   std::shared_ptr<const densecorr::LandmarkFile> SlitFor;
   vtkMTimeType SlitInputTime = 0;
@@ -347,16 +348,46 @@ void vtkDCDenseCorrespondence::RunStages(std::shared_ptr<const densecorr::Landma
       continue;
     }
     this->RunStage(s);
-    const char* error = stages.stage(s)->GetLastError();
-    if (s <= CUT_TARGET && *error && !stages.Slits.empty())
+    if (s <= CUT_TARGET && *stages.stage(s)->GetLastError() && !stages.Slits.empty())
     {
-      this->Warn(std::string(GetStageName(s)) + ": " +
-        densecorr::slitsLeftOut(*stages.SlitFor, stages.Slits, error));
-      stages.Slits.clear();
-      this->RunStages(stages.SlitFor);
+      this->KeepSlitsThatCut();
+      this->RunStages(stages.Slits.empty()
+          ? stages.SlitFor
+          : std::make_shared<const densecorr::LandmarkFile>(
+              densecorr::withSlits(*stages.SlitFor, stages.Slits)));
       return;
     }
     this->RequireSuccess(s);
+    if (s == CUT_TARGET && !stages.Slits.empty())
+    {
+      this->Warn(std::string(GetStageName(CUT_SOURCE)) + ": " +
+        densecorr::describeSlits(*stages.SlitFor, stages.Slits));
+    }
+  }
+}
+
+void vtkDCDenseCorrespondence::KeepSlitsThatCut()
+{
+  Internals& stages = *this->Stages;
+  const auto cutBoth = [this, &stages](const densecorr::LandmarkFile& file)
+  {
+    const auto landmarks = std::make_shared<const densecorr::LandmarkFile>(file);
+    for (int side = 0; side < 2; ++side)
+    {
+      const int s = side == 0 ? CUT_SOURCE : CUT_TARGET;
+      stages.setLandmarks(side, landmarks);
+      this->RunStage(s);
+      if (*stages.stage(s)->GetLastError())
+      {
+        throw densecorr::Error(stages.stage(s)->GetLastError());
+      }
+    }
+  };
+  std::vector<std::string> warnings;
+  stages.Slits = densecorr::slitsThatCut(*stages.SlitFor, stages.Planned, cutBoth, warnings);
+  for (const auto& warning : warnings)
+  {
+    this->Warn(std::string(GetStageName(CUT_SOURCE)) + ": " + warning);
   }
 }
 
@@ -378,18 +409,14 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAut
       this->RunStage(s);
       this->RequireSuccess(s);
     }
-    stages.Slits =
-      densecorr::automaticSlits(densecorr::vtk::schema::readSegmentedMesh(
-                                  stages.FlattenSource->GetOutput(), "the flattened source", true),
-        *landmarks);
+    stages.Planned = densecorr::automaticSlits(
+      densecorr::vtk::schema::readSegmentedMesh(
+        stages.FlattenSource->GetOutput(), "the flattened source", true),
+      *landmarks);
     stages.SlitInputTime = stages.InputTimes[0];
-    const std::string added = densecorr::describeSlits(*landmarks, stages.Slits);
-    if (!added.empty())
-    {
-      this->Warn(std::string(GetStageName(CUT_SOURCE)) + ": " + added);
-    }
   }
   stages.SlitFor = landmarks;
+  stages.Slits = stages.Planned;
   return stages.Slits.empty() ? landmarks
                               : std::make_shared<const densecorr::LandmarkFile>(
                                   densecorr::withSlits(*landmarks, stages.Slits));

@@ -267,6 +267,9 @@ private:
     std::shared_ptr<const densecorr::LandmarkFile> landmarks);
   /// Runs stage s; throws densecorr::Cancelled when it was aborted.
   void RunStage(int s);
+  /// Keeps, of the planned slits, those that both sides can be cut with
+  /// (densecorr::slitsThatCut), running both cuts for each.
+  void KeepSlitsThatCut();
   /// Runs every stage in order, cut with `landmarks`; where a cut fails with
   /// automatic slits, again without them.
   void RunStages(std::shared_ptr<const densecorr::LandmarkFile> landmarks);

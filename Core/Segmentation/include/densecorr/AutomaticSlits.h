@@ -5,6 +5,7 @@
 #include "densecorr/Landmarks.h"
 #include "densecorr/SegmentedMesh.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -53,10 +54,14 @@ LandmarkFile withSlits(const LandmarkFile& landmarks, const std::vector<Automati
 /// empty for none.
 std::string describeSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits);
 
-/// The warning that says the slits were left out because a mesh could not
-/// be cut with them (`why`), naming the landmarks.
-std::string slitsLeftOut(
-  const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits, const std::string& why);
+/// Of the `planned` slits, those that both meshes can be cut with, for a
+/// job whose cut with all of them failed: each in turn is kept when
+/// `cutBoth` cuts both meshes with `landmarks`, the slits kept so far and
+/// it, and left out otherwise (`cutBoth` throws densecorr::Error), with a
+/// warning in `warnings` that names its landmarks and why.
+std::vector<AutomaticSlit> slitsThatCut(const LandmarkFile& landmarks,
+  const std::vector<AutomaticSlit>& planned,
+  const std::function<void(const LandmarkFile&)>& cutBoth, std::vector<std::string>& warnings);
 
 } // namespace densecorr
 

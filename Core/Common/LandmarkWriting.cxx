@@ -9,6 +9,7 @@
 
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace densecorr
 {
@@ -39,7 +40,31 @@ OrderedJson locationJson(const LandmarkLocation& location)
   return {{"point", triple(location.point)}};
 }
 
+/// One path per line, its landmarks by name; `kind` names it in messages.
+void writePaths(std::ostringstream& text, const std::vector<std::vector<int>>& paths,
+  const LandmarkFile& file, const std::string& kind, const std::string& fileName)
+{
+  for (std::size_t j = 0; j < paths.size(); ++j)
+  {
+    OrderedJson names = OrderedJson::array();
+    for (const int index : paths[j])
+    {
+      if (index < 0 || index >= static_cast<int>(file.landmarks.size()))
+      {
+        fail(fileName, kind + " " + std::to_string(j),
+          "refers to landmark index " + std::to_string(index) + ", but there are " +
+            std::to_string(file.landmarks.size()) + " landmarks");
+      }
+      names.push_back(file.landmarks[index].name);
+    }
+    text << (j == 0 ? "\n    " : ",\n    ") << names.dump();
+  }
+  text << (paths.empty() ? "]" : "\n  ]");
+}
+
 /// The file's text: one landmark and one path per line, like FORMATS.md.
+/// `open_paths` only when there are any, so that a file without them is
+/// written as before they existed.
 std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
 {
   std::ostringstream text;
@@ -53,22 +78,13 @@ std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
     text << (i == 0 ? "\n    " : ",\n    ") << entry.dump();
   }
   text << "\n  ],\n  \"closed_paths\": [";
-  for (std::size_t j = 0; j < file.closedPaths.size(); ++j)
+  writePaths(text, file.closedPaths, file, "closed path", fileName);
+  if (!file.openPaths.empty())
   {
-    OrderedJson names = OrderedJson::array();
-    for (const int index : file.closedPaths[j])
-    {
-      if (index < 0 || index >= static_cast<int>(file.landmarks.size()))
-      {
-        fail(fileName, "closed path " + std::to_string(j),
-          "refers to landmark index " + std::to_string(index) + ", but there are " +
-            std::to_string(file.landmarks.size()) + " landmarks");
-      }
-      names.push_back(file.landmarks[index].name);
-    }
-    text << (j == 0 ? "\n    " : ",\n    ") << names.dump();
+    text << ",\n  \"open_paths\": [";
+    writePaths(text, file.openPaths, file, "open path", fileName);
   }
-  text << (file.closedPaths.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  text << "\n}\n";
   return text.str();
 }
 
@@ -77,8 +93,9 @@ std::string landmarkText(const LandmarkFile& file, const std::string& fileName)
 std::string formatLandmarks(const LandmarkFile& file, const std::string& fileName)
 {
   const std::string text = landmarkText(file, fileName);
-  // Reading the text back applies every rule of the format before a byte is
-  // written, so a file densecorr writes is always one it reads.
+  // Reading the text back applies every rule of the format (the open paths'
+  // too, detail::checkOpenPaths) before a byte is written, so a file
+  // densecorr writes is always one it reads.
   parseLandmarks(text, fileName);
   return text;
 }

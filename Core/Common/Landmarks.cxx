@@ -260,7 +260,8 @@ void checkHeader(const Json& document, const std::string& fileName)
   {
     fail(fileName, "", "expected a JSON object at the top level, got " + shortText(document));
   }
-  requireKnownKeys(document, {"format", "version", "landmarks", "closed_paths"}, fileName, "");
+  requireKnownKeys(
+    document, {"format", "version", "landmarks", "closed_paths", "open_paths"}, fileName, "");
   const auto format = document.find("format");
   if (format == document.end())
   {
@@ -448,8 +449,15 @@ std::vector<Landmark> readLandmarkList(const Json& document, const std::string& 
 
 using NameIndex = std::unordered_map<std::string, int>;
 
-std::vector<int> readPath(
-  const Json& path, const LandmarkFile& file, const NameIndex& names, const std::string& where)
+/// The two kinds of paths a landmark file gives.
+enum class PathKind
+{
+  Closed,
+  Open
+};
+
+std::vector<int> readPath(const Json& path, PathKind kind, const LandmarkFile& file,
+  const NameIndex& names, const std::string& where)
 {
   if (!path.is_array())
   {
@@ -482,7 +490,7 @@ std::vector<int> readPath(
     }
     indices.push_back(index);
   }
-  if (indices.size() < 3)
+  if (kind == PathKind::Closed && indices.size() < 3)
   {
     fail(file.fileName, where,
       "has " + std::to_string(indices.size()) +
@@ -492,9 +500,13 @@ std::vector<int> readPath(
   return indices;
 }
 
-std::vector<std::vector<int>> readPaths(const Json& document, const LandmarkFile& file)
+/// The paths under `closed_paths` or `open_paths`, none when the key is
+/// absent; open paths are checked against the closed ones by the caller.
+std::vector<std::vector<int>> readPaths(
+  const Json& document, PathKind kind, const LandmarkFile& file)
 {
-  const auto paths = document.find("closed_paths");
+  const char* key = kind == PathKind::Closed ? "closed_paths" : "open_paths";
+  const auto paths = document.find(key);
   if (paths == document.end())
   {
     return {};
@@ -502,7 +514,7 @@ std::vector<std::vector<int>> readPaths(const Json& document, const LandmarkFile
   if (!paths->is_array())
   {
     fail(file.fileName, "",
-      "\"closed_paths\" must be an array of paths (arrays of landmark names), got " +
+      inQuotes(key) + " must be an array of paths (arrays of landmark names), got " +
         shortText(*paths));
   }
   NameIndex names;
@@ -510,15 +522,115 @@ std::vector<std::vector<int>> readPaths(const Json& document, const LandmarkFile
   {
     names.emplace(file.landmarks[i].name, static_cast<int>(i));
   }
+  const std::string kindName = kind == PathKind::Closed ? "closed path " : "open path ";
   std::vector<std::vector<int>> result;
   for (std::size_t j = 0; j < paths->size(); ++j)
   {
-    result.push_back(readPath((*paths)[j], file, names, "closed path " + std::to_string(j)));
+    result.push_back(readPath((*paths)[j], kind, file, names, kindName + std::to_string(j)));
   }
   return result;
 }
 
 } // namespace
+
+void detail::checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
+  const std::vector<std::vector<int>>& openPaths, const std::vector<std::string>& names,
+  const std::string& fileName, const std::vector<std::string>& where)
+{
+  if (openPaths.empty())
+  {
+    return;
+  }
+  if (closedPaths.empty())
+  {
+    fail(fileName, where[0],
+      "there is no closed path: an open path (a slit) starts at a landmark on a closed path, so "
+      "open paths need at least one");
+  }
+  const int count = static_cast<int>(names.size());
+  const auto name = [&](int index) { return inQuotes(names[index]); };
+  // Each path's landmarks in range and each once, before any is looked up.
+  for (std::size_t j = 0; j < openPaths.size(); ++j)
+  {
+    const std::vector<int>& path = openPaths[j];
+    std::unordered_map<int, std::size_t> entryOf;
+    for (std::size_t k = 0; k < path.size(); ++k)
+    {
+      if (path[k] < 0 || path[k] >= count)
+      {
+        fail(fileName, where[j],
+          "entry " + std::to_string(k) + " is landmark index " + std::to_string(path[k]) +
+            ", but there are " + std::to_string(count) + " landmarks");
+      }
+      const auto [earlier, isNew] = entryOf.emplace(path[k], k);
+      if (!isNew)
+      {
+        fail(fileName, where[j],
+          "landmark " + name(path[k]) + " appears twice (entries " +
+            std::to_string(earlier->second) + " and " + std::to_string(k) +
+            "); a landmark may appear at most once within a path");
+      }
+    }
+    if (path.size() < 2)
+    {
+      fail(fileName, where[j],
+        "has " + std::to_string(path.size()) +
+          " landmarks, an open path needs at least 2 (where it starts, and its tip)");
+    }
+  }
+  // For each landmark, the first closed path through it (-1: none), and the
+  // open paths through it, in order.
+  std::vector<int> closedOf(names.size(), -1);
+  for (std::size_t c = closedPaths.size(); c-- > 0;)
+  {
+    for (const int index : closedPaths[c])
+    {
+      closedOf[index] = static_cast<int>(c);
+    }
+  }
+  std::vector<std::vector<std::size_t>> openAt(names.size());
+  for (std::size_t j = 0; j < openPaths.size(); ++j)
+  {
+    for (const int index : openPaths[j])
+    {
+      openAt[index].push_back(j);
+    }
+  }
+  for (std::size_t j = 0; j < openPaths.size(); ++j)
+  {
+    const std::vector<int>& path = openPaths[j];
+    // The open paths through a landmark are in order: an earlier one first.
+    const bool onEarlier = openAt[path[0]].front() < j;
+    if (closedOf[path[0]] < 0 && !onEarlier)
+    {
+      fail(fileName, where[j],
+        "starts at " + name(path[0]) +
+          ", which is on no closed path and no earlier open path: an open path starts on the "
+          "closed paths or on an open path before it");
+    }
+    for (std::size_t k = 1; k < path.size(); ++k)
+    {
+      const std::string entry = "entry " + std::to_string(k) + ", " + name(path[k]) + ",";
+      const std::string rule =
+        ": only an open path's first landmark may be on another path (open paths form trees "
+        "hanging off the closed paths)";
+      if (closedOf[path[k]] >= 0)
+      {
+        fail(fileName, where[j],
+          entry + " is on closed path " + std::to_string(closedOf[path[k]]) + rule);
+      }
+      // On an earlier open path it is an error here, even as that one's
+      // start (which would then be on a closed path or on a yet earlier
+      // open path); a later open path may start here, which is how the tree
+      // branches, and one that has it elsewhere is an error there.
+      const std::size_t first = openAt[path[k]].front();
+      if (first < j)
+      {
+        fail(fileName, where[j], entry + " is on " + where[first] + " too" + rule);
+      }
+    }
+  }
+}
 
 const char* sideName(Side side)
 {
@@ -547,6 +659,7 @@ bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b)
 bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side)
 {
   return a.landmarks.size() == b.landmarks.size() && a.closedPaths == b.closedPaths &&
+    a.openPaths == b.openPaths &&
     std::equal(a.landmarks.begin(), a.landmarks.end(), b.landmarks.begin(),
       [side](const Landmark& x, const Landmark& y)
       { return x.name == y.name && sameLocation(x.on(side), y.on(side)); });
@@ -582,7 +695,19 @@ LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName
   LandmarkFile file;
   file.fileName = fileName;
   file.landmarks = readLandmarkList(document, fileName);
-  file.closedPaths = readPaths(document, file);
+  file.closedPaths = readPaths(document, PathKind::Closed, file);
+  file.openPaths = readPaths(document, PathKind::Open, file);
+  std::vector<std::string> names;
+  for (const Landmark& landmark : file.landmarks)
+  {
+    names.push_back(landmark.name);
+  }
+  std::vector<std::string> where;
+  for (std::size_t j = 0; j < file.openPaths.size(); ++j)
+  {
+    where.push_back("open path " + std::to_string(j));
+  }
+  detail::checkOpenPaths(file.closedPaths, file.openPaths, names, fileName, where);
   return file;
 }
 

@@ -59,6 +59,19 @@ std::string withPaths(const std::string& paths)
     R"(, "closed_paths": )" + paths);
 }
 
+/// Landmarks a to h, closed paths `closed` and open paths `open`.
+std::string withOpenPaths(
+  const std::string& open, const std::string& closed = R"([["a", "b", "c"]])")
+{
+  std::string landmarks;
+  for (const char* name : {"a", "b", "c", "d", "e", "f", "g", "h"})
+  {
+    landmarks += std::string(landmarks.empty() ? "" : ", ") + R"({"name": ")" + name +
+      R"(", "source": {"point": [0, 0, 0]}, "target": {"point": [0, 0, 0]}})";
+  }
+  return document(landmarks, R"(, "closed_paths": )" + closed + R"(, "open_paths": )" + open);
+}
+
 /// Landmark c with the given target location.
 std::string withTarget(const std::string& target)
 {
@@ -187,6 +200,33 @@ std::vector<BadCase> badCases()
     {"path of two landmarks", withPaths(R"([["a", "b"]])"),
       {"closed path 0: has 2 landmarks, a closed path needs at least 3"}},
     {"empty path", withPaths(R"([[]])"), {"closed path 0: has 0 landmarks"}},
+    {"open paths not an array", withOpenPaths(R"("a d")"), {"\"open_paths\" must be an array"}},
+    {"open path not an array", withOpenPaths(R"([["a", "d"], "ae"])"),
+      {"open path 1: expected an array of landmark names"}},
+    {"open path of indices", withOpenPaths(R"([["a", 3]])"),
+      {"open path 0: entry 1 must be a landmark name, got 3"}},
+    {"open path naming an unknown landmark", withOpenPaths(R"([["a", "d"], ["b", "zz"]])"),
+      {"open path 1: entry 1 names \"zz\", which is not a landmark"}},
+    {"open path of one landmark", withOpenPaths(R"([["a", "d"], ["a"]])"),
+      {"open path 1: has 1 landmarks, an open path needs at least 2"}},
+    {"empty open path", withOpenPaths(R"([[]])"), {"open path 0: has 0 landmarks"}},
+    {"landmark twice in an open path", withOpenPaths(R"([["a", "d", "e", "d"]])"),
+      {"open path 0: landmark \"d\" appears twice (entries 1 and 3)"}},
+    {"open path starting on no path", withOpenPaths(R"([["a", "d"], ["e", "f"]])"),
+      {"open path 1: starts at \"e\", which is on no closed path and no earlier open path"}},
+    {"open path starting on a later open path", withOpenPaths(R"([["e", "f"], ["a", "d", "e"]])"),
+      {"open path 0: starts at \"e\", which is on no closed path and no earlier open path"}},
+    {"open path running onto a closed path", withOpenPaths(R"([["a", "d", "b"]])"),
+      {"open path 0: entry 2, \"b\", is on closed path 0: only an open path's first landmark"}},
+    {"open path ending on a closed path", withOpenPaths(R"([["a", "b"]])"),
+      {"open path 0: entry 1, \"b\", is on closed path 0"}},
+    {"open paths sharing a later landmark", withOpenPaths(R"([["a", "d", "e"], ["b", "f", "e"]])"),
+      {"open path 1: entry 2, \"e\", is on open path 0 too"}},
+    {"open path through an earlier one's start",
+      withOpenPaths(R"([["d", "e"], ["a", "d", "f"]])", R"([["a", "b", "c", "d"]])"),
+      {"open path 1: entry 1, \"d\", is on closed path 0"}},
+    {"open path without a closed path", withOpenPaths(R"([["a", "d"]])", "[]"),
+      {"open path 0: there is no closed path"}},
   };
 }
 
@@ -344,6 +384,34 @@ TEST(Landmarks, ClosedPathsMayBeAbsentOrEmptyAndShareLandmarks)
   EXPECT_EQ(loose.landmarks[2].target.surface.barycentric[2], 9e-7);
 }
 
+TEST(Landmarks, OpenPathsAreOptionalAndHangOffTheClosedPathsAsTrees)
+{
+  // Absent or empty: as before open paths existed.
+  EXPECT_TRUE(densecorr::parseLandmarks(formatsExample, fileName).openPaths.empty());
+  EXPECT_TRUE(densecorr::parseLandmarks(withOpenPaths("[]"), fileName).openPaths.empty());
+  // A slit from a closed landmark, a branch from its middle, a second slit
+  // from the same closed landmark, and one that goes on from a tip.
+  const LandmarkFile file = densecorr::parseLandmarks(
+    withOpenPaths(R"([["a", "d", "e"], ["d", "f"], ["a", "g"], ["e", "h"]])"), fileName);
+  EXPECT_EQ(file.openPaths, (std::vector<std::vector<int>>{{0, 3, 4}, {3, 5}, {0, 6}, {4, 7}}));
+  EXPECT_EQ(file.closedPaths, (std::vector<std::vector<int>>{{0, 1, 2}}));
+  // Slits may start on any of several closed paths.
+  const LandmarkFile two = densecorr::parseLandmarks(
+    withOpenPaths(R"([["c", "d"], ["f", "g", "h"]])", R"([["a", "b", "c"], ["a", "e", "f"]])"),
+    fileName);
+  EXPECT_EQ(two.openPaths, (std::vector<std::vector<int>>{{2, 3}, {5, 6, 7}}));
+}
+
+TEST(Landmarks, OpenPathsMakeBoundaryLandmarks)
+{
+  const LandmarkFile file =
+    densecorr::parseLandmarks(withOpenPaths(R"([["b", "d", "e"]])"), fileName);
+  EXPECT_EQ(file.openPaths, (std::vector<std::vector<int>>{{1, 3, 4}}));
+  // a, b, c on the closed path, d and e on the slit, f, g, h interior.
+  EXPECT_EQ(file.boundaryLandmarks(),
+    (std::vector<bool>{true, true, true, true, true, false, false, false}));
+}
+
 TEST(Landmarks, WriteThenReadRoundTripsExactly)
 {
   LandmarkFile file = densecorr::parseLandmarks(formatsExample, fileName);
@@ -382,6 +450,74 @@ TEST(Landmarks, WriteThenReadRoundTripsExactly)
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
   EXPECT_EQ(bytes(path), bytes(again));
+}
+
+TEST(Landmarks, OpenPathsRoundTripAndAreWrittenOnlyWhenThere)
+{
+  LandmarkFile file = densecorr::parseLandmarks(formatsExample, fileName);
+  // Without open paths the text has no "open_paths": a file as before.
+  EXPECT_EQ(densecorr::formatLandmarks(file, fileName).find("open_paths"), std::string::npos);
+  file.landmarks.push_back({"r_elbow", pointLocation(Eigen::Vector3d(0.1, 1.0 / 3.0, -2e-17)),
+    faceLocation(9, Eigen::Vector3d(0.25, 0.5, 0.25))});
+  file.landmarks.push_back({"r_wrist", vertexLocation(42), vertexLocation(43)});
+  // A slit from a closed landmark (r_hand) to the nose, and a branch from it.
+  file.openPaths = {{1, 6, 5}, {6, 7}};
+  const std::string text = densecorr::formatLandmarks(file, fileName);
+  EXPECT_NE(text.find("\"open_paths\": [\n    [\"r_hand\",\"r_elbow\",\"nose\"],\n    "
+                      "[\"r_elbow\",\"r_wrist\"]\n  ]\n}\n"),
+    std::string::npos)
+    << text;
+  const std::string path = densecorr::testing::outputPath("openpaths.landmarks.json");
+  densecorr::writeLandmarks(file, path);
+  const LandmarkFile back = densecorr::readLandmarks(path);
+  EXPECT_EQ(back.openPaths, file.openPaths);
+  EXPECT_EQ(back.closedPaths, file.closedPaths);
+  for (const Side side : {Side::Source, Side::Target})
+  {
+    EXPECT_TRUE(densecorr::sameSide(back, file, side));
+  }
+  // Writing what was read gives the same bytes.
+  EXPECT_EQ(densecorr::formatLandmarks(back, path), text);
+}
+
+TEST(Landmarks, WriterRejectsAnInvalidOpenPathAsTheReaderDoes)
+{
+  const std::string path = densecorr::testing::outputPath("refused-open.landmarks.json");
+  std::remove(path.c_str());
+  const auto writeError = [&](const LandmarkFile& file)
+  {
+    try
+    {
+      densecorr::writeLandmarks(file, path);
+    }
+    catch (const densecorr::Error& error)
+    {
+      return std::string(error.what());
+    }
+    return std::string("(no error)");
+  };
+  const LandmarkFile example = densecorr::parseLandmarks(formatsExample, fileName);
+  LandmarkFile file = example;
+  file.openPaths = {{5, 1}}; // from the interior nose onto the closed path
+  EXPECT_EQ(writeError(file),
+    path +
+      ": open path 0: starts at \"nose\", which is on no closed path and no earlier open "
+      "path: an open path starts on the closed paths or on an open path before it");
+  file.openPaths = {{1, 5}, {0, 5}};
+  EXPECT_EQ(
+    writeError(file).rfind(path + ": open path 1: entry 1, \"nose\", is on open path 0 too", 0),
+    0u);
+  file.openPaths = {{1}};
+  EXPECT_EQ(writeError(file).rfind(path + ": open path 0: has 1 landmarks", 0), 0u);
+  file.openPaths = {{1, 5, 5}};
+  EXPECT_EQ(writeError(file).rfind(path + ": open path 0: landmark \"nose\" appears twice", 0), 0u);
+  file.openPaths = {{1, 17}};
+  EXPECT_EQ(writeError(file).rfind(path + ": open path 0: refers to landmark index 17", 0), 0u);
+  file = example;
+  file.closedPaths.clear();
+  file.openPaths = {{1, 5}};
+  EXPECT_EQ(writeError(file).rfind(path + ": open path 0: there is no closed path", 0), 0u);
+  EXPECT_FALSE(std::ifstream(path).good());
 }
 
 TEST(Landmarks, WriterRefusesWhatTheReaderWouldRejectAndWritesNothing)
@@ -681,6 +817,9 @@ TEST(Landmarks, SameSideComparesOneSideOnly)
       [](densecorr::LandmarkFile& f) { f.landmarks[0].name = "z"; },
       [](densecorr::LandmarkFile& f) {
         f.closedPaths[0] = {0, 2, 1};
+      },
+      [](densecorr::LandmarkFile& f) {
+        f.openPaths = {{0, 1}};
       },
       [](densecorr::LandmarkFile& f) { f.landmarks.pop_back(); }})
   {

@@ -60,7 +60,11 @@ struct Landmark
 /// least 3 landmarks: FORMATS.md makes a path cyclic with each landmark at
 /// most once, so a 2-landmark path would consist of the segments A-B and B-A,
 /// which are the same segment and hence one shared geodesic walked twice;
-/// it encloses nothing and cannot cut the surface.
+/// it encloses nothing and cannot cut the surface. An open path (optional key
+/// `open_paths`) names at least 2 landmarks, each once, starts at a landmark
+/// on a closed path or on an earlier open path, and shares no other landmark
+/// with any path (but as the start of a later open path); open paths need a
+/// closed path.
 struct LandmarkFile
 {
   std::vector<Landmark> landmarks;
@@ -86,7 +90,8 @@ bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b);
 
 /// Whether `a` and `b` give the same landmarks on `side`: the same names in
 /// the same order, each at the same location there (to the bit), and the
-/// same closed paths; the other side and the file names are not compared.
+/// same closed and open paths; the other side and the file names are not
+/// compared.
 /// A stage that works on that side's mesh only gives the same result for
 /// both.
 bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side);

@@ -66,7 +66,7 @@ void requireLabelsIn(const MeshLandmarks& from, const char* fromSide, const Mesh
 }
 
 /// The labels of a curve, in order, for messages.
-std::string curveLabels(const MeshLandmarks& landmarks, const MeshLandmarks::ClosedCurve& curve)
+std::string curveLabels(const MeshLandmarks& landmarks, const MeshLandmarks::Curve& curve)
 {
   std::string labels;
   for (const int point : curve.points)
@@ -198,6 +198,100 @@ std::vector<std::vector<int>> closedPathsOf(
   return paths;
 }
 
+/// Whether `targetCurve` names the partners of `sourceCurve`'s points in the
+/// same order (direction 1) or in the reverse order (-1): an open curve has
+/// a start and a tip, so no other start will do.
+bool sameOpenCurve(const MeshLandmarks::OpenCurve& sourceCurve,
+  const MeshLandmarks::OpenCurve& targetCurve, const std::vector<int>& partners, int direction)
+{
+  const std::vector<int>& s = sourceCurve.points;
+  const std::vector<int>& t = targetCurve.points;
+  if (s.size() != t.size())
+  {
+    return false;
+  }
+  for (std::size_t k = 0; k < s.size(); ++k)
+  {
+    if (partners[s[k]] != t[direction > 0 ? k : t.size() - 1 - k])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The source's open curves as open paths, each checked against the
+/// target's open curve through the same labels in the same order.
+std::vector<std::vector<int>> pairOpenCurves(
+  const MeshLandmarks& source, const MeshLandmarks& target, const std::vector<int>& partners)
+{
+  std::vector<bool> paired(target.openCurves.size(), false);
+  std::vector<std::vector<int>> paths;
+  for (const MeshLandmarks::OpenCurve& curve : source.openCurves)
+  {
+    bool found = false;
+    for (std::size_t c = 0; c < target.openCurves.size() && !found; ++c)
+    {
+      if (!paired[c] && sameOpenCurve(curve, target.openCurves[c], partners, 1))
+      {
+        paired[c] = found = true;
+      }
+    }
+    if (!found)
+    {
+      const auto reversed = std::find_if(target.openCurves.begin(), target.openCurves.end(),
+        [&](const MeshLandmarks::OpenCurve& other)
+        { return sameOpenCurve(curve, other, partners, -1); });
+      fail(source.fileName + " (source)", curve.where,
+        "the open curve " + curveLabels(source, curve) + " has no counterpart in " +
+          target.fileName + " (target)" +
+          (reversed != target.openCurves.end()
+              ? ": " + reversed->where + " there runs the other way round"
+              : std::string()) +
+          ": an open curve must name the same labels in the same order on both meshes");
+    }
+    paths.push_back(curve.points);
+  }
+  for (std::size_t c = 0; c < paired.size(); ++c)
+  {
+    if (!paired[c])
+    {
+      fail(target.fileName + " (target)", target.openCurves[c].where,
+        "the open curve " + curveLabels(target, target.openCurves[c]) + " has no counterpart in " +
+          source.fileName + " (source)");
+    }
+  }
+  return paths;
+}
+
+/// The open paths of the pair, as closedPathsOf() gives the closed ones: the
+/// open curves of both meshes, paired, or of the one mesh that draws any.
+/// Either mesh's open curves are valid with its own closed curves
+/// (checkMeshLandmarks), which are the pair's: so are the pair's open paths.
+std::vector<std::vector<int>> openPathsOf(
+  const MeshLandmarks& source, const MeshLandmarks& target, const std::vector<int>& partners)
+{
+  if (!source.openCurves.empty() && !target.openCurves.empty())
+  {
+    return pairOpenCurves(source, target, partners);
+  }
+  std::vector<std::vector<int>> paths;
+  for (const MeshLandmarks::OpenCurve& curve : source.openCurves)
+  {
+    paths.push_back(curve.points);
+  }
+  const std::vector<int> sourceIndexOf = partnersIn(target, source);
+  for (const MeshLandmarks::OpenCurve& curve : target.openCurves)
+  {
+    paths.emplace_back();
+    for (const int point : curve.points)
+    {
+      paths.back().push_back(sourceIndexOf[point]);
+    }
+  }
+  return paths;
+}
+
 LandmarkLocation pointLocation(const Eigen::Vector3d& position)
 {
   LandmarkLocation location;
@@ -220,6 +314,7 @@ LandmarkFile pairMeshLandmarks(const MeshLandmarks& source, const MeshLandmarks&
       pointLocation(target.points[partners[i]].position)});
   }
   file.closedPaths = closedPathsOf(source, target, partners);
+  file.openPaths = openPathsOf(source, target, partners);
   return file;
 }
 
@@ -235,6 +330,10 @@ LandmarkFile landmarkFileOf(const MeshLandmarks& landmarks)
   for (const MeshLandmarks::ClosedCurve& curve : landmarks.closedCurves)
   {
     file.closedPaths.push_back(curve.points);
+  }
+  for (const MeshLandmarks::OpenCurve& curve : landmarks.openCurves)
+  {
+    file.openPaths.push_back(curve.points);
   }
   return file;
 }
@@ -263,6 +362,10 @@ MeshLandmarks meshLandmarksOf(
   for (std::size_t c = 0; c < file.closedPaths.size(); ++c)
   {
     landmarks.closedCurves.push_back({file.closedPaths[c], "closed path " + std::to_string(c)});
+  }
+  for (std::size_t c = 0; c < file.openPaths.size(); ++c)
+  {
+    landmarks.openCurves.push_back({file.openPaths[c], "open path " + std::to_string(c)});
   }
   return landmarks;
 }
@@ -313,6 +416,33 @@ bool sameCycleOfNames(const NameList& a, const NameList& b)
     }
   }
   return start != b.end();
+}
+
+/// A target's open paths, when it draws any, must be the template's: the
+/// same names in the same order, as many.
+void requireTemplateOpenPaths(
+  const LandmarkFile& templateFile, const std::vector<NameList>& paths, const std::string& target)
+{
+  std::vector<NameList> expected;
+  for (const std::vector<int>& path : templateFile.openPaths)
+  {
+    expected.push_back(pathNames(templateFile, path));
+  }
+  for (const NameList& path : paths)
+  {
+    if (std::find(expected.begin(), expected.end(), path) == expected.end())
+    {
+      fail(target, "",
+        "the open path (" + shownNames(path) + ") is none of " + templateFile.fileName +
+          "'s (the template's): a target's open paths, if it gives any, are the template's");
+    }
+  }
+  if (!paths.empty() && paths.size() != expected.size())
+  {
+    fail(target, "",
+      "gives " + std::to_string(paths.size()) + " open paths, the template " +
+        templateFile.fileName + " " + std::to_string(expected.size()));
+  }
 }
 
 /// A target's closed paths, when it draws any, must be the template's.
@@ -404,6 +534,12 @@ LandmarkFile pairWithTemplate(const LandmarkFile& templateFile, const LandmarkFi
     paths.push_back(pathNames(target, path));
   }
   requireTemplatePaths(templateFile, paths, target.fileName);
+  std::vector<NameList> openPaths;
+  for (const std::vector<int>& path : target.openPaths)
+  {
+    openPaths.push_back(pathNames(target, path));
+  }
+  requireTemplateOpenPaths(templateFile, openPaths, target.fileName);
   return withTargetLocations(templateFile, targetOf, target.fileName);
 }
 
@@ -414,16 +550,21 @@ LandmarkFile pairWithTemplate(const LandmarkFile& templateFile, const MeshLandma
   {
     targetOf.emplace(point.label, pointLocation(point.position));
   }
-  std::vector<NameList> paths;
-  for (const MeshLandmarks::ClosedCurve& curve : target.closedCurves)
+  const auto labelsOf = [&](const std::vector<MeshLandmarks::Curve>& curves)
   {
-    paths.emplace_back();
-    for (const int point : curve.points)
+    std::vector<NameList> paths;
+    for (const MeshLandmarks::Curve& curve : curves)
     {
-      paths.back().push_back(target.points[point].label);
+      paths.emplace_back();
+      for (const int point : curve.points)
+      {
+        paths.back().push_back(target.points[point].label);
+      }
     }
-  }
-  requireTemplatePaths(templateFile, paths, target.fileName);
+    return paths;
+  };
+  requireTemplatePaths(templateFile, labelsOf(target.closedCurves), target.fileName);
+  requireTemplateOpenPaths(templateFile, labelsOf(target.openCurves), target.fileName);
   return withTargetLocations(templateFile, targetOf, target.fileName);
 }
 

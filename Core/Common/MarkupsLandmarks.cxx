@@ -77,6 +77,13 @@ public:
     return index;
   }
 
+  /// The index of the point labelled `label`, or -1.
+  int find(const std::string& label) const
+  {
+    const auto found = indexOfLabel_.find(label);
+    return found == indexOfLabel_.end() ? -1 : found->second;
+  }
+
   /// The landmarks read, of which there must be at least one.
   MeshLandmarks take()
   {
@@ -111,8 +118,17 @@ Frame markupFrame(const Json& markup, const std::string& fileName, const std::st
     "\"coordinateSystem\" is " + shortText(*system) + ", expected \"LPS\" or \"RAS\"");
 }
 
-int readControlPoint(
-  const Json& point, const std::string& where, Frame frame, PointCollector& points)
+/// A control point as the file gives it, not yet a landmark.
+struct ControlPoint
+{
+  std::string label;
+  /// In mesh coordinates.
+  Eigen::Vector3d position;
+  std::string where;
+};
+
+ControlPoint parseControlPoint(
+  const Json& point, const std::string& where, Frame frame, const PointCollector& points)
 {
   const std::string& fileName = points.fileName();
   if (!point.is_object())
@@ -149,8 +165,17 @@ int readControlPoint(
   // that overflow a double.
   const Eigen::Vector3d given(
     (*position)[0].get<double>(), (*position)[1].get<double>(), (*position)[2].get<double>());
-  return points.add(name, inMeshCoordinates(given, frame), where);
+  return {name, inMeshCoordinates(given, frame), where};
 }
+
+/// The first control point of an open curve ("Curve"): the landmark it
+/// starts at, which is (by its label) a point of a closed curve or of an
+/// earlier open curve, in whichever markup that one comes.
+struct CurveStart
+{
+  std::size_t curve;
+  ControlPoint point;
+};
 
 /// How messages name markup `index`: by its name when it has one.
 std::string markupWhere(const Json& markup, std::size_t index)
@@ -166,7 +191,8 @@ std::string markupWhere(const Json& markup, std::size_t index)
   return "markup " + std::to_string(index);
 }
 
-void readMarkup(const Json& markup, const std::string& where, PointCollector& points)
+void readMarkup(const Json& markup, const std::string& where, PointCollector& points,
+  std::vector<CurveStart>& starts)
 {
   const std::string& fileName = points.fileName();
   if (!markup.is_object())
@@ -174,12 +200,14 @@ void readMarkup(const Json& markup, const std::string& where, PointCollector& po
     fail(fileName, where, "expected an object, got " + shortText(markup));
   }
   const auto type = markup.find("type");
-  const bool isCurve = type != markup.end() && *type == "ClosedCurve";
-  if (type == markup.end() || (!isCurve && *type != "Fiducial"))
+  const bool isClosed = type != markup.end() && *type == "ClosedCurve";
+  const bool isOpen = type != markup.end() && *type == "Curve";
+  if (type == markup.end() || (!isClosed && !isOpen && *type != "Fiducial"))
   {
     fail(fileName, where,
       (type == markup.end() ? std::string("has no \"type\"") : "\"type\" is " + shortText(*type)) +
-        ": densecorr reads point lists (\"Fiducial\") and closed curves (\"ClosedCurve\")");
+        ": densecorr reads point lists (\"Fiducial\"), closed curves (\"ClosedCurve\") and open "
+        "curves (\"Curve\")");
   }
   const Frame frame = markupFrame(markup, fileName, where);
   std::vector<int> indices;
@@ -192,20 +220,71 @@ void readMarkup(const Json& markup, const std::string& where, PointCollector& po
     }
     for (std::size_t k = 0; k < controlPoints->size(); ++k)
     {
-      indices.push_back(readControlPoint(
-        (*controlPoints)[k], where + ", control point " + std::to_string(k), frame, points));
+      ControlPoint point = parseControlPoint(
+        (*controlPoints)[k], where + ", control point " + std::to_string(k), frame, points);
+      if (isOpen && k == 0)
+      {
+        // Its label is a landmark of another markup, perhaps a later one:
+        // placed once all are read.
+        starts.push_back({points.landmarks().openCurves.size(), std::move(point)});
+        indices.push_back(-1);
+        continue;
+      }
+      indices.push_back(points.add(point.label, point.position, point.where));
     }
   }
-  if (isCurve && indices.size() < 3)
+  if (isClosed && indices.size() < 3)
   {
     fail(fileName, where,
       "is a closed curve of " + std::to_string(indices.size()) +
         " control points, a closed path needs at least 3");
   }
-  if (isCurve)
+  if (isClosed)
   {
     points.landmarks().closedCurves.push_back({indices, where});
   }
+  if (isOpen)
+  {
+    points.landmarks().openCurves.push_back({indices, where});
+  }
+}
+
+/// Each open curve's first point: the landmark of that label, or (when no
+/// markup has it) a new one, which the open paths' rules then reject.
+void placeCurveStarts(const std::vector<CurveStart>& starts, PointCollector& points)
+{
+  for (const CurveStart& start : starts)
+  {
+    const int known = points.find(start.point.label);
+    points.landmarks().openCurves[start.curve].points[0] =
+      known >= 0 ? known : points.add(start.point.label, start.point.position, start.point.where);
+  }
+}
+
+/// The rules of open paths (detail::checkOpenPaths) on one mesh's curves.
+void checkOpenCurves(const MeshLandmarks& landmarks)
+{
+  const auto indicesOf = [](const std::vector<MeshLandmarks::Curve>& curves)
+  {
+    std::vector<std::vector<int>> paths;
+    for (const MeshLandmarks::Curve& curve : curves)
+    {
+      paths.push_back(curve.points);
+    }
+    return paths;
+  };
+  std::vector<std::string> labels;
+  for (const MeshLandmarks::Point& point : landmarks.points)
+  {
+    labels.push_back(point.label);
+  }
+  std::vector<std::string> where;
+  for (const MeshLandmarks::OpenCurve& curve : landmarks.openCurves)
+  {
+    where.push_back(curve.where);
+  }
+  detail::checkOpenPaths(indicesOf(landmarks.closedCurves), indicesOf(landmarks.openCurves), labels,
+    landmarks.fileName, where);
 }
 
 MeshLandmarks parseMarkups(const std::string& text, const std::string& fileName)
@@ -218,11 +297,15 @@ MeshLandmarks parseMarkups(const std::string& text, const std::string& fileName)
       "not a 3D Slicer markups file: expected a JSON object with a \"markups\" array");
   }
   PointCollector points(fileName);
+  std::vector<CurveStart> starts;
   for (std::size_t i = 0; i < markups->size(); ++i)
   {
-    readMarkup((*markups)[i], markupWhere((*markups)[i], i), points);
+    readMarkup((*markups)[i], markupWhere((*markups)[i], i), points, starts);
   }
-  return points.take();
+  placeCurveStarts(starts, points);
+  MeshLandmarks landmarks = points.take();
+  checkOpenCurves(landmarks);
+  return landmarks;
 }
 
 // ---- Rows of comma-separated values (.fcsv, .csv) ------------------------
@@ -606,6 +689,19 @@ std::string formatMarkups(const MeshLandmarks& landmarks, const std::string& fil
     markups.push_back(markup(
       "ClosedCurve", "closed path " + std::to_string(c), controlPoints(landmarks, curve.points)));
   }
+  // Each open curve's first point is a point of a closed curve or of an
+  // earlier open curve (checkMeshLandmarks): written again, with its label,
+  // which is how the reader knows where the curve starts.
+  for (std::size_t c = 0; c < landmarks.openCurves.size(); ++c)
+  {
+    const MeshLandmarks::OpenCurve& curve = landmarks.openCurves[c];
+    for (const int point : curve.points)
+    {
+      curveOf[point] = static_cast<int>(c);
+    }
+    markups.push_back(
+      markup("Curve", "open path " + std::to_string(c), controlPoints(landmarks, curve.points)));
+  }
   std::vector<int> alone;
   for (std::size_t i = 0; i < curveOf.size(); ++i)
   {
@@ -628,6 +724,7 @@ std::string formatMarkups(const MeshLandmarks& landmarks, const std::string& fil
 
 std::string formatCsv(const MeshLandmarks& landmarks, const std::string& fileName)
 {
+  // Open curves need closed ones (checkMeshLandmarks): refused with them.
   if (!landmarks.closedCurves.empty())
   {
     fail(fileName, "",
@@ -715,6 +812,7 @@ void checkMeshLandmarks(const MeshLandmarks& landmarks)
           " twice: a closed path names each landmark once");
     }
   }
+  checkOpenCurves(landmarks);
 }
 
 MeshLandmarks readMeshLandmarks(const std::string& fileName)

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,18 @@ std::string closedCurve(const std::string& name, const std::vector<std::string>&
     points += (k ? ", " : "") + controlPoint(labels[k], "[" + std::to_string(k) + ", 0, 1]");
   }
   return R"({"type": "ClosedCurve", "name": ")" + name +
+    R"(", "coordinateSystem": "LPS", "controlPoints": [)" + points + "]}";
+}
+
+/// An open curve ("Curve") through points labelled `labels`, at (k, 1, 1).
+std::string openCurve(const std::string& name, const std::vector<std::string>& labels)
+{
+  std::string points;
+  for (std::size_t k = 0; k < labels.size(); ++k)
+  {
+    points += (k ? ", " : "") + controlPoint(labels[k], "[" + std::to_string(k) + ", 1, 1]");
+  }
+  return R"({"type": "Curve", "name": ")" + name +
     R"(", "coordinateSystem": "LPS", "controlPoints": [)" + points + "]}";
 }
 
@@ -155,6 +168,36 @@ TEST(MarkupsLandmarks, AClosedCurveIsAClosedPathThroughItsControlPoints)
   EXPECT_EQ(landmarks.points[4].label, "nose");
 }
 
+TEST(MarkupsLandmarks, AnOpenCurveIsAnOpenPathFromThePointItsFirstLabelNames)
+{
+  // The open curves come before the closed curve they start on: a start is
+  // found by its label wherever it is. The first control point of each is at
+  // a position of its own, which is not read.
+  const std::string text = markupsFile(openCurve("slit", {"r1", "s1", "s2"}) + ", " +
+    openCurve("branch", {"s1", "t1"}) + ", " + closedCurve("rim", {"r0", "r1", "r2"}) + ", " +
+    fiducials("LPS", controlPoint("nose", "[0, 0, 5]")));
+  const auto landmarks = densecorr::parseMeshLandmarks(text, markups, "f");
+  std::vector<std::string> labels;
+  for (const auto& point : landmarks.points)
+  {
+    labels.push_back(point.label);
+  }
+  EXPECT_EQ(labels, (std::vector<std::string>{"s1", "s2", "t1", "r0", "r1", "r2", "nose"}));
+  ASSERT_EQ(landmarks.openCurves.size(), 2u);
+  EXPECT_EQ(landmarks.openCurves[0].points, (std::vector<int>{4, 0, 1}));
+  EXPECT_EQ(landmarks.openCurves[0].where, "markup \"slit\"");
+  EXPECT_EQ(landmarks.openCurves[1].points, (std::vector<int>{0, 2}));
+  EXPECT_EQ(landmarks.closedCurves[0].points, (std::vector<int>{3, 4, 5}));
+  // r1 is where the closed curve has it, (1, 0, 1), not the slit's (0, 1, 1).
+  EXPECT_EQ(landmarks.points[4].position, Eigen::Vector3d(1, 0, 1));
+  EXPECT_EQ(landmarks.points[0].position, Eigen::Vector3d(1, 1, 1));
+  // As a landmark file: the open paths, and their landmarks on the boundary.
+  const LandmarkFile file = densecorr::landmarkFileOf(landmarks);
+  EXPECT_EQ(file.openPaths, (std::vector<std::vector<int>>{{4, 0, 1}, {0, 2}}));
+  EXPECT_EQ(
+    file.boundaryLandmarks(), (std::vector<bool>{true, true, true, true, true, true, false}));
+}
+
 TEST(MarkupsLandmarks, FcsvInLpsOrRasByNameOrByOldNumber)
 {
   expectPoints(densecorr::parseMeshLandmarks(fcsvFile("LPS", fcsvRows), fcsv, "f"), abc, given);
@@ -220,8 +263,29 @@ std::vector<BadCase> badMarkups()
     {"unknown coordinate system", markups, markupsFile(fiducials("IJK", threePoints)),
       "m: markup \"F\": \"coordinateSystem\" is \"IJK\", expected \"LPS\" or \"RAS\""},
     {"a line", markups, markupsFile(R"({"type": "Line", "controlPoints": []})"),
-      "m: markup 0: \"type\" is \"Line\": densecorr reads point lists (\"Fiducial\") and closed "
-      "curves (\"ClosedCurve\")"},
+      "m: markup 0: \"type\" is \"Line\": densecorr reads point lists (\"Fiducial\"), closed "
+      "curves (\"ClosedCurve\") and open curves (\"Curve\")"},
+    {"open curve from no closed curve", markups,
+      markupsFile(closedCurve("rim", abc) + ", " + openCurve("slit", {"x", "y"})),
+      "m: markup \"slit\": starts at \"x\", which is on no closed path and no earlier open path"},
+    {"open curve from a later open curve", markups,
+      markupsFile(closedCurve("rim", abc) + ", " + openCurve("twig", {"x", "y"}) + ", " +
+        openCurve("slit", {"a", "x"})),
+      "m: markup \"twig\": starts at \"x\", which is on no closed path and no earlier open path"},
+    {"open curve of 1", markups,
+      markupsFile(closedCurve("rim", abc) + ", " + openCurve("slit", {"a"})),
+      "m: markup \"slit\": has 1 landmarks, an open path needs at least 2"},
+    {"open curve without a closed curve", markups,
+      markupsFile(fiducials("LPS", threePoints) + ", " + openCurve("slit", {"a", "x"})),
+      "m: markup \"slit\": there is no closed path"},
+    {"open curve back onto the closed curve", markups,
+      markupsFile(closedCurve("rim", abc) + ", " + openCurve("slit", {"a", "x", "b"})),
+      "m: markup \"slit\", control point 2 (\"b\"): the label \"b\" is repeated"},
+    {"open curves sharing a later point", markups,
+      markupsFile(closedCurve("rim", abc) + ", " + openCurve("one", {"a", "x"}) + ", " +
+        openCurve("two", {"b", "y"}) + ", " + openCurve("three", {"x", "z"}) + ", " +
+        openCurve("four", {"y", "z"})),
+      "m: markup \"four\", control point 1 (\"z\"): the label \"z\" is repeated"},
     {"no type", markups, markupsFile(R"({"name": "G", "controlPoints": []})"),
       "m: markup \"G\": has no \"type\""},
     {"missing label", markups, markupsFile(fiducials("LPS", R"({"position": [1, 2, 3]})")),
@@ -483,6 +547,104 @@ TEST(MarkupsLandmarks, AMeshThatDrawsNoCurveTakesTheOthers)
   EXPECT_EQ(backwards.closedPaths[1], (std::vector<int>{2, 1, 0}));
 }
 
+TEST(MarkupsLandmarks, OpenCurvesPairInOrderOrComeFromTheMeshThatDrawsThem)
+{
+  const std::string rim = closedCurve("rim", {"a", "b", "c"});
+  const auto slits = parsed(markupsFile(rim + ", " + openCurve("slit", {"a", "d", "e"}) + ", " +
+                              openCurve("twig", {"d", "f"})),
+    markups, "s");
+  // The same curves in another order of markups, the closed one from
+  // another start.
+  const auto same =
+    parsed(markupsFile(openCurve("slit", {"a", "d", "e"}) + ", " + openCurve("twig", {"d", "f"}) +
+             ", " + closedCurve("rim", {"c", "a", "b"})),
+      markups, "t");
+  const LandmarkFile paired = densecorr::pairMeshLandmarks(slits, same);
+  EXPECT_EQ(paired.openPaths, (std::vector<std::vector<int>>{{0, 3, 4}, {3, 5}}));
+  EXPECT_EQ(paired.closedPaths, (std::vector<std::vector<int>>{{0, 1, 2}}));
+  // A mesh that draws no open curve (here: no curve at all, or the closed
+  // one only) takes the other's, in the source's landmark order.
+  std::string points;
+  for (const char* label : {"f", "e", "d", "c", "b", "a"})
+  {
+    points += (points.empty() ? "" : ", ") + controlPoint(label, "[0, 0, 0]");
+  }
+  const auto noCurve = parsed(markupsFile(fiducials("LPS", points)), markups, "t");
+  const auto closedOnly =
+    parsed(markupsFile(fiducials("LPS",
+                         controlPoint("d", "[0, 0, 0]") + ", " + controlPoint("e", "[0, 0, 1]") +
+                           ", " + controlPoint("f", "[0, 1, 0]")) +
+             ", " + rim),
+      markups, "t");
+  EXPECT_EQ(densecorr::pairMeshLandmarks(slits, noCurve).openPaths, paired.openPaths);
+  EXPECT_EQ(densecorr::pairMeshLandmarks(slits, closedOnly).openPaths, paired.openPaths);
+  const LandmarkFile backwards = densecorr::pairMeshLandmarks(noCurve, slits);
+  EXPECT_EQ(backwards.openPaths, (std::vector<std::vector<int>>{{5, 2, 1}, {2, 0}}));
+  EXPECT_EQ(backwards.closedPaths, (std::vector<std::vector<int>>{{5, 4, 3}}));
+  // Another order of the labels, or a curve on one mesh only, is an error.
+  const auto other = parsed(markupsFile(rim + ", " + openCurve("slit", {"a", "e", "d"}) + ", " +
+                              openCurve("twig", {"e", "f"})),
+    markups, "t");
+  EXPECT_EQ(pairingErrorOf(slits, other),
+    "s (source): markup \"slit\": the open curve (a, d, e) has no counterpart in t (target): an "
+    "open curve must name the same labels in the same order on both meshes");
+  const auto fewer = parsed(markupsFile(rim + ", " + openCurve("slit", {"a", "d", "e"}) + ", " +
+                              fiducials("LPS", controlPoint("f", "[0, 0, 0]"))),
+    markups, "t");
+  EXPECT_EQ(pairingErrorOf(fewer, slits),
+    "s (target): markup \"twig\": the open curve (d, f) has no counterpart in t (source)");
+  // Data may draw the reverse of a curve (the file's labels cannot).
+  MeshLandmarks reversed = slits;
+  reversed.fileName = "r";
+  reversed.openCurves = {slits.openCurves[1], {{4, 3, 0}, "backwards"}};
+  EXPECT_EQ(pairingErrorOf(slits, reversed),
+    "s (source): markup \"slit\": the open curve (a, d, e) has no counterpart in r (target): "
+    "backwards there runs the other way round: an open curve must name the same labels in the "
+    "same order on both meshes");
+}
+
+TEST(MarkupsLandmarks, ATemplatesOpenPathsAreTheOnesATargetMayGive)
+{
+  const auto slits =
+    parsed(markupsFile(closedCurve("rim", abc) + ", " + openCurve("slit", {"a", "d", "e"}) + ", " +
+             openCurve("twig", {"d", "f"})),
+      markups, "template.mrk.json");
+  const LandmarkFile templateFile = densecorr::landmarkFileOf(slits);
+  const LandmarkFile pair = densecorr::pairWithTemplate(templateFile, slits);
+  EXPECT_EQ(pair.openPaths, templateFile.openPaths);
+  MeshLandmarks noOpen = slits;
+  noOpen.openCurves.clear();
+  EXPECT_EQ(densecorr::pairWithTemplate(templateFile, noOpen).openPaths, templateFile.openPaths);
+  const auto errorWith = [&](const MeshLandmarks& target)
+  {
+    try
+    {
+      densecorr::pairWithTemplate(templateFile, target);
+    }
+    catch (const densecorr::Error& error)
+    {
+      return std::string(error.what());
+    }
+    return std::string("(no error)");
+  };
+  MeshLandmarks one = slits;
+  one.fileName = "t.mrk.json";
+  one.openCurves.pop_back();
+  EXPECT_EQ(errorWith(one), "t.mrk.json: gives 1 open paths, the template template.mrk.json 2");
+  MeshLandmarks other = one;
+  other.openCurves = {{{0, 4}, "markup \"x\""}};
+  EXPECT_EQ(errorWith(other),
+    "t.mrk.json: the open path (\"a\", \"e\") is none of template.mrk.json's (the template's): a "
+    "target's open paths, if it gives any, are the template's");
+  // A target's densecorr file alike.
+  LandmarkFile otherFile = templateFile;
+  otherFile.fileName = "t.json";
+  otherFile.openPaths = {{0, 4}};
+  EXPECT_THROW(densecorr::pairWithTemplate(templateFile, otherFile), densecorr::Error);
+  otherFile.openPaths = templateFile.openPaths;
+  EXPECT_EQ(densecorr::pairWithTemplate(templateFile, otherFile).openPaths, templateFile.openPaths);
+}
+
 TEST(MarkupsLandmarks, CurvesThatShareAPointPairOneToOne)
 {
   // Data from VTK may put one landmark on two paths (a file's labels cannot).
@@ -537,6 +699,23 @@ TEST(MarkupsLandmarks, LandmarksAsDataAreCheckedAsFilesAre)
   bad.closedCurves = {{{0, 1, 1}, "closed path 0"}};
   EXPECT_NE(errorOf(bad).find("passes through \"b\" twice"), std::string::npos);
   bad = landmarks;
+  bad.points.push_back({"d", {1, 1, 0}, "point 3"});
+  bad.openCurves = {{{0, 3}, "open path 0"}};
+  EXPECT_EQ(errorOf(bad),
+    "picked: open path 0: there is no closed path: an open path (a slit) starts at a landmark on "
+    "a closed path, so open paths need at least one");
+  bad.closedCurves = {{{0, 1, 2}, "closed path 0"}};
+  densecorr::checkMeshLandmarks(bad);
+  bad.openCurves = {{{0, 4}, "open path 0"}};
+  EXPECT_EQ(
+    errorOf(bad), "picked: open path 0: entry 1 is landmark index 4, but there are 4 landmarks");
+  bad.openCurves = {{{3, 0}, "open path 0"}};
+  EXPECT_NE(errorOf(bad).find("picked: open path 0: starts at \"d\", which is on no closed path"),
+    std::string::npos);
+  bad.openCurves = {{{0, 3}, "open path 0"}, {{1, 3}, "open path 1"}};
+  EXPECT_NE(errorOf(bad).find("picked: open path 1: entry 1, \"d\", is on open path 0 too"),
+    std::string::npos);
+  bad = landmarks;
   bad.points.clear();
   EXPECT_EQ(errorOf(bad), "picked: holds no landmark");
 }
@@ -583,6 +762,20 @@ TEST(MarkupsLandmarks, OneSideOfAFileAsTheLandmarksOfItsMesh)
   ASSERT_EQ(same.landmarks.size(), 3u);
   EXPECT_EQ(same.landmarks[1].target.point, Eigen::Vector3d(0.5, 0.5, 0));
   EXPECT_EQ(same.closedPaths, file.closedPaths);
+  EXPECT_TRUE(same.openPaths.empty());
+  // Open paths become open curves and back.
+  LandmarkFile slit = file;
+  densecorr::Landmark d = slit.landmarks[2];
+  d.name = "d";
+  d.source.surface.vertex = 0;
+  d.target.point = Eigen::Vector3d(0, 0, 0);
+  slit.landmarks.push_back(d);
+  slit.openPaths = {{1, 3}};
+  const auto slitSide = densecorr::meshLandmarksOf(slit, densecorr::Side::Source, &square, "sq");
+  ASSERT_EQ(slitSide.openCurves.size(), 1u);
+  EXPECT_EQ(slitSide.openCurves[0].points, (std::vector<int>{1, 3}));
+  EXPECT_EQ(slitSide.openCurves[0].where, "open path 0");
+  EXPECT_EQ(densecorr::landmarkFileOf(slitSide).openPaths, slit.openPaths);
 }
 
 TEST(MarkupsLandmarks, PairedPointsSnapOntoTheMeshByTheUsualResolution)
@@ -646,6 +839,63 @@ TEST(MarkupsLandmarks, WrittenFilesReadBackToTheLastBit)
     curve.push_back(read.points[point].label);
   }
   EXPECT_EQ(curve, (std::vector<std::string>{"d", "tip, left", " c"}));
+  // An open curve from the closed one, and a branch from its tip: each a
+  // "Curve" whose first control point has the label of where it starts.
+  auto withSlit = withCurve;
+  withSlit.points.push_back({"e", {1.0 / 7.0, 2, 3}, "point 4"});
+  withSlit.points.push_back({"f", {4, 1e-310, 6}, "point 5"});
+  withSlit.openCurves = {{{0, 1, 4}, "open path 0"}, {{4, 5}, "open path 1"}};
+  const std::string slitText =
+    densecorr::formatMeshLandmarks(withSlit, MeshLandmarkFormat::SlicerMarkups, "out");
+  EXPECT_NE(slitText.find("\"type\": \"Curve\""), std::string::npos) << slitText;
+  EXPECT_NE(slitText.find("\"name\": \"open path 1\""), std::string::npos) << slitText;
+  const auto slitBack = densecorr::parseMeshLandmarks(slitText, markups, "out");
+  // No point list: every point is on a curve.
+  ASSERT_EQ(slitBack.points.size(), 6u);
+  const auto curveLabels = [](const MeshLandmarks& from, const MeshLandmarks::Curve& curve)
+  {
+    std::vector<std::string> labels;
+    for (const int point : curve.points)
+    {
+      labels.push_back(from.points[point].label);
+    }
+    return labels;
+  };
+  ASSERT_EQ(slitBack.openCurves.size(), 2u);
+  ASSERT_EQ(slitBack.closedCurves.size(), 1u);
+  for (std::size_t c = 0; c < 2; ++c)
+  {
+    EXPECT_EQ(
+      curveLabels(slitBack, slitBack.openCurves[c]), curveLabels(withSlit, withSlit.openCurves[c]));
+  }
+  EXPECT_EQ(curveLabels(slitBack, slitBack.closedCurves[0]),
+    curveLabels(withSlit, withSlit.closedCurves[0]));
+  for (const auto& point : slitBack.points)
+  {
+    const auto original = std::find_if(withSlit.points.begin(), withSlit.points.end(),
+      [&](const MeshLandmarks::Point& p) { return p.label == point.label; });
+    ASSERT_NE(original, withSlit.points.end());
+    EXPECT_EQ(point.position, original->position) << point.label;
+  }
+  // Written again, the points are numbered as read; from then on, the
+  // same text.
+  const std::string again =
+    densecorr::formatMeshLandmarks(slitBack, MeshLandmarkFormat::SlicerMarkups, "out");
+  EXPECT_EQ(densecorr::formatMeshLandmarks(
+              densecorr::parseMeshLandmarks(again, markups, "out"), markups, "out"),
+    again);
+  try
+  {
+    densecorr::formatMeshLandmarks(withSlit, MeshLandmarkFormat::Csv, "o.csv");
+    ADD_FAILURE() << "open paths written to a CSV";
+  }
+  catch (const densecorr::Error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("o.csv: a CSV file has no"), std::string::npos);
+  }
+  withSlit.closedCurves.clear();
+  EXPECT_THROW(densecorr::formatMeshLandmarks(withSlit, MeshLandmarkFormat::SlicerMarkups, "o"),
+    densecorr::Error);
   withCurve.closedCurves.push_back({{1, 0, 2}, "closed path 1"});
   EXPECT_THROW(densecorr::formatMeshLandmarks(withCurve, MeshLandmarkFormat::SlicerMarkups, "o"),
     densecorr::Error);

@@ -8,7 +8,8 @@
  * landmarks: 3D Slicer markups (`.mrk.json`), 3D Slicer's `.fcsv`, or CSV
  * (FORMATS.md). The output is the landmarks as data (FORMATS.md,
  * "Landmarks as VTK data"): a point and a vertex cell per landmark, point
- * data `LandmarkName`, field data `ClosedPaths` and `ClosedPathsOffsets`.
+ * data `LandmarkName`, field data `ClosedPaths` and `ClosedPathsOffsets`,
+ * and `OpenPaths` and `OpenPathsOffsets` for the open paths (slits).
  * vtkDCPathCutter, vtkDCDenseCorrespondence and vtkDCIsopointEvaluator take
  * it on their landmark input ports.
  *

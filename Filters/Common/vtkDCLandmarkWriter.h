@@ -7,13 +7,15 @@
  * data": vtkDCLandmarkReader's or vtkDCPickedLandmarks' output).
  * - Alone, they are written as a file of one mesh's landmarks, in the
  *   format FileName's ending gives: 3D Slicer markups (`.mrk.json`: the
- *   points on no closed path as a point list, each closed path a closed
- *   curve, in LPS) or CSV (`name,x,y,z`, no closed paths), as
+ *   points on no path as a point list, each closed path a closed curve,
+ *   each open path an open curve (`Curve`), in LPS) or CSV (`name,x,y,z`,
+ *   no paths), as
  *   `densecorr map --source-landmarks`/`--target-landmarks` and 3D Slicer
  *   read them.
  * - With the other mesh's on input 1 (input 0 the source's, input 1 the
  *   target's), they are paired by name, in the source's order, as per-mesh
- *   landmark files are (a mesh without closed paths takes the other's), and
+ *   landmark files are (a mesh without closed paths takes the other's, and
+ *   one without open paths the other's open paths), and
  *   written as a densecorr `*.landmarks.json` file, each location a point.
  *
  * The file appears whole or not at all: an error (a pairing that fails,

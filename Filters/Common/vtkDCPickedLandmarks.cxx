@@ -40,11 +40,12 @@ std::vector<vtkIdType> landmarkPoints(const std::vector<vtkIdType>& given, vtkId
   return points;
 }
 
-densecorr::MeshLandmarks::ClosedCurve closedCurve(
-  const std::string& path, int index, const std::unordered_map<std::string, int>& indexOfName)
+/// The curve a closed or open path property names; `kind` names it.
+densecorr::MeshLandmarks::Curve curveOf(const std::string& path, const std::string& kind,
+  std::size_t index, const std::unordered_map<std::string, int>& indexOfName)
 {
-  densecorr::MeshLandmarks::ClosedCurve curve;
-  curve.where = "closed path " + std::to_string(index) + " (\"" + path + "\")";
+  densecorr::MeshLandmarks::Curve curve;
+  curve.where = kind + " " + std::to_string(index) + " (\"" + path + "\")";
   std::string separated = path;
   std::replace(separated.begin(), separated.end(), ',', ' ');
   std::istringstream names(separated);
@@ -126,6 +127,26 @@ const char* vtkDCPickedLandmarks::GetClosedPath(int i) const
   return i >= 0 && i < this->GetNumberOfClosedPaths() ? this->ClosedPaths[i].c_str() : "";
 }
 
+void vtkDCPickedLandmarks::AddOpenPath(const char* names)
+{
+  this->OpenPaths.emplace_back(names ? names : "");
+  this->Modified();
+}
+
+void vtkDCPickedLandmarks::ClearOpenPaths()
+{
+  if (!this->OpenPaths.empty())
+  {
+    this->OpenPaths.clear();
+    this->Modified();
+  }
+}
+
+const char* vtkDCPickedLandmarks::GetOpenPath(int i) const
+{
+  return i >= 0 && i < this->GetNumberOfOpenPaths() ? this->OpenPaths[i].c_str() : "";
+}
+
 int vtkDCPickedLandmarks::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
@@ -157,8 +178,11 @@ void vtkDCPickedLandmarks::ExecuteData(
   }
   for (std::size_t c = 0; c < this->ClosedPaths.size(); ++c)
   {
-    landmarks.closedCurves.push_back(
-      closedCurve(this->ClosedPaths[c], static_cast<int>(c), indexOfName));
+    landmarks.closedCurves.push_back(curveOf(this->ClosedPaths[c], "closed path", c, indexOfName));
+  }
+  for (std::size_t c = 0; c < this->OpenPaths.size(); ++c)
+  {
+    landmarks.openCurves.push_back(curveOf(this->OpenPaths[c], "open path", c, indexOfName));
   }
   densecorr::checkMeshLandmarks(landmarks);
   densecorr::vtk::schema::writeLandmarkSet(landmarks, vtkPolyData::GetData(outputVector, 0));
@@ -180,6 +204,11 @@ void vtkDCPickedLandmarks::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << "\n" << indent << "ClosedPaths:";
   for (const std::string& path : this->ClosedPaths)
+  {
+    os << " \"" << path << "\"";
+  }
+  os << "\n" << indent << "OpenPaths:";
+  for (const std::string& path : this->OpenPaths)
   {
     os << " \"" << path << "\"";
   }

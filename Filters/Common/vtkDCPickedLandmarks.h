@@ -10,7 +10,9 @@
  * called the k-th name given with AddLandmarkName(), or "L<k+1>" beyond
  * them, so that two meshes picked in the same order pair up without names.
  * Each AddClosedPath() names the landmarks of a closed path, in order,
- * separated by spaces or commas.
+ * separated by spaces or commas, and each AddOpenPath() those of an open path
+ * (a slit: from a landmark on a closed path or on an earlier open path to
+ * its tip; FORMATS.md, `open_paths`) alike.
  *
  * The output is the landmarks as data (FORMATS.md, "Landmarks as VTK
  * data"), as vtkDCLandmarkReader gives them: the landmark input of
@@ -57,6 +59,15 @@ public:
   const char* GetClosedPath(int i) const;
   ///@}
 
+  ///@{
+  /// The open paths (slits), in order, each the names of its landmarks from
+  /// its start (on a closed path or on an earlier open path) to its tip.
+  void AddOpenPath(const char* names);
+  void ClearOpenPaths();
+  int GetNumberOfOpenPaths() const { return static_cast<int>(this->OpenPaths.size()); }
+  const char* GetOpenPath(int i) const;
+  ///@}
+
   vtkDCPickedLandmarks(const vtkDCPickedLandmarks&) = delete;
   void operator=(const vtkDCPickedLandmarks&) = delete;
 
@@ -71,6 +82,7 @@ private:
   std::vector<vtkIdType> PointIds;
   std::vector<std::string> LandmarkNames;
   std::vector<std::string> ClosedPaths;
+  std::vector<std::string> OpenPaths;
 };
 
 #endif

@@ -423,40 +423,43 @@ void writeLandmarkSet(const MeshLandmarks& landmarks, vtkPolyData* output)
   output->SetPoints(points);
   output->SetVerts(vertices);
   output->GetPointData()->AddArray(stringArray(LandmarkName, names));
-  addList(output->GetFieldData(), ClosedPaths, ClosedPathsOffsets, landmarks.closedCurves,
-    [](const MeshLandmarks::ClosedCurve& curve) { return curve.points; });
+  const auto pointsOf = [](const MeshLandmarks::Curve& curve) { return curve.points; };
+  addList(
+    output->GetFieldData(), ClosedPaths, ClosedPathsOffsets, landmarks.closedCurves, pointsOf);
+  addList(output->GetFieldData(), OpenPaths, OpenPathsOffsets, landmarks.openCurves, pointsOf);
 }
 
 namespace
 {
-std::vector<MeshLandmarks::ClosedCurve> closedCurves(
-  vtkFieldData* field, vtkIdType pointCount, const std::string& what)
+/// The curves in the field arrays `name` and `offsetsName` (both or
+/// neither), each called `kind` and its number in messages.
+std::vector<MeshLandmarks::Curve> curves(vtkFieldData* field, const char* name,
+  const char* offsetsName, const std::string& kind, vtkIdType pointCount, const std::string& what)
 {
-  vtkDataArray* values = field->GetArray(ClosedPaths);
-  vtkDataArray* offsets = field->GetArray(ClosedPathsOffsets);
-  std::vector<MeshLandmarks::ClosedCurve> curves;
+  vtkDataArray* values = field->GetArray(name);
+  vtkDataArray* offsets = field->GetArray(offsetsName);
+  std::vector<MeshLandmarks::Curve> result;
   if (!values && !offsets)
   {
-    return curves;
+    return result;
   }
   if (!values || !offsets || offsets->GetNumberOfTuples() < 1)
   {
-    throw Error(what + ": the field arrays '" + ClosedPaths + "' and '" + ClosedPathsOffsets +
+    throw Error(what + ": the field arrays '" + name + "' and '" + offsetsName +
       "' come together (the paths' point indices, and where each path starts)");
   }
-  const Indices points = ids(values, 0, static_cast<double>(pointCount) - 1, what, ClosedPaths);
-  const Indices starts =
-    ids(offsets, 0, static_cast<double>(points.size()), what, ClosedPathsOffsets);
+  const Indices points = ids(values, 0, static_cast<double>(pointCount) - 1, what, name);
+  const Indices starts = ids(offsets, 0, static_cast<double>(points.size()), what, offsetsName);
   for (Eigen::Index c = 0; c + 1 < starts.size(); ++c)
   {
     if (starts[c + 1] < starts[c])
     {
-      throw Error(what + ": '" + ClosedPathsOffsets + "' decreases at index " + std::to_string(c));
+      throw Error(what + ": '" + offsetsName + "' decreases at index " + std::to_string(c));
     }
-    curves.push_back({std::vector<int>(points.data() + starts[c], points.data() + starts[c + 1]),
-      "closed path " + std::to_string(c)});
+    result.push_back({std::vector<int>(points.data() + starts[c], points.data() + starts[c + 1]),
+      kind + " " + std::to_string(c)});
   }
-  return curves;
+  return result;
 }
 } // namespace
 
@@ -478,7 +481,11 @@ MeshLandmarks readLandmarkSet(vtkDataSet* points, const std::string& what)
     landmarks.points.push_back(
       {names->GetVariantValue(i).ToString(), position, "point " + std::to_string(i)});
   }
-  landmarks.closedCurves = closedCurves(points->GetFieldData(), points->GetNumberOfPoints(), what);
+  const vtkIdType count = points->GetNumberOfPoints();
+  landmarks.closedCurves =
+    curves(points->GetFieldData(), ClosedPaths, ClosedPathsOffsets, "closed path", count, what);
+  landmarks.openCurves =
+    curves(points->GetFieldData(), OpenPaths, OpenPathsOffsets, "open path", count, what);
   checkMeshLandmarks(landmarks);
   return landmarks;
 }

@@ -65,8 +65,11 @@ inline constexpr char ClosedPathsOffsets[] = "ClosedPathsOffsets";
 ///@{
 /// Landmarks as data (one mesh's; docs/FORMATS.md, "Landmarks as VTK
 /// data"): point data with each point's name, and field data with the closed
-/// paths as lists of point indices (ClosedPaths, ClosedPathsOffsets).
+/// paths as lists of point indices (ClosedPaths, ClosedPathsOffsets) and
+/// the open paths alike (OpenPaths, OpenPathsOffsets).
 inline constexpr char LandmarkName[] = "LandmarkName";
+inline constexpr char OpenPaths[] = "OpenPaths";
+inline constexpr char OpenPathsOffsets[] = "OpenPathsOffsets";
 ///@}
 ///@{
 /// Stage 2, the flattening.
@@ -144,7 +147,7 @@ inline constexpr char MaxOutsideDistance[] = "MaxOutsideDistance";
 ///@}
 
 /// Fills `output` with one mesh's landmarks: a point and a vertex cell each,
-/// their names, and the closed paths.
+/// their names, and the closed and open paths.
 DENSECORRCOMMON_EXPORT void writeLandmarkSet(const MeshLandmarks& landmarks, vtkPolyData* output);
 
 /// The landmarks of one mesh from a point set (writeLandmarkSet()'s output,

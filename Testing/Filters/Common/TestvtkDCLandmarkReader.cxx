@@ -6,6 +6,8 @@
 
 #include "densecorr/Landmarks.h"
 
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -114,4 +116,92 @@ TEST(vtkDCLandmarkReader, SnapsPerMeshFilesOntoTheMesh)
   EXPECT_TRUE(vtkDCLandmarkReader::CanReadFile("a.MRK.JSON"));
   EXPECT_TRUE(vtkDCLandmarkReader::CanReadFile("a.landmarks.json"));
   EXPECT_FALSE(vtkDCLandmarkReader::CanReadFile("a.off"));
+}
+
+TEST(vtkDCLandmarkReader, GivesOpenPathsAsTheOpenPathsArrays)
+{
+  // A densecorr file and a 3D Slicer file with the same slit, read alike.
+  const std::string json = densecorr::testing::outputPath("slit.landmarks.json");
+  std::ofstream(json) << R"({"format": "densecorr-landmarks", "version": 1, "landmarks": [
+    {"name": "a", "source": {"point": [1, 0, 0]}, "target": {"point": [0, 0, 0]}},
+    {"name": "b", "source": {"point": [0, 1, 0]}, "target": {"point": [0, 0, 0]}},
+    {"name": "c", "source": {"point": [0, 0, 1]}, "target": {"point": [0, 0, 0]}},
+    {"name": "tip", "source": {"point": [0.5, 0.5, 0.5]}, "target": {"point": [0, 0, 0]}}],
+    "closed_paths": [["a", "b", "c"]], "open_paths": [["b", "tip"]]})";
+  const std::string markups = densecorr::testing::outputPath("slit.mrk.json");
+  std::ofstream(markups) << R"({"markups": [
+    {"type": "ClosedCurve", "name": "rim", "controlPoints": [
+      {"label": "a", "position": [1, 0, 0]}, {"label": "b", "position": [0, 1, 0]},
+      {"label": "c", "position": [0, 0, 1]}]},
+    {"type": "Curve", "name": "slit", "controlPoints": [
+      {"label": "b", "position": [0, 1.1, 0]}, {"label": "tip", "position": [0.5, 0.5, 0.5]}]}]})";
+  for (const std::string& fileName : {json, markups})
+  {
+    vtkNew<vtkDCLandmarkReader> reader;
+    reader->SetFileName(fileName.c_str());
+    reader->Update();
+    ASSERT_STREQ(reader->GetLastError(), "") << fileName;
+    vtkFieldData* field = reader->GetOutput()->GetFieldData();
+    vtkDataArray* values = field->GetArray(schema::OpenPaths);
+    vtkDataArray* offsets = field->GetArray(schema::OpenPathsOffsets);
+    ASSERT_NE(values, nullptr) << fileName;
+    ASSERT_NE(offsets, nullptr) << fileName;
+    ASSERT_EQ(values->GetNumberOfTuples(), 2) << fileName;
+    EXPECT_EQ(landmarkName(reader->GetOutput(), static_cast<vtkIdType>(values->GetTuple1(0))), "b");
+    EXPECT_EQ(
+      landmarkName(reader->GetOutput(), static_cast<vtkIdType>(values->GetTuple1(1))), "tip");
+    ASSERT_EQ(offsets->GetNumberOfTuples(), 2) << fileName;
+    EXPECT_EQ(offsets->GetTuple1(1), 2.0);
+    const auto read = schema::readLandmarkSet(reader->GetOutput(), "read back");
+    ASSERT_EQ(read.openCurves.size(), 1u);
+    EXPECT_EQ(read.points[read.openCurves[0].points[0]].position, Eigen::Vector3d(0, 1, 0));
+    EXPECT_EQ(read.points[read.openCurves[0].points[1]].position, Eigen::Vector3d(0.5, 0.5, 0.5));
+  }
+}
+
+TEST(vtkDCLandmarkReader, OpenPathsAsDataAreCheckedAsInAFile)
+{
+  vtkNew<vtkDCLandmarkReader> reader;
+  const std::string json = densecorr::testing::outputPath("slit2.landmarks.json");
+  std::ofstream(json) << R"({"format": "densecorr-landmarks", "version": 1, "landmarks": [
+    {"name": "a", "source": {"point": [1, 0, 0]}, "target": {"point": [0, 0, 0]}},
+    {"name": "b", "source": {"point": [0, 1, 0]}, "target": {"point": [0, 0, 0]}},
+    {"name": "c", "source": {"point": [0, 0, 1]}, "target": {"point": [0, 0, 0]}},
+    {"name": "tip", "source": {"point": [0.5, 0.5, 0.5]}, "target": {"point": [0, 0, 0]}}],
+    "closed_paths": [["a", "b", "c"]], "open_paths": [["b", "tip"]]})";
+  reader->SetFileName(json.c_str());
+  reader->Update();
+  ASSERT_STREQ(reader->GetLastError(), "");
+  vtkNew<vtkPolyData> data;
+  data->DeepCopy(reader->GetOutput());
+  const auto errorOf = [&]()
+  {
+    try
+    {
+      schema::readLandmarkSet(data, "the landmarks");
+    }
+    catch (const densecorr::Error& error)
+    {
+      return std::string(error.what());
+    }
+    return std::string("(no error)");
+  };
+  // The tip onto the closed path: the rules of open paths.
+  auto* values = vtkIntArray::SafeDownCast(data->GetFieldData()->GetArray(schema::OpenPaths));
+  ASSERT_NE(values, nullptr);
+  values->SetValue(1, 2);
+  EXPECT_EQ(errorOf(),
+    "the landmarks: open path 0: entry 1, \"c\", is on closed path 0: only an open path's first "
+    "landmark may be on another path (open paths form trees hanging off the closed paths)");
+  values->SetValue(1, 4);
+  EXPECT_NE(
+    errorOf().find("'OpenPaths' has the value 4 at index 1, outside 0 to 3"), std::string::npos)
+    << errorOf();
+  data->GetFieldData()->RemoveArray(schema::OpenPathsOffsets);
+  EXPECT_EQ(errorOf(),
+    "the landmarks: the field arrays 'OpenPaths' and 'OpenPathsOffsets' come together (the "
+    "paths' point indices, and where each path starts)");
+  // Data from before open paths, with neither array, has none.
+  data->GetFieldData()->RemoveArray(schema::OpenPaths);
+  EXPECT_TRUE(schema::readLandmarkSet(data, "the landmarks").openCurves.empty());
 }

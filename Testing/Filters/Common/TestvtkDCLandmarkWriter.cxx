@@ -17,8 +17,8 @@
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> picked(
-  const std::string& meshName, const std::vector<vtkIdType>& ids, const char* closedPath)
+vtkSmartPointer<vtkPolyData> picked(const std::string& meshName, const std::vector<vtkIdType>& ids,
+  const char* closedPath, const std::vector<const char*>& openPaths = {})
 {
   vtkNew<vtkDCPickedLandmarks> picker;
   picker->SetInputData(densecorr::vtk::readMesh(densecorr::testing::cgalMeshPath(meshName)));
@@ -29,6 +29,10 @@ vtkSmartPointer<vtkPolyData> picked(
   if (closedPath)
   {
     picker->AddClosedPath(closedPath);
+  }
+  for (const char* path : openPaths)
+  {
+    picker->AddOpenPath(path);
   }
   picker->Update();
   EXPECT_STREQ(picker->GetLastError(), "");
@@ -111,5 +115,48 @@ TEST(vtkDCLandmarkWriter, WritesOneMeshsLandmarksAs3DSlicerMarkupsOrCsv)
       EXPECT_EQ(point.position, ellipsoid.points.row(vertex).transpose()) << name << point.label;
     }
     ASSERT_EQ(read.closedCurves.size(), csv ? 0u : 1u) << name;
+  }
+}
+
+TEST(vtkDCLandmarkWriter, WritesOpenPathsToAPairAndToMarkupsAsCurves)
+{
+  const std::vector<vtkIdType> ids = {8, 11, 117, 0, 70, 5};
+  const auto sphere = picked("sphere", ids, "L1 L2 L3", {"L2 L4 L5", "L4 L6"});
+  // A pair, the target drawing no path: it takes the source's.
+  const std::string pairName = densecorr::testing::outputPath("slit.landmarks.json");
+  vtkNew<vtkDCLandmarkWriter> writer;
+  writer->SetInputData(0, sphere);
+  writer->SetInputData(1, picked("ellipsoid", ids, nullptr));
+  writer->SetFileName(pairName.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  ASSERT_STREQ(writer->GetLastError(), "");
+  const auto file = densecorr::readLandmarks(pairName);
+  EXPECT_EQ(file.openPaths, (std::vector<std::vector<int>>{{1, 3, 4}, {3, 5}}));
+  EXPECT_EQ(file.closedPaths, (std::vector<std::vector<int>>{{0, 1, 2}}));
+  // One mesh's, as 3D Slicer markups: each open path a "Curve".
+  const std::string markupsName = densecorr::testing::outputPath("slit.mrk.json");
+  vtkNew<vtkDCLandmarkWriter> single;
+  single->SetInputData(0, sphere);
+  single->SetFileName(markupsName.c_str());
+  ASSERT_EQ(single->Write(), 1);
+  ASSERT_STREQ(single->GetLastError(), "");
+  EXPECT_NE(contents(markupsName).find("\"type\": \"Curve\""), std::string::npos);
+  const auto read = densecorr::readMeshLandmarks(markupsName);
+  ASSERT_EQ(read.openCurves.size(), 2u);
+  std::vector<std::vector<std::string>> labels;
+  for (const auto& curve : read.openCurves)
+  {
+    labels.emplace_back();
+    for (const int point : curve.points)
+    {
+      labels.back().push_back(read.points[point].label);
+    }
+  }
+  EXPECT_EQ(labels, (std::vector<std::vector<std::string>>{{"L2", "L4", "L5"}, {"L4", "L6"}}));
+  const auto mesh = densecorr::testing::cgalMesh("sphere");
+  for (const auto& point : read.points)
+  {
+    const int index = std::stoi(point.label.substr(1)) - 1;
+    EXPECT_EQ(point.position, mesh.points.row(ids[index]).transpose()) << point.label;
   }
 }

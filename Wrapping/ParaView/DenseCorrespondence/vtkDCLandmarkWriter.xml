@@ -3,8 +3,9 @@
     <WriterProxy name="DenseCorrLandmarkWriter" class="vtkDCLandmarkWriter" label="densecorr landmarks">
       <Documentation short_help="Writes a mesh's landmarks as 3D Slicer markups or CSV.">
         Writes the landmarks of DC Landmark Reader or DC Picked Landmarks as a file of one mesh's
-        landmarks: 3D Slicer markups (.mrk.json: the points on no closed path as a point list,
-        each closed path a closed curve, in LPS) or CSV (name,x,y,z; no closed paths). densecorr
+        landmarks: 3D Slicer markups (.mrk.json: the points on no path as a point list, each
+        closed path a closed curve, each open path an open curve, in LPS) or CSV (name,x,y,z;
+        no paths). densecorr
         map --source-landmarks/--target-landmarks reads them, and densecorr landmarks convert
         makes a pair of them one densecorr landmark file. The file appears whole or not at all.
       </Documentation>

@@ -5,7 +5,9 @@ Adds the points selected on the active mesh to that mesh's landmarks, a
 picked: select a point (Select Points On, or Interactive Select Points On,
 then click), run the macro, select the next one, and so on. Each landmark is
 called L1, L2, ... in the order added unless named in the filter's
-LandmarkNames; type the closed paths into its ClosedPaths (e.g. "L1 L2 L3").
+LandmarkNames; type the closed paths into its ClosedPaths (e.g. "L1 L2 L3")
+and any open paths (slits, from a landmark on a closed path to a tip) into
+its OpenPaths (e.g. "L2 L4 L5").
 Several points selected at once are added in the order of their ids. Connect
 the landmarks to DC Dense Correspondence's SourceLandmarks and
 TargetLandmarks, and save them with File > Save Data as 3D Slicer markups

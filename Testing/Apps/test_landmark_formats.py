@@ -144,6 +144,43 @@ class LandmarkFormatsTest(ScratchTest):
                 self.assertEqual(sorted(os.listdir(output)), [".densecorr", "report.json",
                                  "source_to_target.vtp", "target_to_source.vtp"])
 
+    def test_an_open_curve_is_an_open_path_that_convert_writes(self):
+        meshes = [SPHERE, ELLIPSOID]
+        (source, target), closed_paths = vertex_landmarks(SPHERE_LANDMARKS, meshes)
+        source_file, target_file = self.path("slit.mrk.json"), self.path("no_slit.mrk.json")
+        write_markups(source_file, source, "LPS", closed_paths)
+        write_markups(target_file, target, "RAS", closed_paths)
+        slit = [closed_paths[0][1], "north"]
+        with open(source_file) as f:
+            document = json.load(f)
+        where = dict(source)
+        # 3D Slicer's open curve; its first point stands for the closed curve's.
+        document["markups"].append({
+            "type": "Curve", "name": "slit", "coordinateSystem": "LPS",
+            "controlPoints": [control_point(n, where[n], "LPS") for n in slit]})
+        for markup in document["markups"]:
+            if markup["type"] == "Fiducial":
+                markup["controlPoints"] = [p for p in markup["controlPoints"]
+                                           if p["label"] != "north"]
+        with open(source_file, "w") as f:
+            json.dump(document, f)
+        converted = self.path("slit.landmarks.json")
+        result = run("landmarks", "convert", "--source-landmarks", source_file,
+                     "--target-landmarks", target_file, "--output", converted)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(converted) as f:
+            written = json.load(f)
+        self.assertEqual(written["open_paths"], [slit])
+        self.assertEqual(written["closed_paths"], closed_paths)
+        # And back to one mesh's markups: the slit a "Curve" again.
+        side = self.path("side.mrk.json")
+        result = run("landmarks", "convert", "--landmarks", converted, "--side", "source",
+                     "--output", side)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(side) as f:
+            curves = [m for m in json.load(f)["markups"] if m["type"] == "Curve"]
+        self.assertEqual([[p["label"] for p in m["controlPoints"]] for m in curves], [slit])
+
     def test_a_closed_curve_is_a_closed_path_and_convert_writes_the_json(self):
         meshes = [SPHERE, ELLIPSOID]
         (source, target), closed_paths = vertex_landmarks(SPHERE_LANDMARKS, meshes)

@@ -103,6 +103,38 @@ class LandmarkDataTest(unittest.TestCase):
             self.assertLessEqual(largest_difference(densecorr.map(*self.meshes, written),
                                                     by_file), 1e-9)
 
+    def test_open_paths_travel_as_data_and_through_files(self):
+        slit = [self.paths[0][0], "north"]
+        picked = [densecorr.picked_landmarks(self.meshes[0], self.ids[0], self.names,
+                                             closed_paths=self.paths, open_paths=[slit]),
+                  densecorr.picked_landmarks(self.meshes[1], self.ids[1], self.names)]
+        field = picked[0].GetFieldData()
+        self.assertEqual([self.names[i] for i in vtk_to_numpy(field.GetArray("OpenPaths"))], slit)
+        self.assertEqual(list(vtk_to_numpy(field.GetArray("OpenPathsOffsets"))), [0, 2])
+        with tempfile.TemporaryDirectory() as scratch:
+            # The pair as a densecorr file: the target, drawing none, takes the slit.
+            written = os.path.join(scratch, "slit.landmarks.json")
+            densecorr.write_landmarks(written, *picked)
+            with open(written) as f:
+                entries = json.load(f)
+            self.assertEqual(entries["open_paths"], [slit])
+            self.assertEqual(entries["closed_paths"], self.paths)
+            # One mesh's as 3D Slicer markups: the slit a "Curve", read back as data.
+            markups = os.path.join(scratch, "slit.mrk.json")
+            densecorr.write_landmarks(markups, picked[0])
+            with open(markups) as f:
+                curves = [m for m in json.load(f)["markups"] if m["type"] == "Curve"]
+            self.assertEqual([[p["label"] for p in m["controlPoints"]] for m in curves], [slit])
+            back = densecorr.read_landmarks(markups, self.meshes[0])
+            names = back.GetPointData().GetAbstractArray("LandmarkName")
+            self.assertEqual([names.GetValue(int(i))
+                              for i in vtk_to_numpy(back.GetFieldData().GetArray("OpenPaths"))],
+                             slit)
+        with self.assertRaisesRegex(RuntimeError, 'open path 0 \\("north south"\\): starts at '
+                                                  '"north", which is on no closed path'):
+            densecorr.picked_landmarks(self.meshes[0], self.ids[0], self.names,
+                                       closed_paths=self.paths, open_paths=["north south"])
+
     def test_a_pair_of_densecorr_files_is_read_onto_the_meshes(self):
         # The source side of the first, the target side of the second: their
         # vertex locations need the meshes, which the job has.

@@ -35,6 +35,8 @@ def pick_landmarks(mesh, side):
     picked.LandmarkNames = [landmark["name"] for landmark in file["landmarks"]]
     if side == "source":
         picked.ClosedPaths = [" ".join(path) for path in file["closed_paths"]]
+        if file.get("open_paths"):
+            picked.OpenPaths = [" ".join(path) for path in file["open_paths"]]
     return picked
 
 

@@ -88,6 +88,60 @@ void checkResolved(const std::vector<densecorr::SurfacePoint>& points,
   }
 }
 
+/// What a parsed file promises of its open paths (Landmarks.h): a closed
+/// path to hang off, at least 2 landmarks each, in range, each starting on
+/// a closed path or an earlier open path, no other landmark on any other path.
+void checkOpenPaths(const LandmarkFile& file)
+{
+  if (file.openPaths.empty())
+  {
+    return;
+  }
+  if (file.closedPaths.empty())
+  {
+    finding("open paths without a closed path were accepted");
+  }
+  const int count = static_cast<int>(file.landmarks.size());
+  // How often each landmark is on a closed path, starts an open path, or is
+  // elsewhere on one.
+  std::vector<int> onClosed(count, 0), onOpen(count, 0);
+  for (const auto& path : file.closedPaths)
+  {
+    for (const int index : path)
+    {
+      ++onClosed[index];
+    }
+  }
+  for (std::size_t j = 0; j < file.openPaths.size(); ++j)
+  {
+    const auto& path = file.openPaths[j];
+    if (path.size() < 2)
+    {
+      finding("an open path of " + std::to_string(path.size()) + " landmarks was accepted");
+    }
+    for (const int index : path)
+    {
+      if (index < 0 || index >= count)
+      {
+        finding(
+          "an open path names landmark " + std::to_string(index) + " of " + std::to_string(count));
+      }
+    }
+    if (onClosed[path[0]] == 0 && onOpen[path[0]] == 0)
+    {
+      finding("open path " + std::to_string(j) + " starts on no earlier path");
+    }
+    for (std::size_t k = 1; k < path.size(); ++k)
+    {
+      if (onClosed[path[k]] > 0 || onOpen[path[k]] > 0)
+      {
+        finding("open path " + std::to_string(j) + " meets an earlier path past its start");
+      }
+      ++onOpen[path[k]];
+    }
+  }
+}
+
 void checkRoundTrip(const LandmarkFile& file)
 {
   densecorr::fuzz::TempFile scratch(".landmarks.json");
@@ -109,9 +163,10 @@ void checkRoundTrip(const LandmarkFile& file)
   {
     finding(std::string("readLandmarks refused what writeLandmarks wrote: ") + error.what());
   }
-  if (back.landmarks.size() != file.landmarks.size() || back.closedPaths != file.closedPaths)
+  if (back.landmarks.size() != file.landmarks.size() || back.closedPaths != file.closedPaths ||
+    back.openPaths != file.openPaths)
   {
-    finding("the round trip changed the landmark count or the closed paths");
+    finding("the round trip changed the landmark count or the closed or open paths");
   }
   for (std::size_t i = 0; i < file.landmarks.size(); ++i)
   {
@@ -157,6 +212,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
       }
     }
   }
+  checkOpenPaths(file);
   if (file.boundaryLandmarks().size() != file.landmarks.size())
   {
     finding("boundaryLandmarks() has the wrong size");

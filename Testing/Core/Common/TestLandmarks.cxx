@@ -407,6 +407,12 @@ TEST(Landmarks, OpenPathsMakeBoundaryLandmarks)
   const LandmarkFile file =
     densecorr::parseLandmarks(withOpenPaths(R"([["b", "d", "e"]])"), fileName);
   EXPECT_EQ(file.openPaths, (std::vector<std::vector<int>>{{1, 3, 4}}));
+  // FORMATS.md's example with its slit from the right hand to the nose.
+  std::string example = formatsExample;
+  example.insert(example.rfind(']') + 1, R"(, "open_paths": [["r_hand", "nose"]])");
+  const LandmarkFile slit = densecorr::parseLandmarks(example, fileName);
+  EXPECT_EQ(slit.openPaths, (std::vector<std::vector<int>>{{1, 5}}));
+  EXPECT_EQ(slit.boundaryLandmarks(), std::vector<bool>(6, true));
   // a, b, c on the closed path, d and e on the slit, f, g, h interior.
   EXPECT_EQ(file.boundaryLandmarks(),
     (std::vector<bool>{true, true, true, true, true, false, false, false}));

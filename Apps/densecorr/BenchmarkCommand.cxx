@@ -30,7 +30,7 @@ namespace densecorr::app
 
 const char* const benchmarkUsage =
   "usage: densecorr benchmark [--size small|full] [--output DIR] [--table FILE.md|FILE.csv]\n"
-  "                           [--sample 1000] [--refine] [--verbose]\n"
+  "                           [--sample 1000] [--refine] [--no-automatic-slits] [--verbose]\n"
   "\n"
   "Runs the suite of 'densecorr suite': writes each case, maps it as 'densecorr map'\n"
   "does, evaluates the mapping as 'densecorr evaluate --ground-truth' does, and prints\n"
@@ -40,7 +40,8 @@ const char* const benchmarkUsage =
   "area)). The target: a mean ground-truth error under 0.02 and no flipped triangle.\n"
   "--output DIR keeps every case (DIR/CASE/ as 'densecorr suite' writes it, with map/\n"
   "and evaluation/); without it the cases go to a temporary directory, removed at the\n"
-  "end. --refine maps with 'densecorr map --refine'. --table also writes the table, as Markdown "
+  "end. --refine maps with 'densecorr map --refine', --no-automatic-slits with "
+  "'densecorr map --no-automatic-slits'. --table also writes the table, as Markdown "
   "(.md) or CSV (.csv). --verbose shows\n"
   "map's and evaluate's own summaries. A case that fails is reported in the table and\n"
   "the others still run; the exit status is then 1.\n";
@@ -145,6 +146,7 @@ struct BenchmarkOptions
   /// --sample, as evaluate takes it.
   std::string sample;
   bool refine = false;
+  bool automaticSlits = true;
   bool verbose = false;
 };
 
@@ -161,6 +163,10 @@ void measure(const SuiteCaseFiles& files, const std::filesystem::path& directory
   if (options.refine)
   {
     mapArguments.push_back("--refine");
+  }
+  if (!options.automaticSlits)
+  {
+    mapArguments.push_back("--no-automatic-slits");
   }
   result.mapSeconds = timed(runMap, mapArguments);
   result.evaluateSeconds = timed(runEvaluate,
@@ -350,14 +356,15 @@ private:
 
 int runBenchmark(const std::vector<std::string>& args)
 {
-  const CommandLine line(args, {"size", "output", "table", "sample"}, {"refine", "verbose"});
+  const CommandLine line(
+    args, {"size", "output", "table", "sample"}, {"refine", "no-automatic-slits", "verbose"});
   if (!line.positional().empty())
   {
     throw UsageError{"unexpected argument '" + line.positional().front() + "'"};
   }
   const BenchmarkOptions options{
     std::to_string(line.integer("sample", 1000, 0, std::numeric_limits<int>::max())),
-    line.has("refine"), line.has("verbose")};
+    line.has("refine"), !line.has("no-automatic-slits"), line.has("verbose")};
   const std::string table = line.value("table", "");
   const std::string extension = std::filesystem::path(table).extension().string();
   if (!table.empty() && extension != ".md" && extension != ".csv")

@@ -55,7 +55,8 @@ void addMesh(vtkRenderer* renderer, vtkPolyData* mesh)
 {
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(mesh);
-  mapper->SetScalarModeToUsePointData();
+  // Point colours where a copy has them, else cell colours (parts, paths).
+  mapper->SetScalarModeToDefault();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
@@ -276,6 +277,9 @@ vtkSmartPointer<vtkPolyData> partColoured(vtkPolyData* segmented)
   return copy;
 }
 
+/// The paths as tubes: closed paths dark grey, open paths (slits, the
+/// landmark file's and the automatic ones) magenta, apart from the parts'
+/// pastel colours.
 vtkSmartPointer<vtkPolyData> tubes(vtkPolyData* paths, double radius)
 {
   vtkNew<vtkTubeFilter> tube;
@@ -285,6 +289,21 @@ vtkSmartPointer<vtkPolyData> tubes(vtkPolyData* paths, double radius)
   tube->Update();
   auto result = vtkSmartPointer<vtkPolyData>::New();
   result->CopyStructure(tube->GetOutput());
+  vtkDataArray* open = tube->GetOutput()->GetCellData()->GetArray(densecorr::vtk::schema::OpenPath);
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(result->GetNumberOfCells());
+  for (vtkIdType c = 0; c < result->GetNumberOfCells(); ++c)
+  {
+    const bool slit = open && open->GetComponent(c, 0) >= 0;
+    const unsigned char colour[3] = {static_cast<unsigned char>(slit ? 190 : 60),
+      static_cast<unsigned char>(slit ? 0 : 60), static_cast<unsigned char>(slit ? 190 : 60)};
+    for (int k = 0; k < 3; ++k)
+    {
+      rgb->SetTypedComponent(c, k, colour[k]);
+    }
+  }
+  result->GetCellData()->SetScalars(rgb);
   return result;
 }
 
@@ -378,7 +397,7 @@ nlohmann::json drawPictures(vtkDCDenseCorrespondence* job, const std::filesystem
   targetExtras.push_back(
     tubes(job->GetTargetPaths(), radius * target->GetLength() / source->GetLength()));
   sideBySide(partColoured(segmentedSource), partColoured(segmentedTarget), directory / "parts.png",
-    sourceExtras, targetExtras);
+    sourceExtras, targetExtras, "closed paths grey, open paths (slits) magenta");
 
   const Checkerboard checker(source);
   sideBySide(coloured(source, [&](vtkIdType i) { return checker(point(source, i)); }),

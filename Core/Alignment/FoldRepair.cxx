@@ -49,7 +49,20 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
     }
   }
   std::set<int> moved;
-  for (int ring = 0; ring <= maxRings && !region.empty() && countFlipped(F, uv) > 0; ++ring)
+  // Relaxing a region that is not convex can fold more than it unfolds:
+  // the result is the best state met, never worse than the start.
+  Points2 best = uv;
+  int fewest = countFlipped(F, uv);
+  const auto keepBest = [&]()
+  {
+    const int folds = countFlipped(F, uv);
+    if (folds < fewest)
+    {
+      fewest = folds;
+      best = uv;
+    }
+  };
+  for (int ring = 0; ring <= maxRings && !region.empty() && fewest > 0; ++ring)
   {
     for (int sweep = 0; sweep < 100; ++sweep)
     {
@@ -67,9 +80,13 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
         uv.row(v) = mean / static_cast<double>(around[v].size());
         moved.insert(v);
       }
-      if (sweep % 10 == 9 && countFlipped(F, uv) == 0)
+      if (sweep % 10 == 9)
       {
-        return static_cast<int>(moved.size());
+        keepBest();
+        if (fewest == 0)
+        {
+          return static_cast<int>(moved.size());
+        }
       }
     }
     const std::size_t before = region.size();
@@ -84,6 +101,7 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
       break;
     }
   }
+  uv = best;
   return static_cast<int>(moved.size());
 }
 

@@ -15,7 +15,9 @@ namespace densecorr
 /// Relaxes the free vertices around folded triangles of `uv` towards the
 /// average of their neighbours (a local Tutte embedding), growing the region
 /// ring by ring, until nothing folds, the region stops growing or it has
-/// grown `maxRings` rings. Returns the number of vertices moved.
+/// grown `maxRings` rings, and keeps the state with the fewest folds met on
+/// the way (never more than at the start). Returns the number of vertices
+/// it moved while searching.
 int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned,
   int maxRings = std::numeric_limits<int>::max());
 

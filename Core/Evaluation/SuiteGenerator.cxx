@@ -709,12 +709,83 @@ SuiteCase limbThickCase(SuiteSize size)
   c.genus = 0;
   return c;
 }
+/// A pose and proportions for CGAL's cow (head at +x, up +y, mirror
+/// symmetric in z; hooves at y = -0.3, knees at y = -0.15): every leg bent
+/// through 12 degrees below the knee (the front legs forwards, the hind
+/// ones backwards), spread over y in [-0.3, -0.15] by a C2 ramp about the
+/// knee; then the trunk (y above -0.15, ramped over 0.1) thickened 1.2
+/// times in z and the whole stretched 1.2 times along x.
+Eigen::Vector3d bendLegsAndStretch(const Eigen::Vector3d& p)
+{
+  const double knee = -0.15;
+  const bool front = p.x() > -0.1;
+  const double angle =
+    (front ? 1.0 : -1.0) * (12.0 * pi / 180.0) * smoothStep((knee - p.y()) / 0.15);
+  const double pivot = front ? 0.12 : -0.38;
+  const double dx = p.x() - pivot;
+  const double dy = p.y() - knee;
+  const double x = pivot + std::cos(angle) * dx - std::sin(angle) * dy;
+  const double y = knee + std::sin(angle) * dx + std::cos(angle) * dy;
+  const double trunk = smoothStep((y - knee) / 0.1);
+  return {1.2 * x, y, (1.0 + 0.2 * trunk) * p.z()};
+}
+
+/// Places on CGAL's cow for quadrupedCase(): the sagittal silhouette
+/// (mid-plane, z = 0) from the muzzle over the head, back and tail and
+/// under the belly and neck back to it; hooves, knees, horn and ear tips,
+/// the "_a" ones on the cow's right (+z). Each at one of the cow's vertices.
+const std::vector<Probe>& quadrupedProbes()
+{
+  static const std::vector<Probe> probes{{"muzzle", {0.4967, 0.1600, 0.0001}},
+    {"forehead", {0.3592, 0.2783, 0.0}}, {"withers", {0.1497, 0.2151, 0.0}},
+    {"tail_root", {-0.4074, 0.2311, 0.0}}, {"tail", {-0.5000, -0.1509, 0.0182}},
+    {"perineum", {-0.4261, -0.0270, 0.0}}, {"belly", {-0.0892, -0.1331, 0.0}},
+    {"chest", {0.1332, -0.1108, 0.0}}, {"dewlap", {0.2450, 0.0060, 0.0}},
+    {"throat", {0.3452, 0.1095, 0.0}}, {"front_a", {0.1247, -0.3013, 0.0878}},
+    {"front_b", {0.1247, -0.3013, -0.0878}}, {"hind_b", {-0.3542, -0.3062, -0.1014}},
+    {"hind_a", {-0.3542, -0.3062, 0.1014}}, {"knee_front_a", {0.1218, -0.1543, 0.0780}},
+    {"knee_front_b", {0.1218, -0.1543, -0.0780}}, {"knee_hind_a", {-0.4093, -0.1267, 0.0730}},
+    {"knee_hind_b", {-0.4093, -0.1267, -0.0730}}, {"horn_a", {0.4136, 0.3062, 0.0742}},
+    {"horn_b", {0.4136, 0.3062, -0.0742}}, {"ear_a", {0.3132, 0.2662, 0.1391}},
+    {"ear_b", {0.3132, 0.2662, -0.1391}}};
+  return probes;
+}
+
+/// A quadruped against itself in another pose and proportions
+/// (bendLegsAndStretch()): CGAL's cow remeshed twice, cut along its
+/// sagittal silhouette (left and right halves, each with two legs, a horn
+/// and an ear inside: the hard case for protrusions), or, with
+/// `legsOnThePath`, round its four hooves (the way that keeps the legs off
+/// the parts' interiors), the same landmarks either way.
+SuiteCase quadrupedCase(SuiteSize size, bool legsOnThePath)
+{
+  const bool small = size == SuiteSize::Small;
+  const TriangleMesh cow = compiledMesh(suitemeshes::cow, "cow.off");
+  SuiteCase c = remeshedCase(cow, small ? 3000 : 12000, small ? 3400 : 18000, bendLegsAndStretch);
+  const std::vector<std::vector<const char*>> sagittal{{"muzzle", "forehead", "withers",
+    "tail_root", "tail", "perineum", "belly", "chest", "dewlap", "throat"}};
+  // Between the front and between the hind legs through the chest and the
+  // perineum: round the hooves alone, the geodesic between the bent hind
+  // legs of the full-size target takes the way round the tail instead.
+  const std::vector<std::vector<const char*>> hooves{
+    {"front_a", "chest", "front_b", "hind_b", "perineum", "hind_a"}};
+  c.landmarks = probedLandmarks(c, cow, quadrupedProbes(), legsOnThePath ? hooves : sagittal);
+  c.name = legsOnThePath ? "quadruped_legs" : "quadruped_sagittal";
+  c.description = std::string("CGAL's cow remeshed twice, the target's legs bent 12 degrees "
+                              "below the knees, its trunk thickened and the whole stretched "
+                              "1.2 times; ") +
+    (legsOnThePath ? "one path round the four hooves, the chest and the perineum, the rest inside"
+                   : "one path along the sagittal silhouette, hooves, knees, horns and ears "
+                     "inside");
+  c.genus = 0;
+  return c;
+}
 } // namespace
 
 std::vector<SuiteCase> generateSuite(SuiteSize size)
 {
   return {torusCase(size), sheetCase(size), blobbyCase(size), eightCase(size), limbCase(size),
-    bulgesCase(size), limbThickCase(size)};
+    bulgesCase(size), limbThickCase(size), quadrupedCase(size, false), quadrupedCase(size, true)};
 }
 
 } // namespace densecorr

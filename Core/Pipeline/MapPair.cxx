@@ -138,14 +138,14 @@ public:
       return this->cut(Side::Source, this->Landmarks, progress);
     }
     this->Unslit = this->cut(Side::Source, this->Landmarks, share(progress, 0.0, 0.2));
-    this->Flattening =
-      flatten(this->Unslit.mesh, this->Options.flatten, share(progress, 0.2, 0.9));
+    this->Flattening = flatten(this->Unslit.mesh, this->Options.flatten, share(progress, 0.2, 0.9));
     this->Planned = automaticSlits(this->Unslit.mesh, this->Landmarks, this->Options.slits);
     try
     {
       Segmentation slit = this->Planned.empty()
         ? this->Unslit
-        : this->cut(Side::Source, withSlits(this->Landmarks, this->Planned), share(progress, 0.9, 1.0));
+        : this->cut(
+            Side::Source, withSlits(this->Landmarks, this->Planned), share(progress, 0.9, 1.0));
       this->Result.automaticSlits = this->Planned;
       return slit;
     }
@@ -210,8 +210,8 @@ private:
   Segmentation cut(
     Side side, const LandmarkFile& file, const std::function<void(double)>& progress) const
   {
-    return densecorr::cut(side == Side::Source ? this->Source : this->Target, file, side,
-      this->Options.cut, progress);
+    return densecorr::cut(
+      side == Side::Source ? this->Source : this->Target, file, side, this->Options.cut, progress);
   }
 
   const TriangleMesh& Source;

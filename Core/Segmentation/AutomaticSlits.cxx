@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 namespace densecorr
@@ -28,6 +29,8 @@ struct SlitPart
   std::map<int, int> boundaryLandmarks;
   std::map<int, int> interiorLandmarks;
   std::map<int, double> areaScale;
+  /// Landmarks a slit into the part starts at.
+  std::set<int> usedStarts;
   std::unique_ptr<GeodesicPathFinder> finder;
 
   double distance(int from, int to) const
@@ -178,7 +181,7 @@ std::vector<AutomaticSlit> automaticSlits(
   for (const Candidate& candidate : candidates)
   {
     SlitPart& part = parts[candidate.part];
-    if (onPath[candidate.landmark] || part.boundaryLandmarks.empty())
+    if (onPath[candidate.landmark])
     {
       continue;
     }
@@ -187,20 +190,31 @@ std::vector<AutomaticSlit> automaticSlits(
       const HalfedgeTopology topology(part.mesh.triangles, part.mesh.vertexCount());
       part.finder = std::make_unique<GeodesicPathFinder>(part.mesh, topology);
     }
-    // Starts: the part's boundary landmarks and those of its slits so far.
-    std::map<int, int> starts = part.boundaryLandmarks;
-    for (const AutomaticSlit& slit : slits)
+    // Starts: the part's boundary landmarks and the tips of its slits so
+    // far, each at most once: two slits from one landmark into one part
+    // could leave it in another order on the other mesh.
+    std::map<int, int> starts;
+    for (const auto& entry : part.boundaryLandmarks)
     {
-      for (const int landmark : slit.path)
+      if (!part.usedStarts.count(entry.first))
       {
-        const auto inside = part.interiorLandmarks.find(landmark);
-        if (inside != part.interiorLandmarks.end())
-        {
-          starts.insert(*inside);
-        }
+        starts.insert(entry);
       }
     }
+    for (const AutomaticSlit& slit : slits)
+    {
+      const auto tip = part.interiorLandmarks.find(slit.path.back());
+      if (tip != part.interiorLandmarks.end() && !part.usedStarts.count(tip->first))
+      {
+        starts.insert(*tip);
+      }
+    }
+    if (starts.empty())
+    {
+      continue;
+    }
     const int start = closestStart(part, candidate.landmark, starts);
+    part.usedStarts.insert(start);
     AutomaticSlit slit{
       slitPath(part, start, candidate.landmark, starts, onPath, options.alongTolerance),
       candidate.areaScale};

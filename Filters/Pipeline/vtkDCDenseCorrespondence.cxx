@@ -113,12 +113,13 @@ struct vtkDCDenseCorrespondence::Internals
     }
   }
 
-  /// Updates stage s and times it.
+  /// Updates stage s and adds its time to the job's (a cut and a
+  /// flattening may run twice: for the automatic slits, then with them).
   void run(int s)
   {
     const auto start = std::chrono::steady_clock::now();
     this->stage(s)->Update();
-    this->Seconds[s] =
+    this->Seconds[s] +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
@@ -409,10 +410,10 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAut
       this->RunStage(s);
       this->RequireSuccess(s);
     }
-    stages.Planned = densecorr::automaticSlits(
-      densecorr::vtk::schema::readSegmentedMesh(
-        stages.FlattenSource->GetOutput(), "the flattened source", true),
-      *landmarks);
+    stages.Planned =
+      densecorr::automaticSlits(densecorr::vtk::schema::readSegmentedMesh(
+                                  stages.FlattenSource->GetOutput(), "the flattened source", true),
+        *landmarks);
     stages.SlitInputTime = stages.InputTimes[0];
   }
   stages.SlitFor = landmarks;

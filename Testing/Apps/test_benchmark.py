@@ -9,7 +9,7 @@ import unittest
 APP = os.environ["DENSECORR_APP"]
 OUTPUT = os.path.join(os.environ["DENSECORR_TEST_OUTPUT"], "benchmark_small")
 CASES = ["torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges",
-         "limb_thick"]
+         "limb_thick", "quadruped_sagittal", "quadruped_legs"]
 
 
 class BenchmarkTest(unittest.TestCase):
@@ -40,7 +40,8 @@ class BenchmarkTest(unittest.TestCase):
 
     def test_figures(self):
         genus = {"torus": "1", "sheet_bend": "disk", "blobby": "0", "eight": "2",
-                 "limb_bend": "0", "bulges": "0", "limb_thick": "0"}
+                 "limb_bend": "0", "bulges": "0", "limb_thick": "0",
+                 "quadruped_sagittal": "0", "quadruped_legs": "0"}
         for name, row in self.rows.items():
             self.assertEqual(row["genus"], genus[name], name)
             # Errors over sqrt(area): the isopoints land close to their

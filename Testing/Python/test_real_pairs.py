@@ -210,8 +210,11 @@ class RealPairTest(unittest.TestCase):
 
         self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
         self.assertEqual(len(report["parts"]), 2)
+        # The 80 landmarks off the wrist are inside one part, but for those
+        # that the automatic slits to the shrunk fingertips run through.
+        slit = {name for path in report["automatic_open_paths"] for name in path[1:]}
         interior = sorted(part["cage"]["interior_landmarks"] for part in report["parts"])
-        self.assertEqual(interior, [0, 80])
+        self.assertEqual(interior, [0, 80 - len(slit)])
         for part in report["parts"]:
             self.assertEqual(part["boundary_transfer"]["flipped"], 0)
             self.assertEqual(part["cage"]["flipped"], 0)

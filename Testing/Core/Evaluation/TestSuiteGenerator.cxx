@@ -87,8 +87,8 @@ double trueAreaRatio(const SuiteCase& c, const std::function<bool(const Eigen::V
 
 TEST(SuiteGenerator, CasesAreValidWithGroundTruth)
 {
-  const std::vector<std::string> names = {
-    "torus", "sheet_bend", "blobby", "eight", "limb_bend", "bulges", "limb_thick"};
+  const std::vector<std::string> names = {"torus", "sheet_bend", "blobby", "eight", "limb_bend",
+    "bulges", "limb_thick", "quadruped_sagittal", "quadruped_legs"};
   ASSERT_EQ(smallSuite().size(), names.size());
   for (std::size_t k = 0; k < names.size(); ++k)
   {
@@ -144,8 +144,11 @@ TEST(SuiteGenerator, GroundTruthIsTheKnownDeformation)
       continue;
     }
     // The deviation of the truth from the shared surface is the remeshings'
-    // chord error: small against the size of the mesh (at most 0.0031 here).
-    EXPECT_LT(c.truthDeviation, 0.005);
+    // chord error: small against the size of the mesh (at most 0.0031 here),
+    // but for the cow's horn and tail tips, a few edges across, where the
+    // two remeshings cut the corners differently (about 0.02).
+    const bool cow = c.name.rfind("quadruped", 0) == 0;
+    EXPECT_LT(c.truthDeviation, cow ? 0.025 : 0.005);
     // Each source vertex's true image is where the known map takes it, up
     // to the target tessellation's distance from the smooth surface (the
     // torus: 0.0024) or from the source's (the remeshed cases: about the
@@ -157,7 +160,7 @@ TEST(SuiteGenerator, GroundTruthIsTheKnownDeformation)
       const Eigen::Vector3d mapped = c.deformation(c.source.points.row(v).transpose());
       worst = std::max(worst, (densecorr::position(c.target, c.truth.truth[v]) - mapped).norm());
     }
-    EXPECT_LT(worst / sqrtArea(c.target), 0.005);
+    EXPECT_LT(worst / sqrtArea(c.target), cow ? 0.025 : 0.005);
     EXPECT_LT(worst / sqrtArea(c.target), 1.5 * c.truthDeviation + 0.003);
   }
 }

@@ -2,11 +2,16 @@
 // The whole job in Core, without VTK: a real pair of CGAL's meshes.
 #include "DenseCorrTestData.h"
 
+#include "densecorr/GroundTruth.h"
 #include "densecorr/MapPair.h"
+#include "densecorr/SuiteGenerator.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -197,5 +202,56 @@ TEST(MapPair, SlitsToTheFingersAndToesLeaveTheCageNoFold)
   // The man's part with the hands and feet stretches far less.
   const auto& l2 = slit.source.segmentation.mesh.partStretchL2;
   EXPECT_LT(l2.maxCoeff(), 0.1 * unslit.source.segmentation.mesh.partStretchL2.maxCoeff());
+}
+} // namespace
+
+namespace
+{
+const SuiteCase& smallCase(const std::string& name)
+{
+  static const std::vector<SuiteCase> suite = generateSuite(SuiteSize::Small);
+  return *std::find_if(
+    suite.begin(), suite.end(), [&](const SuiteCase& c) { return c.name == name; });
+}
+
+/// Mean distance from each source vertex's image to its true image, and the
+/// largest over the vertices below `below` (the lower legs), over sqrt(area).
+std::pair<double, double> groundTruthErrors(
+  const SuiteCase& c, const MapResult& result, double below)
+{
+  double sum = 0.0;
+  double lowest = 0.0;
+  const double scale = std::sqrt(surfaceArea(c.target));
+  for (int v = 0; v < c.source.vertexCount(); ++v)
+  {
+    const double error =
+      (result.source.map.point.row(v) - c.sourceToTarget.point.row(v)).norm() / scale;
+    sum += error;
+    if (c.source.points(v, 1) < below)
+    {
+      lowest = std::max(lowest, error);
+    }
+  }
+  return {sum / c.source.vertexCount(), lowest};
+}
+
+TEST(MapPair, TheQuadrupedCutSagittallyMapsEachLegOntoItself)
+{
+  // The cow's halves each hold two legs, a horn and an ear: the automatic
+  // slits open them, nothing folds, and every point of a lower leg maps
+  // near its true image (the hooves lie 0.2 of sqrt(area) apart at least),
+  // about as well as when the legs are on the path instead.
+  const SuiteCase& sagittal = smallCase("quadruped_sagittal");
+  const MapResult result = mapPair(sagittal.source, sagittal.target, sagittal.landmarks);
+  EXPECT_GE(result.automaticSlits.size(), 4u);
+  EXPECT_EQ(cageFolds(result), 0);
+  EXPECT_EQ(
+    result.boundaryTransfer.source.flipped.sum() + result.boundaryTransfer.target.flipped.sum(), 0);
+  const auto [mean, legs] = groundTruthErrors(sagittal, result, -0.2);
+  EXPECT_LT(legs, 0.05);
+  const SuiteCase& legsOnPath = smallCase("quadruped_legs");
+  const auto [legsMean, ignored] = groundTruthErrors(
+    legsOnPath, mapPair(legsOnPath.source, legsOnPath.target, legsOnPath.landmarks), -0.2);
+  EXPECT_LT(mean, 1.5 * legsMean);
 }
 } // namespace

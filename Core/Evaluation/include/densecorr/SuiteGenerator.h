@@ -126,9 +126,16 @@ enum class SuiteSize
 /// - "limb_thick" (genus 0: the capsule limb remeshed twice, the target's
 ///   upper arm stretched 1.4 times along its length and its forearm
 ///   thickened 1.6 times, both over a band with smooth ramps).
-/// The last two change the shapes' proportions locally, beyond what a
-/// smooth global warp does: the true map's area distortion varies from
-/// place to place.
+/// - "quadruped_sagittal" (genus 0: CGAL's cow remeshed twice, the target's
+///   legs bent 12 degrees below the knees, its trunk thickened 1.2 times and
+///   the whole stretched 1.2 times; one path along the sagittal silhouette,
+///   hooves, knees, horn and ear tips inside the two halves: protrusions
+///   inside parts, which the automatic slits open);
+/// - "quadruped_legs" (the same pair and landmarks, the path round the four
+///   hooves instead: the comparison for the sagittal cut).
+/// "bulges" and "limb_thick" change the shapes' proportions locally, beyond
+/// what a smooth global warp does: the true map's area distortion varies
+/// from place to place.
 /// The meshes of CGAL are compiled in (Data/suite/): nothing is read.
 std::vector<SuiteCase> generateSuite(SuiteSize size);
 

@@ -39,9 +39,11 @@ struct AutomaticSlit
 /// side, cut and flattened: stages 1 and 2) from shrinking to nothing: for
 /// every interior landmark whose flattening shrinks the area round it below
 /// options.areaScale, most shrunk first, a path to it from the landmark on
-/// its part's boundary (or on a slit added before, in the same part) that
-/// is geodesically closest inside the part, through the part's interior
-/// landmarks that lie along the way. The rule depends on the surface, not
+/// its part's boundary (or at the tip of a slit added before, in the same
+/// part) that is geodesically closest inside the part, through the part's
+/// interior landmarks that lie along the way. No two slits into a part
+/// start at one landmark, whose order there the other mesh could not be
+/// held to. The rule depends on the surface, not
 /// on its tessellation, so the same landmark paths serve the other side.
 /// Landmark indices are those of `landmarks`, which `flattened` was cut with.
 std::vector<AutomaticSlit> automaticSlits(

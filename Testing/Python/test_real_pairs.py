@@ -170,10 +170,10 @@ class RealPairTest(unittest.TestCase):
     def tearDown(self):
         shutil.rmtree(self.scratch)
 
-    def map(self, source, target, landmarks):
+    def map(self, source, target, landmarks, *options):
         output = os.path.join(self.scratch, "map")
         result = subprocess.run([APP, "map", source, target, "--landmarks", landmarks,
-                                 "--output", output], capture_output=True, text=True)
+                                 "--output", output, *options], capture_output=True, text=True)
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(os.path.join(output, "report.json")) as f:
             report = json.load(f)
@@ -286,16 +286,19 @@ class RealPairTest(unittest.TestCase):
     def test_man_against_homer(self):
         # Another body, pose and resolution (17k against 5k vertices): the
         # man's arms hang, with fingers and toes; Homer's forearms point
-        # forwards. Two hand-written loops: round the wrists and ankles, and
-        # through the head, fingertips and toes as FORMATS.md's example. Each
-        # leaves protrusions inside a part (hands and feet, or fingers and
-        # toes) that the pinned solve folds, so the pairs go onto common disks.
+        # forwards. Two hand-written loops: round the wrists and ankles (with
+        # the middle fingertips inside, or not), and through the head,
+        # fingertips and toes as FORMATS.md's example. Each leaves
+        # protrusions inside a part (hands and feet, or fingers and toes):
+        # the automatic slits open those with a landmark at the tip, but the
+        # other fingers stay, the pinned solve folds, and the pairs go onto
+        # common disks.
         source = os.path.join(MESHES, "man.off")
         target = os.path.join(MESHES, "homer.off")
         source_points, _ = read_off(source)
         target_points, target_triangles = read_off(target)
         diagonal = distance(*[[f(p[k] for p in source_points) for k in range(3)] for f in (min, max)])
-        for name in ("man_homer", "man_homer_extremities"):
+        for name in ("man_homer", "man_homer_extremities", "man_homer_wrists_fingers"):
             with self.subTest(landmarks=name):
                 landmarks = os.path.join(TESTING_DATA, name + ".landmarks.json")
                 forward, backward, report = self.map(source, target, landmarks)
@@ -378,12 +381,14 @@ class RealPairTest(unittest.TestCase):
         self.assertLess(mean, 0.005)
 
     def test_cow_against_bull_maps_past_the_folds_it_reports(self):
-        # The hooves alone on the path: the tail stays inside a cow part too,
-        # shrunk below what double precision keeps, and the cage folds there.
-        # The map must still be written, every point on a triangle, the folds
-        # reported.
+        # The hooves alone on the path and no slits: the tail stays inside a
+        # cow part too, shrunk below what double precision keeps, and the
+        # cage folds there. The map must still be written, every point on a
+        # triangle, the folds reported.
         landmarks = os.path.join(TESTING_DATA, "cow_bull_hooves.landmarks.json")
-        forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
+        forward, backward, report, cow, bull = self.map_cow_to_bull(
+            landmarks, "--no-automatic-slits")
+        self.assertEqual(report["automatic_open_paths"], [])
         self.assertEqual(forward.GetNumberOfPoints(), len(cow[0]))
         self.assertEqual(backward.GetNumberOfPoints(), len(bull[0]))
         for mapped, prefix, triangles in ((forward, "Target", bull[1]), (backward, "Source", cow[1])):
@@ -393,12 +398,29 @@ class RealPairTest(unittest.TestCase):
         self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
         print("cow/bull: flipped %s" % report["flipped_triangles"])
 
-    def map_cow_to_bull(self, landmarks):
+    def test_cow_against_bull_slits_its_tail_horns_and_ears(self):
+        # The hooves on the path, the tail, horns, ears and muzzle inside:
+        # the automatic slits open them, from a hoof to the tail and from a
+        # hoof to a horn and on from tip to tip, and nothing folds; the
+        # report lists the slits by name, as open_paths would.
+        landmarks = os.path.join(TESTING_DATA, "cow_bull_horns.landmarks.json")
+        forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
+        self.assertNothingFolds(report)
+        tips = {path[-1] for path in report["automatic_open_paths"]}
+        self.assertLessEqual({"tail", "horn_a", "horn_b"}, tips)
+        for path in report["automatic_open_paths"]:
+            self.assertGreaterEqual(len(path), 2)
+        self.assertTrue(report["parameters"]["automatic_slits"])
+        self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
+        mean, _ = round_trip(forward, backward, cow[0], bull[1])
+        self.assertLess(mean, 0.006)
+
+    def map_cow_to_bull(self, landmarks, *options):
         """The bundled cow mapped onto the bull, with both meshes' points and triangles."""
         data = os.path.join(BUNDLED_DATA, "cow_bull")
         source = os.path.join(data, "cow.off")
         target = os.path.join(data, "bull.off")
-        return self.map(source, target, landmarks) + (read_off(source), read_off(target))
+        return self.map(source, target, landmarks, *options) + (read_off(source), read_off(target))
 
 
 if __name__ == "__main__":

@@ -94,7 +94,7 @@ std::string formatLandmarks(const LandmarkFile& file, const std::string& fileNam
 {
   const std::string text = landmarkText(file, fileName);
   // Reading the text back applies every rule of the format (the open paths'
-  // too, detail::checkOpenPaths) before a byte is written, so a file
+  // too, checkOpenPaths) before a byte is written, so a file
   // densecorr writes is always one it reads.
   parseLandmarks(text, fileName);
   return text;

@@ -533,7 +533,7 @@ std::vector<std::vector<int>> readPaths(
 
 } // namespace
 
-void detail::checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
+void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
   const std::vector<std::vector<int>>& openPaths, const std::vector<std::string>& names,
   const std::string& fileName, const std::vector<std::string>& where)
 {
@@ -707,7 +707,7 @@ LandmarkFile parseLandmarks(const std::string& json, const std::string& fileName
   {
     where.push_back("open path " + std::to_string(j));
   }
-  detail::checkOpenPaths(file.closedPaths, file.openPaths, names, fileName, where);
+  checkOpenPaths(file.closedPaths, file.openPaths, names, fileName, where);
   return file;
 }
 

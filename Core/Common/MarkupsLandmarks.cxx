@@ -261,7 +261,7 @@ void placeCurveStarts(const std::vector<CurveStart>& starts, PointCollector& poi
   }
 }
 
-/// The rules of open paths (detail::checkOpenPaths) on one mesh's curves.
+/// The rules of open paths (checkOpenPaths) on one mesh's curves.
 void checkOpenCurves(const MeshLandmarks& landmarks)
 {
   const auto indicesOf = [](const std::vector<MeshLandmarks::Curve>& curves)
@@ -283,7 +283,7 @@ void checkOpenCurves(const MeshLandmarks& landmarks)
   {
     where.push_back(curve.where);
   }
-  detail::checkOpenPaths(indicesOf(landmarks.closedCurves), indicesOf(landmarks.openCurves), labels,
+  checkOpenPaths(indicesOf(landmarks.closedCurves), indicesOf(landmarks.openCurves), labels,
     landmarks.fileName, where);
 }
 

@@ -481,6 +481,12 @@ CutResult cutAlongPaths(const TriangleMesh& mesh, const CutInput& input, const C
   {
     throw Error("internal error: every landmark needs a name");
   }
+  std::vector<std::string> openPathNames;
+  for (std::size_t j = 0; j < input.openPaths.size(); ++j)
+  {
+    openPathNames.push_back("open path " + std::to_string(j));
+  }
+  checkOpenPaths(input.closedPaths, input.openPaths, input.names, meshName, openPathNames);
   report(options, 0.0);
   RefinedMesh refined(mesh);
   const std::vector<int> vertexOfLandmark = insertLandmarks(refined, input, options, meshName);

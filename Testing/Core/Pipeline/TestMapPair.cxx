@@ -255,3 +255,46 @@ TEST(MapPair, TheQuadrupedCutSagittallyMapsEachLegOntoItself)
   EXPECT_LT(mean, 1.5 * legsMean);
 }
 } // namespace
+
+namespace
+{
+TEST(MapPair, TheMapIsContinuousAcrossTheSlits)
+{
+  // The cow's tail, horns and ears slit: the two copies of each point of a
+  // slit, one on either side of it, map to the same point of the bull, on
+  // its partner slit, so the map has no seam there.
+  const auto source = dt::cgalMesh("cow");
+  const auto target = dt::cgalMesh("bull");
+  const MapResult result =
+    mapPair(source, target, readLandmarks(dt::testingDataPath("cow_bull_horns.landmarks.json")));
+  ASSERT_FALSE(result.automaticSlits.empty());
+  const SegmentedMesh& cut = result.source.segmentation.mesh;
+  std::vector<std::vector<int>> copies(cut.pointCount());
+  for (int v = 0; v < cut.pointCount(); ++v)
+  {
+    copies[cut.uncutPoint[v]].push_back(v);
+  }
+  const double tolerance = 1e-6 * diagonal(target);
+  int checked = 0;
+  for (const auto& segment : result.source.segmentation.segments)
+  {
+    if (segment.openPath < 0)
+    {
+      continue;
+    }
+    for (const int uncut : segment.uncutPoints)
+    {
+      ASSERT_GE(copies[uncut].size(), 1u);
+      for (const int copy : copies[uncut])
+      {
+        EXPECT_LT(
+          (result.source.map.point.row(copy) - result.source.map.point.row(copies[uncut].front()))
+            .norm(),
+          tolerance);
+      }
+      checked += copies[uncut].size() > 1 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(checked, 50);
+}
+} // namespace

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 namespace
@@ -688,6 +689,66 @@ TEST(PathCutter, AnOpenPathToTheTailOpensItsPartWithoutDividingIt)
     const auto n = static_cast<long>(around.size());
     EXPECT_EQ(around[(at + 1) % n], hoof);
     EXPECT_EQ(around[(at + n - 1) % n], hoof);
+  }
+}
+
+TEST(PathCutter, ShortSlitsAndSlitsToTipsCloseTogetherKeepTheirPartOneDisk)
+{
+  // A sphere cut round its equator, three slits into the north: a short
+  // one, two rings long, and two whose tips are two columns apart.
+  const int around = 32;
+  const int rings = 24;
+  const auto mesh = dt::latitudeLongitudeSphere(around, rings,
+    [](double theta, double phi)
+    {
+      return Eigen::RowVector3d(
+        std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    });
+  const auto at = [&](int ring, int i) { return 2 + (ring - 1) * around + i; };
+  auto input = vertexLandmarks(mesh,
+    {at(12, 0), at(12, 8), at(12, 16), at(12, 24), at(10, 0), at(6, 11), at(6, 13)},
+    {{0, 1, 2, 3}});
+  input.openPaths = {{0, 4}, {1, 5}, {2, 6}};
+  const auto cut = cutAlongPaths(mesh, input, {}, "sphere");
+  expectConsistentCut(mesh, cut);
+  ASSERT_EQ(cut.parts.size(), 2u);
+  for (const auto& part : cut.parts)
+  {
+    EXPECT_TRUE(part.isDisk());
+  }
+  const auto around4 = boundaryLandmarksOfPart(cut, 4);
+  for (const int tip : {4, 5, 6})
+  {
+    EXPECT_EQ(std::count(around4.begin(), around4.end(), tip), 1) << tip;
+  }
+  for (const int start : {0, 1, 2})
+  {
+    EXPECT_EQ(std::count(around4.begin(), around4.end(), start), 2) << start;
+  }
+  EXPECT_EQ(std::count(around4.begin(), around4.end(), 3), 1);
+  // The southern part is untouched by the slits.
+  EXPECT_EQ(boundaryLandmarksOfPart(cut, 3).size() + 6, around4.size());
+}
+
+TEST(PathCutter, ASlitStartingOffTheCutsIsAnError)
+{
+  // A slit must hang off a closed path: one between two interior landmarks
+  // would cut a hole, and the cutter names it before any work.
+  const auto mesh = dt::cgalMesh("cow");
+  auto file = readLandmarks(dt::testingDataPath("cow_bull_hooves.landmarks.json"));
+  const auto input0 = makeCutInput(file, Side::Source, mesh, "cow");
+  CutInput input = input0;
+  input.openPaths = {{file.indexOf("muzzle"), file.indexOf("tail")}};
+  try
+  {
+    cutAlongPaths(mesh, input, {}, "cow");
+    FAIL() << "a slit between two interior landmarks was cut";
+  }
+  catch (const Error& error)
+  {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("open path 0"), std::string::npos) << message;
+    EXPECT_NE(message.find("muzzle"), std::string::npos) << message;
   }
 }
 

@@ -96,6 +96,19 @@ bool sameLocation(const LandmarkLocation& a, const LandmarkLocation& b);
 /// both.
 bool sameSide(const LandmarkFile& a, const LandmarkFile& b, Side side);
 
+/// Checks open paths (FORMATS.md, `open_paths`) against the closed paths,
+/// both as indices into the landmarks called `names`: each open path names
+/// landmarks in range, at least 2 of them, each once; there is a closed
+/// path; it starts at a landmark on a closed path or on an earlier open
+/// path; and no other of its landmarks is on a closed path or on another
+/// open path, but as the start of a later one (open paths are trees hanging
+/// off the closed paths: only a start is shared). Every reader and writer
+/// of open paths applies it. Throws the error "fileName: where[j]: ..." for
+/// open path j.
+void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
+  const std::vector<std::vector<int>>& openPaths, const std::vector<std::string>& names,
+  const std::string& fileName, const std::vector<std::string>& where);
+
 /// Reads and checks a landmark file. Throws densecorr::Error, starting with
 /// fileName and naming the offending entry, on anything FORMATS.md forbids.
 LandmarkFile readLandmarks(const std::string& fileName);

@@ -24,6 +24,7 @@ CHANGED = {
                         (Job.CUT_SOURCE, Job.CUT_TARGET)),
     "allow_non_disk_parts": (True, "GetAllowNonDiskParts", True, (Job.CUT_SOURCE, Job.CUT_TARGET)),
     "fill_holes": (False, "GetFillHoles", False, (Job.CUT_SOURCE, Job.CUT_TARGET)),
+    "automatic_slits": (False, "GetAutomaticSlits", False, ()),
     "snap": (0.05, "GetSnap", 0.05, (Job.CUT_SOURCE, Job.CUT_TARGET)),
     "maximum_iterations": (0, "GetMaximumIterations", 0, (Job.FLATTEN_SOURCE, Job.FLATTEN_TARGET)),
     "minimum_angle": (5.0, "GetMinimumAngle", 5.0, (Job.FLATTEN_SOURCE, Job.FLATTEN_TARGET)),

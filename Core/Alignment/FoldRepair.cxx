@@ -31,6 +31,27 @@ std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
   return around;
 }
 
+/// One Gauss-Seidel sweep: each free vertex of `region` to the mean of its
+/// neighbours, recorded in `moved`.
+void relaxOnce(const std::set<int>& region, const std::vector<std::vector<int>>& around,
+  const std::vector<bool>& pinned, Points2& uv, std::set<int>& moved)
+{
+  for (const int v : region)
+  {
+    if (pinned[v])
+    {
+      continue;
+    }
+    Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
+    for (const int w : around[v])
+    {
+      mean += uv.row(w);
+    }
+    uv.row(v) = mean / static_cast<double>(around[v].size());
+    moved.insert(v);
+  }
+}
+
 } // namespace
 
 int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned, int maxRings)
@@ -66,20 +87,7 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
   {
     for (int sweep = 0; sweep < 100; ++sweep)
     {
-      for (const int v : region)
-      {
-        if (pinned[v])
-        {
-          continue;
-        }
-        Eigen::RowVector2d mean = Eigen::RowVector2d::Zero();
-        for (const int w : around[v])
-        {
-          mean += uv.row(w);
-        }
-        uv.row(v) = mean / static_cast<double>(around[v].size());
-        moved.insert(v);
-      }
+      relaxOnce(region, around, pinned, uv, moved);
       if (sweep % 10 == 9)
       {
         keepBest();

@@ -237,13 +237,12 @@ CorrespondenceOptions extractionOptions(double outsideTolerance,
 }
 } // namespace
 
-MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
-  const LandmarkFile& landmarks, const MapOptions& options)
+namespace
 {
-  MapResult result;
-  StageRunner stages(options.progress, result);
-  SegmentedMesh& from = result.source.segmentation.mesh;
-  SegmentedMesh& to = result.target.segmentation.mesh;
+/// Stages 1 and 2 of both sides.
+void cutAndFlatten(const TriangleMesh& source, const TriangleMesh& target,
+  const LandmarkFile& landmarks, const MapOptions& options, StageRunner& stages, MapResult& result)
+{
   SlitCutter cutter(source, target, landmarks, options, result);
   result.source.segmentation = stages.run(
     MapStage::CutSource, [&](const auto& progress) { return cutter.cutSource(progress); });
@@ -256,13 +255,25 @@ MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
     [&](const auto& progress)
     {
       auto reused = cutter.reusableFlattening();
-      return reused ? std::move(*reused) : flatten(from, options.flatten, progress);
+      return reused ? std::move(*reused)
+                    : flatten(result.source.segmentation.mesh, options.flatten, progress);
     });
   stages.warn(MapStage::FlattenSource, result.source.flattening.warnings);
   result.target.flattening = stages.run(MapStage::FlattenTarget,
-    [&](const auto& progress) { return flatten(to, options.flatten, progress); });
+    [&](const auto& progress)
+    { return flatten(result.target.segmentation.mesh, options.flatten, progress); });
   stages.warn(MapStage::FlattenTarget, result.target.flattening.warnings);
+}
+} // namespace
 
+MapResult mapPair(const TriangleMesh& source, const TriangleMesh& target,
+  const LandmarkFile& landmarks, const MapOptions& options)
+{
+  MapResult result;
+  StageRunner stages(options.progress, result);
+  SegmentedMesh& from = result.source.segmentation.mesh;
+  SegmentedMesh& to = result.target.segmentation.mesh;
+  cutAndFlatten(source, target, landmarks, options, stages, result);
   result.boundaryTransfer = stages.run(MapStage::BoundaryTransfer,
     [&](const auto& progress)
     {

@@ -107,6 +107,33 @@ struct Candidate
   }
 };
 
+/// Where a slit into `part` may start: the part's landmarks on the file's
+/// paths and the tips of its slits so far, each at most once, since two
+/// slits from one landmark into one part could leave it in another order
+/// on the other mesh.
+std::map<int, int> startsOf(const SlitPart& part, const std::vector<AutomaticSlit>& slits,
+  const std::vector<bool>& onPathInFile)
+{
+  std::map<int, int> starts;
+  for (const auto& entry : part.boundaryLandmarks)
+  {
+    // A landmark on the mesh's own rim is on no path: no slit starts there.
+    if (onPathInFile[entry.first] && !part.usedStarts.count(entry.first))
+    {
+      starts.insert(entry);
+    }
+  }
+  for (const AutomaticSlit& slit : slits)
+  {
+    const auto tip = part.interiorLandmarks.find(slit.path.back());
+    if (tip != part.interiorLandmarks.end() && !part.usedStarts.count(tip->first))
+    {
+      starts.insert(*tip);
+    }
+  }
+  return starts;
+}
+
 /// The landmark the slit to `tip` starts at: the closest of `starts`.
 int closestStart(const SlitPart& part, int tip, const std::map<int, int>& starts)
 {
@@ -176,7 +203,8 @@ std::vector<AutomaticSlit> automaticSlits(
     }
   }
   std::sort(candidates.begin(), candidates.end());
-  std::vector<bool> onPath = landmarks.boundaryLandmarks();
+  const std::vector<bool> onPathInFile = landmarks.boundaryLandmarks();
+  std::vector<bool> onPath = onPathInFile;
   std::vector<AutomaticSlit> slits;
   for (const Candidate& candidate : candidates)
   {
@@ -190,25 +218,7 @@ std::vector<AutomaticSlit> automaticSlits(
       const HalfedgeTopology topology(part.mesh.triangles, part.mesh.vertexCount());
       part.finder = std::make_unique<GeodesicPathFinder>(part.mesh, topology);
     }
-    // Starts: the part's boundary landmarks and the tips of its slits so
-    // far, each at most once: two slits from one landmark into one part
-    // could leave it in another order on the other mesh.
-    std::map<int, int> starts;
-    for (const auto& entry : part.boundaryLandmarks)
-    {
-      if (!part.usedStarts.count(entry.first))
-      {
-        starts.insert(entry);
-      }
-    }
-    for (const AutomaticSlit& slit : slits)
-    {
-      const auto tip = part.interiorLandmarks.find(slit.path.back());
-      if (tip != part.interiorLandmarks.end() && !part.usedStarts.count(tip->first))
-      {
-        starts.insert(*tip);
-      }
-    }
+    const std::map<int, int> starts = startsOf(part, slits, onPathInFile);
     if (starts.empty())
     {
       continue;

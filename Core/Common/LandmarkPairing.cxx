@@ -172,32 +172,6 @@ std::vector<std::vector<int>> pairCurves(
   return paths;
 }
 
-/// The closed paths of the pair: the curves of both meshes, paired, or of the
-/// one mesh that draws any (in the source's landmark indices).
-std::vector<std::vector<int>> closedPathsOf(
-  const MeshLandmarks& source, const MeshLandmarks& target, const std::vector<int>& partners)
-{
-  if (!source.closedCurves.empty() && !target.closedCurves.empty())
-  {
-    return pairCurves(source, target, partners);
-  }
-  std::vector<std::vector<int>> paths;
-  for (const MeshLandmarks::ClosedCurve& curve : source.closedCurves)
-  {
-    paths.push_back(curve.points);
-  }
-  const std::vector<int> sourceIndexOf = partnersIn(target, source);
-  for (const MeshLandmarks::ClosedCurve& curve : target.closedCurves)
-  {
-    paths.emplace_back();
-    for (const int point : curve.points)
-    {
-      paths.back().push_back(sourceIndexOf[point]);
-    }
-  }
-  return paths;
-}
-
 /// Whether `targetCurve` names the partners of `sourceCurve`'s points in the
 /// same order (direction 1) or in the reverse order (-1): an open curve has
 /// a start and a tip, so no other start will do.
@@ -264,24 +238,27 @@ std::vector<std::vector<int>> pairOpenCurves(
   return paths;
 }
 
-/// The open paths of the pair, as closedPathsOf() gives the closed ones: the
-/// open curves of both meshes, paired, or of the one mesh that draws any.
-/// Either mesh's open curves are valid with its own closed curves
-/// (checkMeshLandmarks), which are the pair's: so are the pair's open paths.
-std::vector<std::vector<int>> openPathsOf(
-  const MeshLandmarks& source, const MeshLandmarks& target, const std::vector<int>& partners)
+/// The paths of the pair drawn as one kind of curve (each mesh's `curves`:
+/// its closed or its open ones): both meshes', paired by `pair`, or the one
+/// mesh's that draws any, in the source's landmark indices. Either mesh's
+/// open curves are valid with its own closed curves (checkMeshLandmarks),
+/// which are the pair's: so are the pair's open paths.
+template <typename Pair>
+std::vector<std::vector<int>> pathsOf(const MeshLandmarks& source, const MeshLandmarks& target,
+  std::vector<MeshLandmarks::Curve> MeshLandmarks::*curves, const std::vector<int>& partners,
+  Pair pair)
 {
-  if (!source.openCurves.empty() && !target.openCurves.empty())
+  if (!(source.*curves).empty() && !(target.*curves).empty())
   {
-    return pairOpenCurves(source, target, partners);
+    return pair(source, target, partners);
   }
   std::vector<std::vector<int>> paths;
-  for (const MeshLandmarks::OpenCurve& curve : source.openCurves)
+  for (const MeshLandmarks::Curve& curve : source.*curves)
   {
     paths.push_back(curve.points);
   }
   const std::vector<int> sourceIndexOf = partnersIn(target, source);
-  for (const MeshLandmarks::OpenCurve& curve : target.openCurves)
+  for (const MeshLandmarks::Curve& curve : target.*curves)
   {
     paths.emplace_back();
     for (const int point : curve.points)
@@ -313,8 +290,8 @@ LandmarkFile pairMeshLandmarks(const MeshLandmarks& source, const MeshLandmarks&
     file.landmarks.push_back({source.points[i].label, pointLocation(source.points[i].position),
       pointLocation(target.points[partners[i]].position)});
   }
-  file.closedPaths = closedPathsOf(source, target, partners);
-  file.openPaths = openPathsOf(source, target, partners);
+  file.closedPaths = pathsOf(source, target, &MeshLandmarks::closedCurves, partners, pairCurves);
+  file.openPaths = pathsOf(source, target, &MeshLandmarks::openCurves, partners, pairOpenCurves);
   return file;
 }
 

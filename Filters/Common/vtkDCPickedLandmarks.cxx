@@ -87,6 +87,20 @@ vtkIdType vtkDCPickedLandmarks::GetPointId(int i) const
   return i >= 0 && i < this->GetNumberOfPointIds() ? this->PointIds[i] : -1;
 }
 
+void vtkDCPickedLandmarks::ClearList(std::vector<std::string>& list)
+{
+  if (!list.empty())
+  {
+    list.clear();
+    this->Modified();
+  }
+}
+
+const char* vtkDCPickedLandmarks::ItemOf(const std::vector<std::string>& list, int i)
+{
+  return i >= 0 && i < static_cast<int>(list.size()) ? list[i].c_str() : "";
+}
+
 void vtkDCPickedLandmarks::AddLandmarkName(const char* name)
 {
   this->LandmarkNames.emplace_back(name ? name : "");
@@ -95,16 +109,12 @@ void vtkDCPickedLandmarks::AddLandmarkName(const char* name)
 
 void vtkDCPickedLandmarks::ClearLandmarkNames()
 {
-  if (!this->LandmarkNames.empty())
-  {
-    this->LandmarkNames.clear();
-    this->Modified();
-  }
+  this->ClearList(this->LandmarkNames);
 }
 
 const char* vtkDCPickedLandmarks::GetLandmarkName(int i) const
 {
-  return i >= 0 && i < this->GetNumberOfLandmarkNames() ? this->LandmarkNames[i].c_str() : "";
+  return ItemOf(this->LandmarkNames, i);
 }
 
 void vtkDCPickedLandmarks::AddClosedPath(const char* names)
@@ -115,16 +125,12 @@ void vtkDCPickedLandmarks::AddClosedPath(const char* names)
 
 void vtkDCPickedLandmarks::ClearClosedPaths()
 {
-  if (!this->ClosedPaths.empty())
-  {
-    this->ClosedPaths.clear();
-    this->Modified();
-  }
+  this->ClearList(this->ClosedPaths);
 }
 
 const char* vtkDCPickedLandmarks::GetClosedPath(int i) const
 {
-  return i >= 0 && i < this->GetNumberOfClosedPaths() ? this->ClosedPaths[i].c_str() : "";
+  return ItemOf(this->ClosedPaths, i);
 }
 
 void vtkDCPickedLandmarks::AddOpenPath(const char* names)
@@ -135,16 +141,12 @@ void vtkDCPickedLandmarks::AddOpenPath(const char* names)
 
 void vtkDCPickedLandmarks::ClearOpenPaths()
 {
-  if (!this->OpenPaths.empty())
-  {
-    this->OpenPaths.clear();
-    this->Modified();
-  }
+  this->ClearList(this->OpenPaths);
 }
 
 const char* vtkDCPickedLandmarks::GetOpenPath(int i) const
 {
-  return i >= 0 && i < this->GetNumberOfOpenPaths() ? this->OpenPaths[i].c_str() : "";
+  return ItemOf(this->OpenPaths, i);
 }
 
 int vtkDCPickedLandmarks::FillInputPortInformation(int, vtkInformation* info)

@@ -79,6 +79,11 @@ protected:
   void ExecuteData(vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
 private:
+  /// Empties `list`, a modification only when it held anything.
+  void ClearList(std::vector<std::string>& list);
+  /// Item i of `list`, or "" out of range.
+  static const char* ItemOf(const std::vector<std::string>& list, int i);
+
   std::vector<vtkIdType> PointIds;
   std::vector<std::string> LandmarkNames;
   std::vector<std::string> ClosedPaths;

@@ -26,6 +26,8 @@
 
 #include <array>
 #include <chrono>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkDCDenseCorrespondence);
@@ -58,6 +60,8 @@ struct vtkDCDenseCorrespondence::Internals
   std::vector<densecorr::AutomaticSlit> Slits;
   std::shared_ptr<const densecorr::LandmarkFile> SlitFor;
   vtkMTimeType SlitInputTime = 0;
+  /// The cut's and flattening's parameters the slits were decided with.
+  std::string SlitParameters;
 
   vtkDCPathCutter* cutter(int side) const
   {
@@ -401,7 +405,13 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAut
     landmarks = std::make_shared<const densecorr::LandmarkFile>(
       densecorr::readLandmarks(this->LandmarkFileName));
   }
+  // Any parameter of the source's cut or flattening can change the plan.
+  std::ostringstream parameters;
+  parameters << std::setprecision(17) << this->GeodesicMethod << ' ' << this->AllowNonDiskParts
+             << ' ' << this->FillHoles << ' ' << this->Snap << ' ' << this->MaximumIterations << ' '
+             << this->MinimumAngle << ' ' << this->MaximumAngle;
   if (!stages.SlitFor || stages.SlitInputTime != stages.InputTimes[0] ||
+    stages.SlitParameters != parameters.str() ||
     !densecorr::sameSide(*stages.SlitFor, *landmarks, densecorr::Side::Source))
   {
     stages.setLandmarks(0, landmarks);
@@ -415,6 +425,7 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAut
                                   stages.FlattenSource->GetOutput(), "the flattened source", true),
         *landmarks);
     stages.SlitInputTime = stages.InputTimes[0];
+    stages.SlitParameters = parameters.str();
   }
   stages.SlitFor = landmarks;
   stages.Slits = stages.Planned;

@@ -64,13 +64,16 @@ void expectSameMap(vtkPolyData* output, const std::string& other, const densecor
   }
 }
 
-/// The composite against Core's mapPair on the bear pair, with and without
-/// the refinement: the same map to the last bit.
-void expectTheMapOfCore(bool refine)
+/// The composite against Core's mapPair on a pair of CGAL's meshes (the
+/// bear pair unless said otherwise), with and without the refinement: the
+/// same map to the last bit, and the same automatic slits.
+void expectTheMapOfCore(bool refine, const std::string& sourceMesh = "bear",
+  const std::string& targetMesh = "bear_bis",
+  const std::string& landmarkFile = "bear_bear_bis.landmarks.json")
 {
-  const std::string landmarks = dt::testingDataPath("bear_bear_bis.landmarks.json");
-  auto source = densecorr::vtk::readMesh(dt::cgalMeshPath("bear"));
-  auto target = densecorr::vtk::readMesh(dt::cgalMeshPath("bear_bis"));
+  const std::string landmarks = dt::testingDataPath(landmarkFile);
+  auto source = densecorr::vtk::readMesh(dt::cgalMeshPath(sourceMesh));
+  auto target = densecorr::vtk::readMesh(dt::cgalMeshPath(targetMesh));
   vtkNew<vtkDCDenseCorrespondence> job;
   job->SetSourceData(source);
   job->SetTargetData(target);
@@ -88,6 +91,17 @@ void expectTheMapOfCore(bool refine)
   expectSameMap(job->GetOutput(0), "Target", core.source.map);
   expectSameMap(job->GetOutput(1), "Source", core.target.map);
   EXPECT_EQ(job->GetStageSeconds(Job::MAP_REFINEMENT) > 0.0, refine);
+  const auto slits = job->GetAutomaticOpenPaths();
+  ASSERT_EQ(slits.size(), core.automaticSlits.size());
+  const auto file = densecorr::readLandmarks(landmarks);
+  for (std::size_t s = 0; s < slits.size(); ++s)
+  {
+    ASSERT_EQ(slits[s].size(), core.automaticSlits[s].path.size());
+    for (std::size_t k = 0; k < slits[s].size(); ++k)
+    {
+      EXPECT_EQ(slits[s][k], file.landmarks[core.automaticSlits[s].path[k]].name);
+    }
+  }
 }
 
 TEST(vtkDCDenseCorrespondence, MapsAPairExactlyAsCoreDoes)
@@ -98,6 +112,13 @@ TEST(vtkDCDenseCorrespondence, MapsAPairExactlyAsCoreDoes)
 TEST(vtkDCDenseCorrespondence, RefinesAPairExactlyAsCoreDoes)
 {
   expectTheMapOfCore(true);
+}
+
+TEST(vtkDCDenseCorrespondence, SlitsAPairExactlyAsCoreDoes)
+{
+  // The cow's tail, horns and ears get slits, decided on the cow's
+  // flattening: the composite plans them as Core does and maps alike.
+  expectTheMapOfCore(false, "cow", "bull", "cow_bull_horns.landmarks.json");
 }
 
 } // namespace

@@ -139,7 +139,8 @@ public:
     }
     this->Unslit = this->cut(Side::Source, this->Landmarks, share(progress, 0.0, 0.2));
     this->Flattening = flatten(this->Unslit.mesh, this->Options.flatten, share(progress, 0.2, 0.9));
-    this->Planned = automaticSlits(this->Unslit.mesh, this->Landmarks, this->Options.slits);
+    this->Planned =
+      automaticSlits(this->Unslit.mesh, this->Landmarks, this->Options.slits, &this->Unreached);
     try
     {
       Segmentation slit = this->Planned.empty()
@@ -180,7 +181,7 @@ public:
       this->cut(Side::Source, file, {});
       this->cut(Side::Target, file, {});
     };
-    slits = slitsThatCut(this->Landmarks, this->Planned, cutBoth, this->Warnings);
+    slits = slitsThatCut(this->Landmarks, this->Planned, cutBoth, this->LeftOut);
     const LandmarkFile file = withSlits(this->Landmarks, slits);
     this->Result.source.segmentation =
       slits.empty() ? this->Unslit : this->cut(Side::Source, file, {});
@@ -202,7 +203,8 @@ public:
   std::vector<std::string> warnings() const
   {
     std::vector<std::string> texts{describeSlits(this->Landmarks, this->Result.automaticSlits)};
-    texts.insert(texts.end(), this->Warnings.begin(), this->Warnings.end());
+    texts.insert(texts.end(), this->Unreached.begin(), this->Unreached.end());
+    texts.insert(texts.end(), this->LeftOut.begin(), this->LeftOut.end());
     return texts;
   }
 
@@ -223,7 +225,9 @@ private:
   FlattenedParts Flattening;
   std::vector<AutomaticSlit> Planned;
   bool Failed = false;
-  std::vector<std::string> Warnings;
+  /// The shrunk landmarks no slit reaches, and the slits left out.
+  std::vector<std::string> Unreached;
+  std::vector<std::string> LeftOut;
 };
 
 CorrespondenceOptions extractionOptions(double outsideTolerance,

@@ -24,13 +24,17 @@ namespace
 struct SlitPart
 {
   TriangleMesh mesh;
+  HalfedgeTopology topology;
   /// Local vertex of each landmark with a point in the part: those on its
   /// boundary, and the interior ones with their area scale.
   std::map<int, int> boundaryLandmarks;
   std::map<int, int> interiorLandmarks;
   std::map<int, double> areaScale;
-  /// Landmarks a slit into the part starts at.
-  std::set<int> usedStarts;
+  /// Landmarks no slit into the part may start at: those one starts at
+  /// already, and those its boundary passes twice (the start of a slit, a
+  /// landmark along one, a corner of a cut graph), where another could go
+  /// either way round and the other mesh need not go the same way.
+  std::set<int> barredStarts;
   std::unique_ptr<GeodesicPathFinder> finder;
 
   double distance(int from, int to) const
@@ -69,11 +73,15 @@ void measureAreaScales(const Points2& uv, SlitPart& part)
       surface[mesh.triangles(f, k)] += area;
     }
   }
-  const double mean = surfaceTotal > 0.0 ? planarTotal / surfaceTotal : 1.0;
+  const double mean = planarTotal / surfaceTotal;
   for (const auto& [landmark, v] : part.interiorLandmarks)
   {
-    const double scale = surface[v] > 0.0 && mean > 0.0 ? planar[v] / surface[v] / mean : 0.0;
-    part.areaScale[landmark] = std::isfinite(scale) ? scale : 0.0;
+    // Degenerate or unfinished geometry says nothing about shrinking.
+    const double scale = planar[v] / surface[v] / mean;
+    if (std::isfinite(scale))
+    {
+      part.areaScale[landmark] = scale;
+    }
   }
 }
 
@@ -82,14 +90,22 @@ SlitPart slitPart(const SegmentedMesh& flattened, const PartIndex& index)
   SlitPart part;
   part.mesh.points = index.gather(flattened.position);
   part.mesh.triangles = index.triangles;
-  const HalfedgeTopology topology(part.mesh.triangles, part.mesh.vertexCount());
+  part.topology = HalfedgeTopology(part.mesh.triangles, part.mesh.vertexCount());
+  const HalfedgeTopology& topology = part.topology;
   for (int v = 0; v < part.mesh.vertexCount(); ++v)
   {
     const int landmark = flattened.landmarkOfPoint[index.globalPoint[v]];
-    if (landmark >= 0)
+    if (landmark < 0)
     {
-      (topology.isBoundaryVertex(v) ? part.boundaryLandmarks : part.interiorLandmarks)[landmark] =
-        v;
+      continue;
+    }
+    if (!topology.isBoundaryVertex(v))
+    {
+      part.interiorLandmarks[landmark] = v;
+    }
+    else if (!part.boundaryLandmarks.emplace(landmark, v).second)
+    {
+      part.barredStarts.insert(landmark);
     }
   }
   measureAreaScales(index.gather(flattened.planar), part);
@@ -118,7 +134,7 @@ std::map<int, int> startsOf(const SlitPart& part, const std::vector<AutomaticSli
   for (const auto& entry : part.boundaryLandmarks)
   {
     // A landmark on the mesh's own rim is on no path: no slit starts there.
-    if (onPathInFile[entry.first] && !part.usedStarts.count(entry.first))
+    if (onPathInFile[entry.first] && !part.barredStarts.count(entry.first))
     {
       starts.insert(entry);
     }
@@ -126,7 +142,7 @@ std::map<int, int> startsOf(const SlitPart& part, const std::vector<AutomaticSli
   for (const AutomaticSlit& slit : slits)
   {
     const auto tip = part.interiorLandmarks.find(slit.path.back());
-    if (tip != part.interiorLandmarks.end() && !part.usedStarts.count(tip->first))
+    if (tip != part.interiorLandmarks.end() && !part.barredStarts.count(tip->first))
     {
       starts.insert(*tip);
     }
@@ -134,7 +150,20 @@ std::map<int, int> startsOf(const SlitPart& part, const std::vector<AutomaticSli
   return starts;
 }
 
-/// The landmark the slit to `tip` starts at: the closest of `starts`.
+/// Why the shrunk landmark of `candidate` gets no slit.
+std::string unreachedTip(const LandmarkFile& landmarks, const Candidate& candidate)
+{
+  std::ostringstream text;
+  text << "no automatic slit to '" << landmarks.landmarks[candidate.landmark].name
+       << "' (area scale " << candidate.areaScale << ", part " << candidate.part
+       << "): no landmark of its part's boundary can start one (each starts at most one, and "
+          "none on the mesh's own rim or twice on the boundary); add a landmark on the path "
+          "near it, or an open path to it in the landmark file";
+  return text.str();
+}
+
+/// The landmark the slit to `tip` starts at: the closest of `starts` (-1
+/// when no distance is finite).
 int closestStart(const SlitPart& part, int tip, const std::map<int, int>& starts)
 {
   int best = -1;
@@ -185,8 +214,8 @@ std::vector<int> slitPath(const SlitPart& part, int start, int tip,
 }
 } // namespace
 
-std::vector<AutomaticSlit> automaticSlits(
-  const SegmentedMesh& flattened, const LandmarkFile& landmarks, const SlitOptions& options)
+std::vector<AutomaticSlit> automaticSlits(const SegmentedMesh& flattened,
+  const LandmarkFile& landmarks, const SlitOptions& options, std::vector<std::string>* unreached)
 {
   const auto indices = indexParts(flattened, "the flattened mesh");
   std::vector<SlitPart> parts;
@@ -215,16 +244,19 @@ std::vector<AutomaticSlit> automaticSlits(
     }
     if (!part.finder)
     {
-      const HalfedgeTopology topology(part.mesh.triangles, part.mesh.vertexCount());
-      part.finder = std::make_unique<GeodesicPathFinder>(part.mesh, topology);
+      part.finder = std::make_unique<GeodesicPathFinder>(part.mesh, part.topology);
     }
     const std::map<int, int> starts = startsOf(part, slits, onPathInFile);
-    if (starts.empty())
+    const int start = starts.empty() ? -1 : closestStart(part, candidate.landmark, starts);
+    if (start < 0)
     {
+      if (unreached)
+      {
+        unreached->push_back(unreachedTip(landmarks, candidate));
+      }
       continue;
     }
-    const int start = closestStart(part, candidate.landmark, starts);
-    part.usedStarts.insert(start);
+    part.barredStarts.insert(start);
     AutomaticSlit slit{
       slitPath(part, start, candidate.landmark, starts, onPath, options.alongTolerance),
       candidate.areaScale};
@@ -282,6 +314,8 @@ std::vector<AutomaticSlit> slitsThatCut(const LandmarkFile& landmarks,
   const std::vector<AutomaticSlit>& planned,
   const std::function<void(const LandmarkFile&)>& cutBoth, std::vector<std::string>& warnings)
 {
+  // A mesh that cannot be cut even without the slits is no slit's fault.
+  cutBoth(landmarks);
   std::vector<AutomaticSlit> kept;
   for (const AutomaticSlit& slit : planned)
   {

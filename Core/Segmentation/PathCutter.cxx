@@ -201,18 +201,42 @@ bool traceOpenSegments(std::vector<CutSegment>& segments, std::vector<GeodesicPa
 }
 
 /// Routes the segments whose geodesics meet others round them (see
-/// SegmentRouter), each detour listed in `warnings`.
-void separateMeetingSegments(std::vector<CutSegment>& segments,
+/// SegmentRouter); returns those it routed.
+std::vector<int> separateMeetingSegments(const std::vector<CutSegment>& segments,
   std::vector<GeodesicPath>& geodesics, const TraceContext& context,
-  const GeodesicPathFinder& finder, const CutOptions& options, std::vector<std::string>& warnings)
+  const GeodesicPathFinder& finder, const CutOptions& options)
 {
   const auto meetings = meetingsOf(pointersTo(geodesics), context);
   if (meetings.empty())
   {
-    return;
+    return {};
   }
-  for (const int s :
-    separateSegments(geodesics, meetings, context, segments, finder, options.method))
+  return separateSegments(geodesics, meetings, context, segments, finder, options.method);
+}
+
+/// The geodesics of all segments: those of closed paths, the ones that
+/// would meet others routed round them; then the open paths' routes, which
+/// keep clear of them, or where there is no room, their geodesics with
+/// everything that meets them routed again. Each segment routed off its
+/// geodesic is listed once in `warnings`, with both lengths.
+std::vector<GeodesicPath> traceSegments(std::vector<CutSegment>& segments,
+  const TraceContext& context, const CutOptions& options, std::vector<std::string>& warnings)
+{
+  const GeodesicPathFinder finder(context.mesh, context.topology);
+  std::vector<GeodesicPath> geodesics = traceClosedSegments(segments, context, finder, options);
+  std::set<int> routed;
+  for (const int s : separateMeetingSegments(segments, geodesics, context, finder, options))
+  {
+    routed.insert(s);
+  }
+  if (traceOpenSegments(segments, geodesics, context, finder, options))
+  {
+    for (const int s : separateMeetingSegments(segments, geodesics, context, finder, options))
+    {
+      routed.insert(s);
+    }
+  }
+  for (const int s : routed)
   {
     std::ostringstream message;
     message << context.meshName << ": " << describeSegment(context.input, segments[s])
@@ -220,22 +244,6 @@ void separateMeetingSegments(std::vector<CutSegment>& segments,
             << " instead of " << segments[s].length;
     warnings.push_back(message.str());
     segments[s].length = geodesics[s].length;
-  }
-}
-
-/// The geodesics of all segments: those of closed paths, the ones that
-/// would meet others routed round them; then the open paths' routes, which
-/// keep clear of them, or where there is no room, their geodesics with
-/// everything that meets them routed again.
-std::vector<GeodesicPath> traceSegments(std::vector<CutSegment>& segments,
-  const TraceContext& context, const CutOptions& options, std::vector<std::string>& warnings)
-{
-  const GeodesicPathFinder finder(context.mesh, context.topology);
-  std::vector<GeodesicPath> geodesics = traceClosedSegments(segments, context, finder, options);
-  separateMeetingSegments(segments, geodesics, context, finder, options, warnings);
-  if (traceOpenSegments(segments, geodesics, context, finder, options))
-  {
-    separateMeetingSegments(segments, geodesics, context, finder, options, warnings);
   }
   requireSeparatePaths(geodesics, segments, context);
   report(options, 0.6);

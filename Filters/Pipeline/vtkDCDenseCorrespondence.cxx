@@ -27,8 +27,10 @@
 #include <array>
 #include <chrono>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkDCDenseCorrespondence);
 
@@ -54,14 +56,41 @@ struct vtkDCDenseCorrespondence::Internals
   std::array<vtkNew<vtkPolyData>, 2> Inputs;
   std::array<vtkMTimeType, 2> InputTimes{};
   std::array<std::shared_ptr<const densecorr::LandmarkFile>, 2> CutterLandmarks;
-  /// The automatic slits the source asks for, those both sides are cut
-  /// with, and the landmarks and source input they were decided for.
+  /// The automatic slits the source asks for (and the shrunk landmarks no
+  /// slit reaches), decided for these landmarks, source input and
+  /// parameters of the source's cut and flattening.
   std::vector<densecorr::AutomaticSlit> Planned;
+  std::vector<std::string> Unreached;
+  std::shared_ptr<const densecorr::LandmarkFile> PlannedFor;
+  vtkMTimeType PlannedInputTime = 0;
+  std::string PlannedParameters;
+  /// Whether this update decided them: the source's cut runs again after.
+  bool PlannedNow = false;
+  /// Those of them both sides could be cut with last time, the warnings for
+  /// those left out, and the target they were kept for.
+  std::vector<densecorr::AutomaticSlit> Kept;
+  std::vector<std::string> KeptLeftOut;
+  std::shared_ptr<const densecorr::LandmarkFile> KeptFor;
+  vtkMTimeType KeptTargetTime = 0;
+  /// The slits this update cuts with, the warnings for those left out, and
+  /// all the warnings that go with them.
   std::vector<densecorr::AutomaticSlit> Slits;
-  std::shared_ptr<const densecorr::LandmarkFile> SlitFor;
-  vtkMTimeType SlitInputTime = 0;
-  /// The cut's and flattening's parameters the slits were decided with.
-  std::string SlitParameters;
+  std::vector<std::string> LeftOut;
+  std::vector<std::string> SlitWarnings;
+  /// While stages run to decide or try slits: their share of the job's
+  /// progress (start, width), and their warnings held back, since the runs
+  /// that count come after.
+  std::optional<std::pair<double, double>> ProgressShare;
+  bool HoldWarnings = false;
+  std::vector<std::string> HeldWarnings;
+
+  /// The part [from, to] of the share of `stage` in the job's progress.
+  static std::pair<double, double> shareOf(densecorr::MapStage stage, double from, double to)
+  {
+    const double start = densecorr::mapStageStart(stage);
+    const double width = densecorr::mapStageWeight(stage);
+    return {start + from * width, (to - from) * width};
+  }
 
   vtkDCPathCutter* cutter(int side) const
   {
@@ -312,11 +341,18 @@ void vtkDCDenseCorrespondence::ExecuteData(
   stages.connectExtractor(this->Refine);
   stages.Extractor->SetOutsideTolerance(this->OutsideTolerance);
   stages.Seconds.fill(0.0);
-  if (!this->AutomaticSlits)
-  {
-    stages.Slits.clear();
-  }
+  stages.PlannedNow = false;
+  stages.Slits.clear();
+  stages.LeftOut.clear();
+  stages.SlitWarnings.clear();
   this->RunStages(this->AutomaticSlits ? this->WithAutomaticSlits(landmarks) : landmarks);
+  if (this->AutomaticSlits)
+  {
+    stages.Kept = stages.Slits;
+    stages.KeptLeftOut = stages.LeftOut;
+    stages.KeptFor = stages.PlannedFor;
+    stages.KeptTargetTime = stages.InputTimes[1];
+  }
   vtkPolyData::GetData(outputVector, 0)->ShallowCopy(stages.Extractor->GetOutput(0));
   vtkPolyData::GetData(outputVector, 1)->ShallowCopy(stages.Extractor->GetOutput(1));
 }
@@ -352,22 +388,41 @@ void vtkDCDenseCorrespondence::RunStages(std::shared_ptr<const densecorr::Landma
     {
       continue;
     }
+    if (s == CUT_SOURCE && stages.PlannedNow)
+    {
+      // The cut with the slits ends the share of the run that decided them.
+      stages.ProgressShare = Internals::shareOf(densecorr::MapStage::CutSource, 0.9, 1.0);
+    }
     this->RunStage(s);
+    stages.ProgressShare.reset();
     if (s <= CUT_TARGET && *stages.stage(s)->GetLastError() && !stages.Slits.empty())
     {
       this->KeepSlitsThatCut();
       this->RunStages(stages.Slits.empty()
-          ? stages.SlitFor
+          ? stages.PlannedFor
           : std::make_shared<const densecorr::LandmarkFile>(
-              densecorr::withSlits(*stages.SlitFor, stages.Slits)));
+              densecorr::withSlits(*stages.PlannedFor, stages.Slits)));
       return;
     }
     this->RequireSuccess(s);
-    if (s == CUT_TARGET && !stages.Slits.empty())
+    if (s == CUT_TARGET)
     {
-      this->Warn(std::string(GetStageName(CUT_SOURCE)) + ": " +
-        densecorr::describeSlits(*stages.SlitFor, stages.Slits));
+      this->WarnSlits();
     }
+  }
+}
+
+void vtkDCDenseCorrespondence::WarnSlits()
+{
+  const Internals& stages = *this->Stages;
+  const std::string stage = std::string(GetStageName(CUT_SOURCE)) + ": ";
+  if (!stages.Slits.empty())
+  {
+    this->Warn(stage + densecorr::describeSlits(*stages.PlannedFor, stages.Slits));
+  }
+  for (const auto& warning : stages.SlitWarnings)
+  {
+    this->Warn(stage + warning);
   }
 }
 
@@ -388,12 +443,28 @@ void vtkDCDenseCorrespondence::KeepSlitsThatCut()
       }
     }
   };
-  std::vector<std::string> warnings;
-  stages.Slits = densecorr::slitsThatCut(*stages.SlitFor, stages.Planned, cutBoth, warnings);
-  for (const auto& warning : warnings)
+  // The trials' progress stands still and their warnings are not the job's.
+  stages.ProgressShare = Internals::shareOf(densecorr::MapStage::CutTarget, 0.0, 0.0);
+  stages.HoldWarnings = true;
+  stages.LeftOut.clear();
+  try
   {
-    this->Warn(std::string(GetStageName(CUT_SOURCE)) + ": " + warning);
+    stages.Slits =
+      densecorr::slitsThatCut(*stages.PlannedFor, stages.Planned, cutBoth, stages.LeftOut);
   }
+  catch (...)
+  {
+    stages.ProgressShare.reset();
+    stages.HoldWarnings = false;
+    stages.HeldWarnings.clear();
+    throw;
+  }
+  stages.ProgressShare.reset();
+  stages.HoldWarnings = false;
+  stages.HeldWarnings.clear();
+  stages.SlitWarnings = stages.Unreached;
+  stages.SlitWarnings.insert(
+    stages.SlitWarnings.end(), stages.LeftOut.begin(), stages.LeftOut.end());
 }
 
 std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAutomaticSlits(
@@ -402,36 +473,82 @@ std::shared_ptr<const densecorr::LandmarkFile> vtkDCDenseCorrespondence::WithAut
   Internals& stages = *this->Stages;
   if (!landmarks)
   {
-    landmarks = std::make_shared<const densecorr::LandmarkFile>(
-      densecorr::readLandmarks(this->LandmarkFileName));
+    try
+    {
+      landmarks = std::make_shared<const densecorr::LandmarkFile>(
+        densecorr::readLandmarks(this->LandmarkFileName ? this->LandmarkFileName : ""));
+    }
+    catch (const densecorr::Error& error)
+    {
+      throw densecorr::Error(std::string(GetStageName(CUT_SOURCE)) + ": " + error.what());
+    }
   }
   // Any parameter of the source's cut or flattening can change the plan.
   std::ostringstream parameters;
   parameters << std::setprecision(17) << this->GeodesicMethod << ' ' << this->AllowNonDiskParts
              << ' ' << this->FillHoles << ' ' << this->Snap << ' ' << this->MaximumIterations << ' '
              << this->MinimumAngle << ' ' << this->MaximumAngle;
-  if (!stages.SlitFor || stages.SlitInputTime != stages.InputTimes[0] ||
-    stages.SlitParameters != parameters.str() ||
-    !densecorr::sameSide(*stages.SlitFor, *landmarks, densecorr::Side::Source))
+  if (!stages.PlannedFor || stages.PlannedInputTime != stages.InputTimes[0] ||
+    stages.PlannedParameters != parameters.str() ||
+    !densecorr::sameSide(*stages.PlannedFor, *landmarks, densecorr::Side::Source))
   {
-    stages.setLandmarks(0, landmarks);
-    for (const int s : {CUT_SOURCE, FLATTEN_SOURCE})
-    {
-      this->RunStage(s);
-      this->RequireSuccess(s);
-    }
-    stages.Planned =
-      densecorr::automaticSlits(densecorr::vtk::schema::readSegmentedMesh(
-                                  stages.FlattenSource->GetOutput(), "the flattened source", true),
-        *landmarks);
-    stages.SlitInputTime = stages.InputTimes[0];
-    stages.SlitParameters = parameters.str();
+    this->PlanSlits(landmarks);
+    stages.PlannedParameters = parameters.str();
   }
-  stages.SlitFor = landmarks;
-  stages.Slits = stages.Planned;
+  stages.PlannedFor = landmarks;
+  // Those kept for this target last time, if it is the same, spare the
+  // trials that found them.
+  const bool sameTarget = stages.KeptFor && stages.KeptTargetTime == stages.InputTimes[1] &&
+    densecorr::sameSide(*stages.KeptFor, *landmarks, densecorr::Side::Target);
+  stages.Slits = sameTarget ? stages.Kept : stages.Planned;
+  stages.LeftOut = sameTarget ? stages.KeptLeftOut : std::vector<std::string>{};
+  stages.SlitWarnings = stages.Unreached;
+  stages.SlitWarnings.insert(
+    stages.SlitWarnings.end(), stages.LeftOut.begin(), stages.LeftOut.end());
   return stages.Slits.empty() ? landmarks
                               : std::make_shared<const densecorr::LandmarkFile>(
                                   densecorr::withSlits(*landmarks, stages.Slits));
+}
+
+void vtkDCDenseCorrespondence::PlanSlits(std::shared_ptr<const densecorr::LandmarkFile> landmarks)
+{
+  Internals& stages = *this->Stages;
+  stages.setLandmarks(0, landmarks);
+  // Held back until it is known whether these runs are the ones that count
+  // (no slit: nothing runs again) or not.
+  stages.HoldWarnings = true;
+  stages.HeldWarnings.clear();
+  const std::array<std::pair<int, std::pair<double, double>>, 2> runs{
+    {{CUT_SOURCE, Internals::shareOf(densecorr::MapStage::CutSource, 0.0, 0.2)},
+      {FLATTEN_SOURCE, Internals::shareOf(densecorr::MapStage::CutSource, 0.2, 0.9)}}};
+  for (const auto& [s, share] : runs)
+  {
+    stages.ProgressShare = share;
+    this->RunStage(s);
+    stages.ProgressShare.reset();
+    if (*stages.stage(s)->GetLastError())
+    {
+      stages.HoldWarnings = false;
+      this->RequireSuccess(s);
+    }
+  }
+  stages.HoldWarnings = false;
+  stages.Unreached.clear();
+  stages.Planned =
+    densecorr::automaticSlits(densecorr::vtk::schema::readSegmentedMesh(
+                                stages.FlattenSource->GetOutput(), "the flattened source", true),
+      *landmarks, {}, &stages.Unreached);
+  if (stages.Planned.empty())
+  {
+    for (const auto& warning : stages.HeldWarnings)
+    {
+      this->Warn(warning);
+    }
+  }
+  stages.HeldWarnings.clear();
+  stages.PlannedInputTime = stages.InputTimes[0];
+  stages.PlannedNow = !stages.Planned.empty();
+  stages.KeptFor.reset();
 }
 
 std::vector<std::vector<std::string>> vtkDCDenseCorrespondence::GetAutomaticOpenPaths() const
@@ -442,7 +559,7 @@ std::vector<std::vector<std::string>> vtkDCDenseCorrespondence::GetAutomaticOpen
     paths.emplace_back();
     for (const int landmark : slit.path)
     {
-      paths.back().push_back(this->Stages->SlitFor->landmarks[landmark].name);
+      paths.back().push_back(this->Stages->PlannedFor->landmarks[landmark].name);
     }
   }
   return paths;
@@ -467,8 +584,10 @@ void vtkDCDenseCorrespondence::OnStageProgress(
   {
     return;
   }
-  job->UpdateProgress(densecorr::mapStageStart(mapStage(s)) +
-    densecorr::mapStageWeight(mapStage(s)) * *static_cast<double*>(data));
+  const auto& share = job->Stages->ProgressShare;
+  job->UpdateProgress(share ? share->first + share->second * *static_cast<double*>(data)
+                            : densecorr::mapStageStart(mapStage(s)) +
+        densecorr::mapStageWeight(mapStage(s)) * *static_cast<double*>(data));
   // An abort of this filter (during the update just now, or before) aborts
   // the stage that runs now: it sees it at its next progress report.
   if (job->GetAbortExecute())
@@ -481,8 +600,14 @@ void vtkDCDenseCorrespondence::OnStageWarning(
   vtkObject* caller, unsigned long, void* self, void* data)
 {
   auto* job = static_cast<vtkDCDenseCorrespondence*>(self);
-  job->Warn(std::string(GetStageName(job->StageOf(caller))) + ": " +
-    (data ? static_cast<const char*>(data) : ""));
+  const std::string text = std::string(GetStageName(job->StageOf(caller))) + ": " +
+    (data ? static_cast<const char*>(data) : "");
+  if (job->Stages->HoldWarnings)
+  {
+    job->Stages->HeldWarnings.push_back(text);
+    return;
+  }
+  job->Warn(text);
 }
 
 void vtkDCDenseCorrespondence::RequireSuccess(int stage)

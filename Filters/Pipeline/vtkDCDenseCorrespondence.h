@@ -267,9 +267,14 @@ private:
     std::shared_ptr<const densecorr::LandmarkFile> landmarks);
   /// Runs stage s; throws densecorr::Cancelled when it was aborted.
   void RunStage(int s);
+  /// Cuts and flattens the source with `landmarks` and decides the slits
+  /// it asks for (densecorr::automaticSlits).
+  void PlanSlits(std::shared_ptr<const densecorr::LandmarkFile> landmarks);
   /// Keeps, of the planned slits, those that both sides can be cut with
   /// (densecorr::slitsThatCut), running both cuts for each.
   void KeepSlitsThatCut();
+  /// The warnings that name the slits added and those left out.
+  void WarnSlits();
   /// Runs every stage in order, cut with `landmarks`; where a cut fails with
   /// automatic slits, again without them.
   void RunStages(std::shared_ptr<const densecorr::LandmarkFile> landmarks);

@@ -22,6 +22,9 @@ class CancelTest(unittest.TestCase):
 
     def test_abort_in_the_flattening_stops_the_map(self):
         job = self.make_job()
+        # The source's flattening in its own stage: with automatic slits it
+        # runs inside cut source's share, to decide them.
+        job.SetAutomaticSlits(False)
         state = {"requested": None, "after": []}
 
         def on_progress(caller, event):

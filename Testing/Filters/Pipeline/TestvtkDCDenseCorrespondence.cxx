@@ -15,6 +15,8 @@
 #include "vtkDCPathCutter.h"
 #include "vtkDCPolyDataConversion.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -25,6 +27,7 @@
 
 #include <memory>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -112,6 +115,36 @@ TEST(vtkDCDenseCorrespondence, MapsAPairExactlyAsCoreDoes)
 TEST(vtkDCDenseCorrespondence, RefinesAPairExactlyAsCoreDoes)
 {
   expectTheMapOfCore(true);
+}
+
+TEST(vtkDCDenseCorrespondence, ProgressOnlyRisesWhileTheSlitsAreDecided)
+{
+  // The source is cut and flattened to decide the slits, then cut again
+  // with them: all of it within cut source's share, so that a progress bar
+  // never goes back.
+  vtkNew<vtkDCDenseCorrespondence> job;
+  job->SetSourceData(densecorr::vtk::readMesh(dt::cgalMeshPath("cow")));
+  job->SetTargetData(densecorr::vtk::readMesh(dt::cgalMeshPath("bull")));
+  job->SetLandmarkFileName(dt::testingDataPath("cow_bull_horns.landmarks.json").c_str());
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> watch;
+  watch->SetClientData(&progress);
+  watch->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      static_cast<std::vector<double>*>(data)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  job->AddObserver(vtkCommand::ProgressEvent, watch);
+  job->Update();
+  ASSERT_STREQ(job->GetLastError(), "");
+  ASSERT_FALSE(job->GetAutomaticOpenPaths().empty());
+  ASSERT_GT(progress.size(), 10u);
+  for (std::size_t k = 1; k < progress.size(); ++k)
+  {
+    EXPECT_GE(progress[k], progress[k - 1]) << "report " << k;
+  }
+  EXPECT_EQ(progress.back(), 1.0);
 }
 
 TEST(vtkDCDenseCorrespondence, SlitsAPairExactlyAsCoreDoes)

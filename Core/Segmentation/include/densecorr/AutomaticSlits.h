@@ -42,12 +42,17 @@ struct AutomaticSlit
 /// its part's boundary (or at the tip of a slit added before, in the same
 /// part) that is geodesically closest inside the part, through the part's
 /// interior landmarks that lie along the way. No two slits into a part
-/// start at one landmark, whose order there the other mesh could not be
-/// held to. The rule depends on the surface, not
-/// on its tessellation, so the same landmark paths serve the other side.
+/// start at one landmark, nor any at a landmark its boundary passes twice
+/// (a slit's start or middle), whose order there the other mesh could not
+/// be held to; and none at a landmark on no path (the mesh's own rim). The
+/// rule depends on the surface, not on its tessellation, so the same
+/// landmark paths serve the other side.
 /// Landmark indices are those of `landmarks`, which `flattened` was cut with.
-std::vector<AutomaticSlit> automaticSlits(
-  const SegmentedMesh& flattened, const LandmarkFile& landmarks, const SlitOptions& options = {});
+/// `unreached`, if given, gets a warning for each landmark shrunk below
+/// options.areaScale that no slit can reach.
+std::vector<AutomaticSlit> automaticSlits(const SegmentedMesh& flattened,
+  const LandmarkFile& landmarks, const SlitOptions& options = {},
+  std::vector<std::string>* unreached = nullptr);
 
 /// `landmarks` with `slits` appended to its open paths.
 LandmarkFile withSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits);
@@ -60,7 +65,8 @@ std::string describeSlits(const LandmarkFile& landmarks, const std::vector<Autom
 /// job whose cut with all of them failed: each in turn is kept when
 /// `cutBoth` cuts both meshes with `landmarks`, the slits kept so far and
 /// it, and left out otherwise (`cutBoth` throws densecorr::Error), with a
-/// warning in `warnings` that names its landmarks and why.
+/// warning in `warnings` that names its landmarks and why. What `cutBoth`
+/// throws without any slit, it throws (no slit is to blame).
 std::vector<AutomaticSlit> slitsThatCut(const LandmarkFile& landmarks,
   const std::vector<AutomaticSlit>& planned,
   const std::function<void(const LandmarkFile&)>& cutBoth, std::vector<std::string>& warnings);

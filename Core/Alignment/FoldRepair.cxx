@@ -32,9 +32,9 @@ std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
 }
 
 /// One Gauss-Seidel sweep: each free vertex of `region` to the mean of its
-/// neighbours, recorded in `moved`.
+/// neighbours.
 void relaxOnce(const std::set<int>& region, const std::vector<std::vector<int>>& around,
-  const std::vector<bool>& pinned, Points2& uv, std::set<int>& moved)
+  const std::vector<bool>& pinned, Points2& uv)
 {
   for (const int v : region)
   {
@@ -48,8 +48,24 @@ void relaxOnce(const std::set<int>& region, const std::vector<std::vector<int>>&
       mean += uv.row(w);
     }
     uv.row(v) = mean / static_cast<double>(around[v].size());
-    moved.insert(v);
   }
+}
+
+/// The corners of the folded triangles.
+std::set<int> foldedCorners(const Triangles& F, const Points2& uv)
+{
+  std::set<int> corners;
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    if (isFlipped(F, uv, f))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        corners.insert(F(f, k));
+      }
+    }
+  }
+  return corners;
 }
 
 } // namespace
@@ -58,20 +74,10 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
 {
   const int vertexCount = static_cast<int>(uv.rows());
   const auto around = neighbours(F, vertexCount);
-  std::set<int> region;
-  for (int f = 0; f < F.rows(); ++f)
-  {
-    if (isFlipped(F, uv, f))
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        region.insert(F(f, k));
-      }
-    }
-  }
-  std::set<int> moved;
+  std::set<int> region = foldedCorners(F, uv);
   // Relaxing a region that is not convex can fold more than it unfolds:
   // the result is the best state met, never worse than the start.
+  const Points2 start = uv;
   Points2 best = uv;
   int fewest = countFlipped(F, uv);
   const auto keepBest = [&]()
@@ -87,13 +93,13 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
   {
     for (int sweep = 0; sweep < 100; ++sweep)
     {
-      relaxOnce(region, around, pinned, uv, moved);
+      relaxOnce(region, around, pinned, uv);
       if (sweep % 10 == 9)
       {
         keepBest();
         if (fewest == 0)
         {
-          return static_cast<int>(moved.size());
+          break;
         }
       }
     }
@@ -110,7 +116,12 @@ int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned
     }
   }
   uv = best;
-  return static_cast<int>(moved.size());
+  int moved = 0;
+  for (Eigen::Index v = 0; v < uv.rows(); ++v)
+  {
+    moved += uv.row(v) != start.row(v) ? 1 : 0;
+  }
+  return moved;
 }
 
 } // namespace densecorr

@@ -17,7 +17,7 @@ namespace densecorr
 /// ring by ring, until nothing folds, the region stops growing or it has
 /// grown `maxRings` rings, and keeps the state with the fewest folds met on
 /// the way (never more than at the start). Returns the number of vertices
-/// it moved while searching.
+/// that state moved.
 int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned,
   int maxRings = std::numeric_limits<int>::max());
 

@@ -533,23 +533,14 @@ std::vector<std::vector<int>> readPaths(
 
 } // namespace
 
-void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
-  const std::vector<std::vector<int>>& openPaths, const std::vector<std::string>& names,
-  const std::string& fileName, const std::vector<std::string>& where)
+namespace
 {
-  if (openPaths.empty())
-  {
-    return;
-  }
-  if (closedPaths.empty())
-  {
-    fail(fileName, where[0],
-      "there is no closed path: an open path (a slit) starts at a landmark on a closed path, so "
-      "open paths need at least one");
-  }
+/// Each open path's landmarks in range and each once, at least 2 of them.
+void requireWellFormedOpenPaths(const std::vector<std::vector<int>>& openPaths,
+  const std::vector<std::string>& names, const std::string& fileName,
+  const std::vector<std::string>& where)
+{
   const int count = static_cast<int>(names.size());
-  const auto name = [&](int index) { return inQuotes(names[index]); };
-  // Each path's landmarks in range and each once, before any is looked up.
   for (std::size_t j = 0; j < openPaths.size(); ++j)
   {
     const std::vector<int>& path = openPaths[j];
@@ -566,7 +557,7 @@ void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
       if (!isNew)
       {
         fail(fileName, where[j],
-          "landmark " + name(path[k]) + " appears twice (entries " +
+          "landmark " + inQuotes(names[path[k]]) + " appears twice (entries " +
             std::to_string(earlier->second) + " and " + std::to_string(k) +
             "); a landmark may appear at most once within a path");
       }
@@ -578,16 +569,39 @@ void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
           " landmarks, an open path needs at least 2 (where it starts, and its tip)");
     }
   }
-  // For each landmark, the first closed path through it (-1: none), and the
-  // open paths through it, in order.
+}
+
+/// For each landmark, the first closed path through it (-1: none). A caller
+/// that built the paths itself (the cutter's input) may hand any index.
+std::vector<int> firstClosedPathAt(const std::vector<std::vector<int>>& closedPaths,
+  const std::vector<std::string>& names, const std::string& fileName)
+{
   std::vector<int> closedOf(names.size(), -1);
   for (std::size_t c = closedPaths.size(); c-- > 0;)
   {
     for (const int index : closedPaths[c])
     {
+      if (index < 0 || index >= static_cast<int>(names.size()))
+      {
+        fail(fileName, "closed path " + std::to_string(c),
+          "landmark index " + std::to_string(index) + ", but there are " +
+            std::to_string(names.size()) + " landmarks");
+      }
       closedOf[index] = static_cast<int>(c);
     }
   }
+  return closedOf;
+}
+
+/// Open paths form trees hanging off the closed paths: each starts on a
+/// closed path or an earlier open path, and no other of its landmarks is on
+/// another path.
+void requireTreesOfOpenPaths(const std::vector<std::vector<int>>& openPaths,
+  const std::vector<int>& closedOf, const std::vector<std::string>& names,
+  const std::string& fileName, const std::vector<std::string>& where)
+{
+  const auto name = [&](int index) { return inQuotes(names[index]); };
+  // The open paths through each landmark, in order.
   std::vector<std::vector<std::size_t>> openAt(names.size());
   for (std::size_t j = 0; j < openPaths.size(); ++j)
   {
@@ -599,9 +613,7 @@ void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
   for (std::size_t j = 0; j < openPaths.size(); ++j)
   {
     const std::vector<int>& path = openPaths[j];
-    // The open paths through a landmark are in order: an earlier one first.
-    const bool onEarlier = openAt[path[0]].front() < j;
-    if (closedOf[path[0]] < 0 && !onEarlier)
+    if (closedOf[path[0]] < 0 && openAt[path[0]].front() == j)
     {
       fail(fileName, where[j],
         "starts at " + name(path[0]) +
@@ -630,6 +642,26 @@ void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
       }
     }
   }
+}
+} // namespace
+
+void checkOpenPaths(const std::vector<std::vector<int>>& closedPaths,
+  const std::vector<std::vector<int>>& openPaths, const std::vector<std::string>& names,
+  const std::string& fileName, const std::vector<std::string>& where)
+{
+  if (openPaths.empty())
+  {
+    return;
+  }
+  if (closedPaths.empty())
+  {
+    fail(fileName, where[0],
+      "there is no closed path: an open path (a slit) starts at a landmark on a closed path, so "
+      "open paths need at least one");
+  }
+  requireWellFormedOpenPaths(openPaths, names, fileName, where);
+  requireTreesOfOpenPaths(
+    openPaths, firstClosedPathAt(closedPaths, names, fileName), names, fileName, where);
 }
 
 const char* sideName(Side side)

@@ -415,6 +415,22 @@ class RealPairTest(unittest.TestCase):
         mean, _ = round_trip(forward, backward, cow[0], bull[1])
         self.assertLess(mean, 0.006)
 
+    def test_cow_against_bull_hooves_only_and_sagittally_map_without_folds(self):
+        # With no option set: the hooves alone on the path (the tail and
+        # muzzle slit automatically), and the sagittal silhouette with the
+        # hooves, knees, horns and ears inside both halves (a slit down each
+        # leg through its knee, to each horn and on to its ear).
+        for name, tips in (("cow_bull_hooves", {"tail"}),
+                           ("cow_bull_sagittal", {"front_a", "front_b", "hind_a", "hind_b"})):
+            with self.subTest(landmarks=name):
+                landmarks = os.path.join(TESTING_DATA, name + ".landmarks.json")
+                forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
+                self.assertNothingFolds(report)
+                self.assertLessEqual(tips, {path[-1] for path in report["automatic_open_paths"]})
+                self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
+                mean, _ = round_trip(forward, backward, cow[0], bull[1])
+                self.assertLess(mean, 0.01)
+
     def map_cow_to_bull(self, landmarks, *options):
         """The bundled cow mapped onto the bull, with both meshes' points and triangles."""
         data = os.path.join(BUNDLED_DATA, "cow_bull")

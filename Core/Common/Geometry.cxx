@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "densecorr/Geometry.h"
 
+#include <Eigen/Geometry>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 namespace densecorr
@@ -20,6 +22,14 @@ Eigen::Vector2d corner(const Triangles& F, const Points2& uv, int f, int k)
   return uv.row(F(f, k)).transpose();
 }
 } // namespace
+
+double triangleArea(const Points& V, const Triangles& F, int f)
+{
+  const Eigen::Vector3d a = V.row(F(f, 0));
+  const Eigen::Vector3d b = V.row(F(f, 1));
+  const Eigen::Vector3d c = V.row(F(f, 2));
+  return 0.5 * (b - a).cross(c - a).norm();
+}
 
 double signedArea(const Triangles& F, const Points2& uv, int f)
 {

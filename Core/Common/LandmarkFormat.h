@@ -37,7 +37,6 @@ inline std::string numberText(double value)
   throw Error(fileName + ": " + (where.empty() ? "" : where + ": ") + what);
 }
 
-
 } // namespace densecorr::detail
 
 #endif

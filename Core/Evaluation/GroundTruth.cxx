@@ -3,6 +3,7 @@
 
 #include "densecorr/FileWriting.h"
 #include "densecorr/GeodesicDistance.h"
+#include "densecorr/Geometry.h"
 
 #include <Eigen/Geometry>
 
@@ -139,10 +140,7 @@ double surfaceArea(const TriangleMesh& mesh)
   double total = 0.0;
   for (int f = 0; f < mesh.triangleCount(); ++f)
   {
-    const Eigen::Vector3d a = mesh.points.row(mesh.triangles(f, 0));
-    const Eigen::Vector3d b = mesh.points.row(mesh.triangles(f, 1));
-    const Eigen::Vector3d c = mesh.points.row(mesh.triangles(f, 2));
-    total += 0.5 * (b - a).cross(c - a).norm();
+    total += triangleArea(mesh.points, mesh.triangles, f);
   }
   return total;
 }

@@ -141,12 +141,15 @@ public:
     this->Flattening = flatten(this->Unslit.mesh, this->Options.flatten, share(progress, 0.2, 0.9));
     this->Planned =
       automaticSlits(this->Unslit.mesh, this->Landmarks, this->Options.slits, &this->Unreached);
+    if (this->Planned.empty())
+    {
+      // No slit can fail on the target, so the cut is not kept for that.
+      return std::move(this->Unslit);
+    }
     try
     {
-      Segmentation slit = this->Planned.empty()
-        ? this->Unslit
-        : this->cut(
-            Side::Source, withSlits(this->Landmarks, this->Planned), share(progress, 0.9, 1.0));
+      Segmentation slit = this->cut(
+        Side::Source, withSlits(this->Landmarks, this->Planned), share(progress, 0.9, 1.0));
       this->Result.automaticSlits = this->Planned;
       return slit;
     }

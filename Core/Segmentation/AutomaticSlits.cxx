@@ -5,8 +5,6 @@
 #include "densecorr/Geometry.h"
 #include "densecorr/HalfedgeTopology.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,15 +41,6 @@ struct SlitPart
   }
 };
 
-double triangleArea3(const TriangleMesh& mesh, int f)
-{
-  const Eigen::RowVector3d a = mesh.points.row(mesh.triangles(f, 0));
-  return 0.5 *
-    (mesh.points.row(mesh.triangles(f, 1)) - a)
-      .cross(mesh.points.row(mesh.triangles(f, 2)) - a)
-      .norm();
-}
-
 /// The planar over 3-D area of the triangles round each interior landmark,
 /// over the same ratio for the whole part.
 void measureAreaScales(const Points2& uv, SlitPart& part)
@@ -64,7 +53,7 @@ void measureAreaScales(const Points2& uv, SlitPart& part)
   for (int f = 0; f < mesh.triangleCount(); ++f)
   {
     const double flat = std::abs(signedArea(mesh.triangles, uv, f));
-    const double area = triangleArea3(mesh, f);
+    const double area = triangleArea(mesh.points, mesh.triangles, f);
     planarTotal += flat;
     surfaceTotal += area;
     for (int k = 0; k < 3; ++k)

@@ -21,6 +21,9 @@ double cross(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b)
   return a.x() * b.y() - a.y() * b.x();
 }
 
+/// The area of triangle f of F on the 3-D surface V.
+double triangleArea(const Points& V, const Triangles& F, int f);
+
 /// The signed area of planar triangle f of F at positions uv: positive when
 /// its corners run counter-clockwise in uv. Floating point: for a size or a
 /// weight; whether a triangle is flipped is decided by isFlipped(), exactly.

@@ -46,15 +46,25 @@ struct BatchRanks::Counter
 {
   MPI_Win window = MPI_WIN_NULL;
   int* value = nullptr;
+  /// Whether this process is ended with MPI_Finalize here: not when a host
+  /// that had joined MPI already (pvbatch --mpi) called the batch.
+  bool ownsMPI = false;
 };
 
 BatchRanks::BatchRanks()
 {
-  if (!launchedByMPI())
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized && !launchedByMPI())
   {
     return;
   }
-  MPI_Init(nullptr, nullptr);
+  counter_ = std::make_unique<Counter>();
+  if (!initialized)
+  {
+    MPI_Init(nullptr, nullptr);
+    counter_->ownsMPI = true;
+  }
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   MPI_Comm node;
@@ -63,7 +73,6 @@ BatchRanks::BatchRanks()
   MPI_Comm_size(node, &ranksHere);
   MPI_Comm_free(&node);
   shareTheCores(ranksHere);
-  counter_ = std::make_unique<Counter>();
   MPI_Win_allocate(rank_ == 0 ? sizeof(int) : 0, sizeof(int), MPI_INFO_NULL, MPI_COMM_WORLD,
     &counter_->value, &counter_->window);
   if (rank_ == 0)
@@ -80,7 +89,10 @@ BatchRanks::~BatchRanks()
   if (counter_)
   {
     MPI_Win_free(&counter_->window);
-    MPI_Finalize();
+    if (counter_->ownsMPI)
+    {
+      MPI_Finalize();
+    }
   }
 }
 

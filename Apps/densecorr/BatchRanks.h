@@ -14,8 +14,10 @@ namespace densecorr::app
 class BatchRanks
 {
 public:
-  /// Joins the MPI job when the process was started by an MPI launcher
-  /// (and densecorr was built with MPI); otherwise it is the only rank.
+  /// Joins the MPI job when the process was started by an MPI launcher, or
+  /// when its host has joined one already (pvbatch --mpi calling
+  /// densecorr.batch), and densecorr was built with MPI; otherwise it is the
+  /// only rank.
   BatchRanks();
   ~BatchRanks();
   BatchRanks(const BatchRanks&) = delete;

@@ -1,17 +1,21 @@
-# The command-line app: build/bin/densecorr.
-add_executable(densecorr
-  main.cxx
+# The command-line app: build/bin/densecorr, a thin main() over the library
+# densecorrApp, which holds every command. The library is also what the
+# Python package's densecorr.batch() runs, in its own process (so that under
+# `pvbatch --mpi` the batch joins ParaView's MPI job).
+add_library(densecorrApp SHARED
   BatchCommand.cxx
   BatchManifest.cxx
   BatchRanks.cxx
   BatchShapeModel.cxx
   BenchmarkCommand.cxx
+  CommandDispatch.cxx
   CommandLine.cxx
   CutCommand.cxx
   EvaluateCommand.cxx
   FlattenCommand.cxx
   LandmarkInputs.cxx
   LandmarksCommand.cxx
+  LibraryEntry.cxx
   MapCommand.cxx
   MapJob.cxx
   MapPictures.cxx
@@ -25,7 +29,7 @@ add_executable(densecorr
 set(densecorr_app_modules
   DenseCorr::Common DenseCorr::Segmentation DenseCorr::Parameterization DenseCorr::Correspondence
   DenseCorr::Pipeline DenseCorr::Evaluation)
-target_link_libraries(densecorr PRIVATE
+target_link_libraries(densecorrApp PRIVATE
   ${densecorr_app_modules}
   DenseCorr::Core
   nlohmann_json::nlohmann_json
@@ -46,9 +50,12 @@ find_package(MPI COMPONENTS C)
 option(DENSECORR_USE_MPI "Distribute densecorr batch's targets over MPI ranks" ${MPI_C_FOUND})
 if(DENSECORR_USE_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
-  target_link_libraries(densecorr PRIVATE MPI::MPI_C)
-  target_compile_definitions(densecorr PRIVATE DENSECORR_USE_MPI)
+  target_link_libraries(densecorrApp PRIVATE MPI::MPI_C)
+  target_compile_definitions(densecorrApp PRIVATE DENSECORR_USE_MPI)
 endif()
-vtk_module_autoinit(TARGETS densecorr
+vtk_module_autoinit(TARGETS densecorrApp
   MODULES ${densecorr_app_modules} VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+add_executable(densecorr main.cxx)
+target_link_libraries(densecorr PRIVATE densecorrApp)
+install(TARGETS densecorrApp LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS densecorr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

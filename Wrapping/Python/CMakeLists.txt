@@ -22,7 +22,12 @@ foreach(module IN LISTS densecorr_modules)
   endif()
   string(APPEND densecorr_wrapped_python_modules "from .${library} import *  # noqa: F401,F403\n")
 endforeach()
-set(python_sources __init__.py pipeline.py api.py)
+# densecorr.batch() loads the app's library (Apps/densecorr) from the lib
+# directory, which lies at the same place relative to the package in the
+# build tree and in the install tree.
+file(RELATIVE_PATH densecorr_app_library "${package_dir}"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${CMAKE_SHARED_LIBRARY_PREFIX}densecorrApp${CMAKE_SHARED_LIBRARY_SUFFIX}")
+set(python_sources __init__.py pipeline.py api.py batch.py)
 foreach(source IN LISTS python_sources)
   configure_file("densecorr/${source}.in" "${package_dir}/${source}" @ONLY)
   install(FILES "${package_dir}/${source}" DESTINATION "${DENSECORR_PYTHON_DESTINATION}/densecorr")

@@ -91,10 +91,31 @@ Eigen::VectorXd optimalAngles(const Eigen::VectorXd& angles3d, const Triangles& 
 struct Residual
 {
   double gradientNorm = 0.0;
+  /// The largest constraint residual and the largest angle change asked for
+  /// (see ABFOptions), and their root mean squares.
   double constraintError = 0.0;
   double stationarity = 0.0;
+  double constraintRMS = 0.0;
+  double stationarityRMS = 0.0;
   /// Sum of the absolute constraint residuals, for the merit function.
   double constraintSum = 0.0;
+
+  /// Whether ABFOptions's tolerances are met, or Newton has stalled on a few
+  /// corners since the residual `before`.
+  bool converged(const Residual& before, const ABFOptions& options) const
+  {
+    if (constraintError <= options.constraintTolerance &&
+      stationarity <= options.stationarityTolerance)
+    {
+      return true;
+    }
+    const bool stalled =
+      constraintError > 0.5 * before.constraintError && stationarity > 0.5 * before.stationarity;
+    return stalled && constraintError <= options.stalledConstraintTolerance &&
+      stationarity <= options.stalledStationarityTolerance &&
+      constraintRMS <= options.constraintTolerance &&
+      stationarityRMS <= 0.1 * options.stationarityTolerance;
+  }
 };
 
 /// Conjugate gradients on A x = b, A symmetric positive definite given by
@@ -167,7 +188,9 @@ public:
   {
     updateCotangents();
     Eigen::VectorXd vertexResidual = constraintResidual();
-    double squares = vertexResidual.squaredNorm();
+    double constraintSquares = vertexResidual.squaredNorm();
+    double angleSquares = 0.0;
+    double stationaritySquares = 0.0;
     Residual result;
     if (vertexResidual.size() > 0)
     {
@@ -179,15 +202,19 @@ public:
       const Eigen::Vector3d gradient = energyGradient(f) +
         Eigen::Vector3d::Constant(lambdaTriangle_[f]) +
         jacobian(f).transpose() * gather(lambdaVertex_, f);
-      squares += gradient.squaredNorm();
-      result.stationarity = std::max(result.stationarity,
-        gradient.cwiseQuotient(energyCurvature_.segment<3>(3 * f)).cwiseAbs().maxCoeff());
+      angleSquares += gradient.squaredNorm();
+      const Eigen::Vector3d change = gradient.cwiseQuotient(energyCurvature_.segment<3>(3 * f));
+      stationaritySquares += change.squaredNorm();
+      result.stationarity = std::max(result.stationarity, change.cwiseAbs().maxCoeff());
       const double triangle = alpha_.segment<3>(3 * f).sum() - pi;
-      squares += triangle * triangle;
+      constraintSquares += triangle * triangle;
       result.constraintError = std::max(result.constraintError, std::abs(triangle));
       result.constraintSum += std::abs(triangle);
     }
-    result.gradientNorm = std::sqrt(squares);
+    result.gradientNorm = std::sqrt(angleSquares + constraintSquares);
+    result.constraintRMS =
+      std::sqrt(constraintSquares / static_cast<double>(vertexResidual.size() + faceCount_));
+    result.stationarityRMS = std::sqrt(stationaritySquares / (3.0 * faceCount_));
     return result;
   }
 
@@ -600,11 +627,9 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
 
   const auto start = Clock::now();
   Residual residual = newton.residual();
-  const auto converged = [&]
-  {
-    return residual.constraintError <= options.constraintTolerance &&
-      residual.stationarity <= options.stationarityTolerance;
-  };
+  Residual previous;
+  previous.constraintError = previous.stationarity = std::numeric_limits<double>::infinity();
+  const auto converged = [&] { return residual.converged(previous, options); };
   NewtonOutcome outcome;
   while (outcome.solved && !converged() && result.iterations < options.maxIterations)
   {
@@ -614,19 +639,28 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
     outcome.solved = next.has_value();
     if (outcome.solved)
     {
+      previous = residual;
       residual = *next;
     }
   }
   result.converged = outcome.solved && converged();
   result.gradientNorm = residual.gradientNorm;
   result.constraintError = residual.constraintError;
+  result.constraintRMS = residual.constraintRMS;
   result.secondsPerIteration =
     result.iterations > 0 ? secondsSince(start) / result.iterations : 0.0;
   outcome.angles = newton.angles();
 
   std::ostringstream state;
-  state << "largest constraint residual " << residual.constraintError << ", stationarity "
-        << residual.stationarity << ", " << newton.factorizations() << " factorisations";
+  state << "constraint residuals " << residual.constraintRMS << " rms, " << residual.constraintError
+        << " largest; stationarity " << residual.stationarityRMS << " rms, "
+        << residual.stationarity << " largest; " << newton.factorizations() << " factorisations";
+  if (result.converged &&
+    (residual.constraintError > options.constraintTolerance ||
+      residual.stationarity > options.stationarityTolerance))
+  {
+    state << "; stopped where Newton stalled on a few corners";
+  }
   outcome.state = state.str();
   return outcome;
 }

@@ -209,6 +209,11 @@ Measured measure(int vertices)
     resetPeakMemory();
   };
   MapOptions options;
+  // The spheres hold no protrusion, so no slit is planned and the result is
+  // the same; without the planner, whose trial flattening of the source is
+  // the source's flattening, that flattening is timed as its own stage
+  // rather than within the source's cut.
+  options.automaticSlits = false;
   options.progress = [&](double fraction)
   {
     int stage = current < 0 ? 0 : current;

@@ -333,6 +333,7 @@ TEST(ABF, ReportsConvergence)
   EXPECT_TRUE(result.converged);
   EXPECT_GT(result.iterations, 0);
   EXPECT_LE(result.constraintError, densecorr::ABFOptions{}.constraintTolerance);
+  EXPECT_LE(result.constraintRMS, result.constraintError);
   EXPECT_LT(result.gradientNorm, 1e-3);
   EXPECT_GT(result.secondsPerIteration, 0.0);
   EXPECT_GE(result.seconds, result.secondsPerIteration * result.iterations);

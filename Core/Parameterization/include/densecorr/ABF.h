@@ -31,6 +31,19 @@ struct ABFOptions
   /// 100k-triangle part by at most 3e-8 of its size against 1e-9 and 1e-6,
   /// with 4 iterations instead of 6.
   double stationarityTolerance = 1e-3;
+  /// Also converged when Newton has stalled on a few corners: the largest
+  /// constraint residual and angle change both shrank by less than half in
+  /// the last iteration, are at most these, and their root mean squares meet
+  /// constraintTolerance and a tenth of stationarityTolerance.
+  ///
+  /// At a vertex whose wheel barely depends on its angles (its triangles'
+  /// angles near 90 degrees, as round the poles of a latitude-longitude
+  /// sphere) Newton converges only linearly, and such a vertex held a
+  /// 537k-triangle part for 20 iterations instead of 7, to bring one residual
+  /// from 7e-4 to 1e-5, which moved the flattening by at most 7e-5 of its
+  /// size (mean 2e-5).
+  double stalledConstraintTolerance = 1e-3;
+  double stalledStationarityTolerance = 1e-2;
   /// The optimal angles are clamped into [minimumAngle, maximumAngle]
   /// (radians), so that needles and caps get bounded weights 1/angle^2.
   double minimumAngle = pi / 180.0;
@@ -66,15 +79,17 @@ struct FlattenResult
   /// reconstructFromAngles to flatten again with other pins.
   Eigen::VectorXd angles;
   FlattenMethod method = FlattenMethod::ABF;
-  /// Whether ABF++ met both tolerances of ABFOptions.
+  /// Whether ABF++ met the tolerances of ABFOptions.
   bool converged = false;
   /// Newton iterations run.
   int iterations = 0;
   /// Euclidean norm of the gradient of the Lagrangian (angle part and all
   /// constraint residuals) at the last iterate.
   double gradientNorm = 0.0;
-  /// Largest constraint residual at the last iterate (see constraintTolerance).
+  /// Largest constraint residual at the last iterate, and their root mean
+  /// square (see ABFOptions::constraintTolerance).
   double constraintError = 0.0;
+  double constraintRMS = 0.0;
   /// Mean wall time of one Newton iteration, and of the whole call.
   double secondsPerIteration = 0.0;
   double seconds = 0.0;

@@ -46,10 +46,23 @@ struct BatchRanks::Counter
 {
   MPI_Win window = MPI_WIN_NULL;
   int* value = nullptr;
-  /// Whether this process is ended with MPI_Finalize here: not when a host
-  /// that had joined MPI already (pvbatch --mpi) called the batch.
-  bool ownsMPI = false;
 };
+
+/// MPI can be joined once per process only, and a host may run several
+/// batches (densecorr.batch from Python): MPI is left at the process's exit.
+void finalizeMPIAtExit()
+{
+  std::atexit(
+    []
+    {
+      int finalized = 0;
+      MPI_Finalized(&finalized);
+      if (!finalized)
+      {
+        MPI_Finalize();
+      }
+    });
+}
 
 BatchRanks::BatchRanks()
 {
@@ -59,12 +72,12 @@ BatchRanks::BatchRanks()
   {
     return;
   }
-  counter_ = std::make_unique<Counter>();
   if (!initialized)
   {
     MPI_Init(nullptr, nullptr);
-    counter_->ownsMPI = true;
+    finalizeMPIAtExit();
   }
+  counter_ = std::make_unique<Counter>();
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   MPI_Comm node;
@@ -89,10 +102,6 @@ BatchRanks::~BatchRanks()
   if (counter_)
   {
     MPI_Win_free(&counter_->window);
-    if (counter_->ownsMPI)
-    {
-      MPI_Finalize();
-    }
   }
 }
 

@@ -17,7 +17,7 @@ public:
   /// Joins the MPI job when the process was started by an MPI launcher, or
   /// when its host has joined one already (pvbatch --mpi calling
   /// densecorr.batch), and densecorr was built with MPI; otherwise it is the
-  /// only rank.
+  /// only rank. MPI, once joined, is left when the process exits.
   BatchRanks();
   ~BatchRanks();
   BatchRanks(const BatchRanks&) = delete;

@@ -76,6 +76,33 @@ class BatchAPITest(BatchTargets):
         with open(self.path("pvbatch", "batch_summary.json")) as f:
             self.assertEqual(json.load(f)["failed"], 1)
 
+    def test_two_python_ranks_run_two_batches(self):
+        # MPI is joined once per process: a second batch in the same ranks
+        # (here, the resume of the first) must find it still there.
+        mpirun = shutil.which("mpirun")
+        if not mpirun:
+            self.skipTest("no mpirun")
+        script = self.path("twice.py")
+        with open(script, "w") as f:
+            f.write("import json, os, densecorr\n"
+                    "arguments = (%r, %r, %r, %r)\n"
+                    "first = densecorr.batch(*arguments)\n"
+                    "second = densecorr.batch(*arguments)\n"
+                    "with open(%r %% os.environ['OMPI_COMM_WORLD_RANK'], 'w') as f:\n"
+                    "    json.dump([first['mapped'], second['done_earlier']], f)\n"
+                    % (SPHERE, self.template_landmarks, self.manifest, self.path("twice"),
+                       self.path("batches_%s.json")))
+        result = subprocess.run(
+            [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.executable, script],
+            capture_output=True, text=True, timeout=120)
+        if "built without MPI" in result.stderr:
+            self.skipTest("densecorr was built without MPI")
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertIn("[rank 1]", result.stdout)
+        for rank in (0, 1):
+            with open(self.path("batches_%d.json" % rank)) as f:
+                self.assertEqual(json.load(f), [4, 4], rank)
+
     def test_what_cannot_run_raises_with_the_reason(self):
         with self.assertRaisesRegex(RuntimeError, "--reference"):
             densecorr.batch(SPHERE, self.template_landmarks, self.manifest, self.path("out"),

@@ -45,63 +45,57 @@ class BatchAPITest(BatchTargets):
                       next(row["error"] for row in summary["targets"] if row["id"] == "t3"))
         self.assertMapsAsTheCommand("python")
 
-    def test_two_pvbatch_ranks_map_as_the_command_does(self):
-        mpirun, pvbatch = shutil.which("mpirun"), shutil.which("pvbatch")
-        if not mpirun or not pvbatch:
-            self.skipTest("no mpirun or no pvbatch")
-        self.command_batch("command")
-        script = self.path("batch.py")
-        with open(script, "w") as f:
-            f.write("import json, densecorr\n"
-                    "from paraview import servermanager\n"
-                    "summary = densecorr.batch(%r, %r, %r, %r)\n"
-                    "rank = servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()\n"
-                    "with open(%r %% rank, 'w') as f:\n"
-                    "    json.dump([summary['mapped'], summary['failed']], f)\n"
-                    % (SPHERE, self.template_landmarks, self.manifest, self.path("pvbatch"),
-                       self.path("summary_%d.json")))
-        result = subprocess.run(
-            [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", pvbatch, "--mpi",
-             "--symmetric", "--force-offscreen-rendering", script],
-            capture_output=True, text=True, timeout=180)
-        if "built without MPI" in result.stderr:
+    def on_two_ranks(self, launcher, script, rank_expression):
+        """Runs `script` (Python, with the batch's arguments as `arguments`)
+        on two MPI ranks of `launcher`; each rank writes the JSON value of
+        the script's `result`, read back here in rank order."""
+        mpirun = shutil.which("mpirun")
+        program = shutil.which(launcher[0])
+        if not mpirun or not program:
+            self.skipTest("no mpirun or no %s" % launcher[0])
+        path = self.path("script.py")
+        with open(path, "w") as f:
+            f.write("import json, os, densecorr\n"
+                    "arguments = (%r, %r, %r, %r)\n%s\n"
+                    "with open(%r %% (%s), 'w') as f:\n"
+                    "    json.dump(result, f)\n"
+                    % (SPHERE, self.template_landmarks, self.manifest, self.path("ranks"), script,
+                       self.path("result_%d.json"), rank_expression))
+        completed = subprocess.run(
+            [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", program,
+             *launcher[1:], path], capture_output=True, text=True, timeout=180)
+        if "built without MPI" in completed.stderr:
             self.skipTest("densecorr was built without MPI")
-        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-        self.assertIn("[rank 1]", result.stdout)
-        # Every rank returns the summary that rank 0 wrote.
+        self.assertEqual(completed.returncode, 0, completed.stdout + completed.stderr)
+        self.assertIn("[rank 1]", completed.stdout)
+        results = []
         for rank in (0, 1):
-            with open(self.path("summary_%d.json" % rank)) as f:
-                self.assertEqual(json.load(f), [4, 1], rank)
-        self.assertMapsAsTheCommand("pvbatch")
-        with open(self.path("pvbatch", "batch_summary.json")) as f:
-            self.assertEqual(json.load(f)["failed"], 1)
+            with open(self.path("result_%d.json" % rank)) as f:
+                results.append(json.load(f))
+        return results
+
+    def test_two_pvbatch_ranks_map_as_the_command_does(self):
+        self.command_batch("command")
+        results = self.on_two_ranks(
+            ["pvbatch", "--mpi", "--symmetric", "--force-offscreen-rendering"],
+            "summary = densecorr.batch(*arguments)\n"
+            "result = [summary['mapped'], summary['failed']]\n"
+            "from paraview import servermanager",
+            "servermanager.vtkProcessModule.GetProcessModule().GetPartitionId()")
+        # Every rank returns the summary that rank 0 wrote.
+        self.assertEqual(results, [[4, 1], [4, 1]])
+        self.assertMapsAsTheCommand("ranks")
 
     def test_two_python_ranks_run_two_batches(self):
         # MPI is joined once per process: a second batch in the same ranks
         # (here, the resume of the first) must find it still there.
-        mpirun = shutil.which("mpirun")
-        if not mpirun:
-            self.skipTest("no mpirun")
-        script = self.path("twice.py")
-        with open(script, "w") as f:
-            f.write("import json, os, densecorr\n"
-                    "arguments = (%r, %r, %r, %r)\n"
-                    "first = densecorr.batch(*arguments)\n"
-                    "second = densecorr.batch(*arguments)\n"
-                    "with open(%r %% os.environ['OMPI_COMM_WORLD_RANK'], 'w') as f:\n"
-                    "    json.dump([first['mapped'], second['done_earlier']], f)\n"
-                    % (SPHERE, self.template_landmarks, self.manifest, self.path("twice"),
-                       self.path("batches_%s.json")))
-        result = subprocess.run(
-            [mpirun, "--allow-run-as-root", "--oversubscribe", "-np", "2", sys.executable, script],
-            capture_output=True, text=True, timeout=120)
-        if "built without MPI" in result.stderr:
-            self.skipTest("densecorr was built without MPI")
-        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-        self.assertIn("[rank 1]", result.stdout)
-        for rank in (0, 1):
-            with open(self.path("batches_%d.json" % rank)) as f:
-                self.assertEqual(json.load(f), [4, 4], rank)
+        results = self.on_two_ranks(
+            [sys.executable],
+            "first = densecorr.batch(*arguments)\n"
+            "second = densecorr.batch(*arguments)\n"
+            "result = [first['mapped'], second['done_earlier']]",
+            "int(os.environ['OMPI_COMM_WORLD_RANK'])")
+        self.assertEqual(results, [[4, 4], [4, 4]])
 
     def test_what_cannot_run_raises_with_the_reason(self):
         with self.assertRaisesRegex(RuntimeError, "--reference"):

@@ -92,29 +92,29 @@ struct Residual
 {
   double gradientNorm = 0.0;
   /// The largest constraint residual and the largest angle change asked for
-  /// (see ABFOptions), and their root mean squares.
+  /// (see ABFOptions), and how many of each miss their tolerance.
   double constraintError = 0.0;
   double stationarity = 0.0;
-  double constraintRMS = 0.0;
-  double stationarityRMS = 0.0;
+  Eigen::Index constraintsMissing = 0;
+  Eigen::Index anglesMissing = 0;
+  Eigen::Index constraintCount = 0;
+  Eigen::Index angleCount = 0;
   /// Sum of the absolute constraint residuals, for the merit function.
   double constraintSum = 0.0;
 
-  /// Whether ABFOptions's tolerances are met, or Newton has stalled on a few
-  /// corners since the residual `before`.
-  bool converged(const Residual& before, const ABFOptions& options) const
+  /// Whether ABFOptions's tolerances are met, but for a few stray corners.
+  bool converged(const ABFOptions& options) const
   {
     if (constraintError <= options.constraintTolerance &&
       stationarity <= options.stationarityTolerance)
     {
       return true;
     }
-    const bool stalled =
-      constraintError > 0.5 * before.constraintError && stationarity > 0.5 * before.stationarity;
-    return stalled && constraintError <= options.stalledConstraintTolerance &&
-      stationarity <= options.stalledStationarityTolerance &&
-      constraintRMS <= options.constraintTolerance &&
-      stationarityRMS <= 0.1 * options.stationarityTolerance;
+    const auto few = [&](Eigen::Index missing, Eigen::Index count)
+    { return static_cast<double>(missing) <= options.strayShare * static_cast<double>(count); };
+    return few(constraintsMissing, constraintCount) && few(anglesMissing, angleCount) &&
+      constraintError <= options.strayConstraintTolerance &&
+      stationarity <= options.strayStationarityTolerance;
   }
 };
 
@@ -165,8 +165,9 @@ class ABFNewton
 {
 public:
   ABFNewton(const Triangles& F, Eigen::VectorXd beta, const std::vector<int>& interiorOfVertex,
-    int interiorCount, const Progress& progress)
-    : progress_(progress)
+    int interiorCount, const ABFOptions& options, const Progress& progress)
+    : options_(options)
+    , progress_(progress)
     , schur_(F, interiorOfVertex, interiorCount)
     , beta_(std::move(beta))
     , alpha_(beta_)
@@ -187,34 +188,34 @@ public:
   Residual residual()
   {
     updateCotangents();
-    Eigen::VectorXd vertexResidual = constraintResidual();
-    double constraintSquares = vertexResidual.squaredNorm();
-    double angleSquares = 0.0;
-    double stationaritySquares = 0.0;
+    const Eigen::VectorXd vertexResidual = constraintResidual().cwiseAbs();
+    double squares = vertexResidual.squaredNorm();
     Residual result;
+    result.constraintCount = vertexResidual.size() + faceCount_;
+    result.angleCount = 3 * faceCount_;
     if (vertexResidual.size() > 0)
     {
-      result.constraintError = vertexResidual.cwiseAbs().maxCoeff();
-      result.constraintSum = vertexResidual.cwiseAbs().sum();
+      result.constraintError = vertexResidual.maxCoeff();
+      result.constraintSum = vertexResidual.sum();
+      result.constraintsMissing = (vertexResidual.array() > options_.constraintTolerance).count();
     }
     for (int f = 0; f < faceCount_; ++f)
     {
       const Eigen::Vector3d gradient = energyGradient(f) +
         Eigen::Vector3d::Constant(lambdaTriangle_[f]) +
         jacobian(f).transpose() * gather(lambdaVertex_, f);
-      angleSquares += gradient.squaredNorm();
-      const Eigen::Vector3d change = gradient.cwiseQuotient(energyCurvature_.segment<3>(3 * f));
-      stationaritySquares += change.squaredNorm();
-      result.stationarity = std::max(result.stationarity, change.cwiseAbs().maxCoeff());
-      const double triangle = alpha_.segment<3>(3 * f).sum() - pi;
-      constraintSquares += triangle * triangle;
-      result.constraintError = std::max(result.constraintError, std::abs(triangle));
-      result.constraintSum += std::abs(triangle);
+      squares += gradient.squaredNorm();
+      const Eigen::Vector3d change =
+        gradient.cwiseQuotient(energyCurvature_.segment<3>(3 * f)).cwiseAbs();
+      result.stationarity = std::max(result.stationarity, change.maxCoeff());
+      result.anglesMissing += (change.array() > options_.stationarityTolerance).count();
+      const double triangle = std::abs(alpha_.segment<3>(3 * f).sum() - pi);
+      squares += triangle * triangle;
+      result.constraintError = std::max(result.constraintError, triangle);
+      result.constraintSum += triangle;
+      result.constraintsMissing += triangle > options_.constraintTolerance;
     }
-    result.gradientNorm = std::sqrt(angleSquares + constraintSquares);
-    result.constraintRMS =
-      std::sqrt(constraintSquares / static_cast<double>(vertexResidual.size() + faceCount_));
-    result.stationarityRMS = std::sqrt(stationaritySquares / (3.0 * faceCount_));
+    result.gradientNorm = std::sqrt(squares);
     return result;
   }
 
@@ -469,6 +470,7 @@ private:
     return t;
   }
 
+  const ABFOptions& options_;
   const Progress& progress_;
   detail::FaceBlockMatrix schur_;
   detail::SparseCholesky solver_;
@@ -622,14 +624,12 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
     }
   }
   ABFNewton newton(F, optimalAngles(angles3d, F, interiorOfVertex, options), interiorOfVertex,
-    interiorCount, progress);
+    interiorCount, options, progress);
   progress.tick();
 
   const auto start = Clock::now();
   Residual residual = newton.residual();
-  Residual previous;
-  previous.constraintError = previous.stationarity = std::numeric_limits<double>::infinity();
-  const auto converged = [&] { return residual.converged(previous, options); };
+  const auto converged = [&] { return residual.converged(options); };
   NewtonOutcome outcome;
   while (outcome.solved && !converged() && result.iterations < options.maxIterations)
   {
@@ -639,28 +639,22 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
     outcome.solved = next.has_value();
     if (outcome.solved)
     {
-      previous = residual;
       residual = *next;
     }
   }
   result.converged = outcome.solved && converged();
   result.gradientNorm = residual.gradientNorm;
   result.constraintError = residual.constraintError;
-  result.constraintRMS = residual.constraintRMS;
   result.secondsPerIteration =
     result.iterations > 0 ? secondsSince(start) / result.iterations : 0.0;
   outcome.angles = newton.angles();
 
   std::ostringstream state;
-  state << "constraint residuals " << residual.constraintRMS << " rms, " << residual.constraintError
-        << " largest; stationarity " << residual.stationarityRMS << " rms, "
-        << residual.stationarity << " largest; " << newton.factorizations() << " factorisations";
-  if (result.converged &&
-    (residual.constraintError > options.constraintTolerance ||
-      residual.stationarity > options.stationarityTolerance))
-  {
-    state << "; stopped where Newton stalled on a few corners";
-  }
+  state << "largest constraint residual " << residual.constraintError << " ("
+        << residual.constraintsMissing << " above " << options.constraintTolerance
+        << "), stationarity " << residual.stationarity << " (" << residual.anglesMissing
+        << " angles above " << options.stationarityTolerance << "), " << newton.factorizations()
+        << " factorisations";
   outcome.state = state.str();
   return outcome;
 }

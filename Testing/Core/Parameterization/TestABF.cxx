@@ -325,6 +325,34 @@ TEST(ABF, CurvedPartsHaveLessAngleDistortionThanLSCM)
     geodesicDisk(densecorr::testing::cgalMesh("mannequin-devil"), 5000, 5000), "mannequin disk");
 }
 
+TEST(ABF, StrayCornersStopNewtonWithoutMovingTheFlattening)
+{
+  // A vertex pushed almost onto the opposite edge of one of its triangles
+  // gives that triangle angles far below the smallest optimal angle, where
+  // Newton converges only linearly, as on the slivers of large scans. With a
+  // share that lets such corners miss the tolerances on a part this small,
+  // Newton stops once only they are left; the flattening must stay where full
+  // convergence puts it.
+  auto mesh = densecorr::testing::cgalMesh("nefertiti");
+  const int f = static_cast<int>(mesh.triangles.rows() / 2);
+  const Eigen::RowVector3d edge =
+    0.5 * (mesh.points.row(mesh.triangles(f, 1)) + mesh.points.row(mesh.triangles(f, 2)));
+  mesh.points.row(mesh.triangles(f, 0)) =
+    edge + 0.003 * (mesh.points.row(mesh.triangles(f, 0)) - edge);
+  densecorr::ABFOptions strict;
+  strict.strayShare = 0.0;
+  densecorr::ABFOptions stray;
+  stray.strayShare = 1e-3;
+  const auto full = densecorr::flattenABF(mesh.points, mesh.triangles, strict);
+  const auto early = densecorr::flattenABF(mesh.points, mesh.triangles, stray);
+  ASSERT_TRUE(full.converged && early.converged) << full.note << "\n" << early.note;
+  EXPECT_LT(early.iterations, full.iterations) << full.note << "\n" << early.note;
+  EXPECT_GT(early.constraintError, strict.constraintTolerance) << early.note;
+  EXPECT_LE(early.constraintError, stray.strayConstraintTolerance);
+  const double size = (full.uv.colwise().maxCoeff() - full.uv.colwise().minCoeff()).norm();
+  EXPECT_LT((early.uv - full.uv).rowwise().norm().maxCoeff(), 1e-3 * size);
+}
+
 TEST(ABF, ReportsConvergence)
 {
   const auto mesh = densecorr::testing::cgalMesh("nefertiti");
@@ -333,7 +361,6 @@ TEST(ABF, ReportsConvergence)
   EXPECT_TRUE(result.converged);
   EXPECT_GT(result.iterations, 0);
   EXPECT_LE(result.constraintError, densecorr::ABFOptions{}.constraintTolerance);
-  EXPECT_LE(result.constraintRMS, result.constraintError);
   EXPECT_LT(result.gradientNorm, 1e-3);
   EXPECT_GT(result.secondsPerIteration, 0.0);
   EXPECT_GE(result.seconds, result.secondsPerIteration * result.iterations);

@@ -31,19 +31,20 @@ struct ABFOptions
   /// 100k-triangle part by at most 3e-8 of its size against 1e-9 and 1e-6,
   /// with 4 iterations instead of 6.
   double stationarityTolerance = 1e-3;
-  /// Also converged when Newton has stalled on a few corners: the largest
-  /// constraint residual and angle change both shrank by less than half in
-  /// the last iteration, are at most these, and their root mean squares meet
-  /// constraintTolerance and a tenth of stationarityTolerance.
+  /// Also converged when only a few stray corners miss these tolerances: at
+  /// most this share of the constraints and of the angles, each by at most
+  /// strayConstraintTolerance and strayStationarityTolerance. On parts of
+  /// fewer than 100,000 constraints, none may.
   ///
-  /// At a vertex whose wheel barely depends on its angles (its triangles'
-  /// angles near 90 degrees, as round the poles of a latitude-longitude
-  /// sphere) Newton converges only linearly, and such a vertex held a
-  /// 537k-triangle part for 20 iterations instead of 7, to bring one residual
-  /// from 7e-4 to 1e-5, which moved the flattening by at most 7e-5 of its
-  /// size (mean 2e-5).
-  double stalledConstraintTolerance = 1e-3;
-  double stalledStationarityTolerance = 1e-2;
+  /// Where an angle is far below its optimal one (0.19 degrees against 1 on
+  /// a million-vertex part) or its vertex's wheel barely depends on its
+  /// angles, Newton converges only linearly there. One such corner held a
+  /// 1M-triangle part for 9 iterations instead of 5 and a 537k-triangle one
+  /// for 20 (unconverged) instead of 7, which moved the flattening by at
+  /// most 7e-5 of its size (mean 2e-5).
+  double strayShare = 1e-5;
+  double strayConstraintTolerance = 1e-3;
+  double strayStationarityTolerance = 1e-2;
   /// The optimal angles are clamped into [minimumAngle, maximumAngle]
   /// (radians), so that needles and caps get bounded weights 1/angle^2.
   double minimumAngle = pi / 180.0;
@@ -86,10 +87,8 @@ struct FlattenResult
   /// Euclidean norm of the gradient of the Lagrangian (angle part and all
   /// constraint residuals) at the last iterate.
   double gradientNorm = 0.0;
-  /// Largest constraint residual at the last iterate, and their root mean
-  /// square (see ABFOptions::constraintTolerance).
+  /// Largest constraint residual at the last iterate (see constraintTolerance).
   double constraintError = 0.0;
-  double constraintRMS = 0.0;
   /// Mean wall time of one Newton iteration, and of the whole call.
   double secondsPerIteration = 0.0;
   double seconds = 0.0;

@@ -32,9 +32,9 @@ extern "C"
     const int status = densecorr::app::runCommand(
       {argv, argv + argc}, [] { densecorr::app::routeVTKMessages(); }, errors);
     vtkOutputWindow::SetInstance(hostWindow);
-    std::cerr << errors.str() << std::flush;
     const std::lock_guard<std::mutex> lock(lastFailureMutex);
     lastFailure = errors.str();
+    std::cerr << lastFailure << std::flush;
     return status;
   }
 

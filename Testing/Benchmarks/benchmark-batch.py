@@ -21,10 +21,10 @@ import heapq
 import json
 import math
 import os
+import random
 import shutil
 import subprocess
 import sys
-import random
 import tempfile
 import time
 

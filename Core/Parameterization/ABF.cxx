@@ -17,6 +17,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <vector>
 
 namespace densecorr
 {
@@ -34,6 +35,12 @@ constexpr int maxHalvings = 12;
 /// factorisation per part instead of two, and the same 4 iterations.
 constexpr double reuseTolerance = 1e-8;
 constexpr int reuseIterations = 10;
+/// Conjugate gradients give up as soon as the reduction of their last two
+/// iterations, kept up, would leave the residual above this many times the
+/// tolerance at the last iteration: on a 1M-triangle part the ones that end
+/// in a new factorisation stall near 1e-4 from their third iteration on,
+/// while the ones that converge gain a factor of 10 or more per iteration.
+constexpr double hopelessFactor = 10.0;
 
 using Clock = std::chrono::steady_clock;
 
@@ -118,10 +125,23 @@ struct Residual
   }
 };
 
+/// Whether conjugate gradients whose residual norms so far are `norms`
+/// cannot reach `target` by iteration maxIterations at their recent rate.
+bool hopeless(const std::vector<double>& norms, double target, int maxIterations)
+{
+  const int k = static_cast<int>(norms.size()) - 1;
+  if (k < 2)
+  {
+    return false;
+  }
+  const double rate = std::sqrt(norms[k] / norms[k - 2]);
+  return norms[k] * std::pow(rate, maxIterations - k) > hopelessFactor * target;
+}
+
 /// Conjugate gradients on A x = b, A symmetric positive definite given by
 /// its lower triangle, preconditioned by the factorisation of a nearby matrix.
-/// Returns whether |A x - b| <= tolerance |b| within maxIterations; x holds
-/// the last iterate either way.
+/// Returns whether |A x - b| <= tolerance |b| within maxIterations, false as
+/// soon as that is hopeless; x holds the last iterate either way.
 template <typename Factorization>
 bool preconditionedCG(const Eigen::SparseMatrix<double>& A, const Eigen::VectorXd& b,
   const Factorization& preconditioner, double tolerance, int maxIterations, Eigen::VectorXd& x,
@@ -133,11 +153,17 @@ bool preconditionedCG(const Eigen::SparseMatrix<double>& A, const Eigen::VectorX
   Eigen::VectorXd z = preconditioner.solve(r);
   Eigen::VectorXd p = z;
   double rz = r.dot(z);
+  std::vector<double> norms;
   for (int iteration = 0; iteration < maxIterations; ++iteration)
   {
-    if (r.norm() <= target)
+    norms.push_back(r.norm());
+    if (norms.back() <= target)
     {
       return true;
+    }
+    if (hopeless(norms, target, maxIterations))
+    {
+      return false;
     }
     progress.tick();
     const Eigen::VectorXd Ap = A.selfadjointView<Eigen::Lower>() * p;
@@ -165,7 +191,8 @@ class ABFNewton
 {
 public:
   ABFNewton(const Triangles& F, Eigen::VectorXd beta, const std::vector<int>& interiorOfVertex,
-    int interiorCount, const ABFOptions& options, const Progress& progress)
+    int interiorCount, const std::vector<int>& vertexOrder, const ABFOptions& options,
+    const Progress& progress)
     : options_(options)
     , progress_(progress)
     , schur_(F, interiorOfVertex, interiorCount)
@@ -177,6 +204,7 @@ public:
     , lambdaTriangle_(Eigen::VectorXd::Zero(F.rows()))
     , lambdaVertex_(Eigen::VectorXd::Zero(2 * interiorCount))
     , faceCount_(static_cast<int>(F.rows()))
+    , blockOrder_(detail::unknownOrdering(vertexOrder, interiorOfVertex))
   {
   }
 
@@ -419,7 +447,7 @@ private:
     }
     if (factorizations_ == 0)
     {
-      solver_.analyzePattern(schur_.matrix());
+      solver_.analyzePattern(schur_.matrix(), blockOrder_);
     }
     progress_.tick();
     solver_.factorize(schur_.matrix());
@@ -484,6 +512,7 @@ private:
   Eigen::VectorXd lambdaTriangle_;
   Eigen::VectorXd lambdaVertex_;
   int faceCount_;
+  std::vector<int> blockOrder_;
 };
 
 /// What makes a flattening unusable (flipped: signed area <= 0, or not
@@ -573,13 +602,13 @@ struct Reconstruction
   }
 };
 
-Reconstruction reconstruct(
-  const Points& V, const Triangles& F, const Indices& boundary, const Eigen::VectorXd& angles)
+Reconstruction reconstruct(const Points& V, const Triangles& F, const Indices& boundary,
+  const Eigen::VectorXd& angles, const std::vector<int>& vertexOrder)
 {
   Reconstruction result;
   try
   {
-    result.uv = detail::flattenFreeBoundary(V, F, angles, boundary);
+    result.uv = detail::flattenFreeBoundary(V, F, angles, boundary, vertexOrder);
   }
   catch (const Error& error)
   {
@@ -607,8 +636,8 @@ double newtonProgress(int k)
 }
 
 NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boundary,
-  const Eigen::VectorXd& angles3d, const ABFOptions& options, FlattenResult& result,
-  Progress& progress)
+  const Eigen::VectorXd& angles3d, const std::vector<int>& vertexOrder, const ABFOptions& options,
+  FlattenResult& result, Progress& progress)
 {
   std::vector<int> interiorOfVertex(V.rows(), 0);
   for (Eigen::Index i = 0; i < boundary.size(); ++i)
@@ -624,7 +653,7 @@ NewtonOutcome runNewton(const Points& V, const Triangles& F, const Indices& boun
     }
   }
   ABFNewton newton(F, optimalAngles(angles3d, F, interiorOfVertex, options), interiorOfVertex,
-    interiorCount, options, progress);
+    interiorCount, vertexOrder, options, progress);
   progress.tick();
 
   const auto start = Clock::now();
@@ -689,15 +718,17 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
     throw Error("flattenABF: a vertex position is not finite");
   }
   const Eigen::VectorXd angles3d = cornerAngles(V, F);
+  const std::vector<int> vertexOrder = detail::vertexOrdering(F, static_cast<int>(V.rows()));
   FlattenResult result;
-  const NewtonOutcome newton = runNewton(V, F, boundary, angles3d, options, result, progress);
+  const NewtonOutcome newton =
+    runNewton(V, F, boundary, angles3d, vertexOrder, options, result, progress);
   const std::string summary = newtonSummary(newton, result, options);
   progress.set(newtonProgress(options.maxIterations));
   Reconstruction abf;
   abf.failure = "ABF++ gave non-finite angles";
   if (newton.angles.allFinite())
   {
-    abf = reconstruct(V, F, boundary, newton.angles);
+    abf = reconstruct(V, F, boundary, newton.angles, vertexOrder);
   }
   progress.set(0.9);
   const auto accept = [&](const Reconstruction& chosen, FlattenMethod method,
@@ -722,7 +753,7 @@ FlattenResult flattenABF(const Points& V, const Triangles& F, const ABFOptions& 
   // tubes, such as limbs): their reconstruction is then usually far better
   // than LSCM's, so the one of the two that stretches less without folding
   // is kept.
-  const Reconstruction lscm = reconstruct(V, F, boundary, angles3d);
+  const Reconstruction lscm = reconstruct(V, F, boundary, angles3d, vertexOrder);
   progress.set(0.97);
   if (!lscm.failure.empty() && !abf.usable())
   {

@@ -219,6 +219,24 @@ Eigen::VectorXd cornerAngles(const Points& V, const Triangles& F)
 Points2 reconstructFromAngles(
   const Triangles& F, const Eigen::VectorXd& angles, const Indices& pinned, const Points2& pinnedUV)
 {
+  return detail::reconstructFromAngles(F, angles, pinned, pinnedUV, {});
+}
+
+Points2 flattenLSCM(const Points& V, const Triangles& F)
+{
+  const Indices boundary = diskBoundaryLoop(F, static_cast<int>(V.rows()));
+  // In the order flattenABF factorises in, so that its fallback to LSCM is
+  // this very flattening.
+  return detail::flattenFreeBoundary(
+    V, F, cornerAngles(V, F), boundary, detail::vertexOrdering(F, static_cast<int>(V.rows())));
+}
+
+namespace detail
+{
+
+Points2 reconstructFromAngles(const Triangles& F, const Eigen::VectorXd& angles,
+  const Indices& pinned, const Points2& pinnedUV, const std::vector<int>& vertexOrder)
+{
   checkAngles(F, angles);
   const int vertexCount = F.maxCoeff() + 1;
   checkPins(pinned, pinnedUV, vertexCount);
@@ -238,7 +256,8 @@ Points2 reconstructFromAngles(
 
   detail::FaceBlockMatrix normal(F, unknownOfVertex, unknownCount);
   const Eigen::VectorXd rhs = assembleConformalSystem(F, angles, uv, unknownCount, normal);
-  const detail::SparseCholesky solver(normal.matrix());
+  const detail::SparseCholesky solver(normal.matrix(),
+    vertexOrder.empty() ? vertexOrder : unknownOrdering(vertexOrder, unknownOfVertex));
   if (solver.info() != Eigen::Success)
   {
     throw Error("reconstructFromAngles: the least-squares system is singular (are the pins on "
@@ -255,15 +274,6 @@ Points2 reconstructFromAngles(
   return uv;
 }
 
-Points2 flattenLSCM(const Points& V, const Triangles& F)
-{
-  const Indices boundary = diskBoundaryLoop(F, static_cast<int>(V.rows()));
-  return detail::flattenFreeBoundary(V, F, cornerAngles(V, F), boundary);
-}
-
-namespace detail
-{
-
 double surfaceArea(const Points& V, const Triangles& F)
 {
   double area = 0.0;
@@ -276,8 +286,8 @@ double surfaceArea(const Points& V, const Triangles& F)
   return area;
 }
 
-Points2 flattenFreeBoundary(
-  const Points& V, const Triangles& F, const Eigen::VectorXd& angles, const Indices& boundary)
+Points2 flattenFreeBoundary(const Points& V, const Triangles& F, const Eigen::VectorXd& angles,
+  const Indices& boundary, const std::vector<int>& vertexOrder)
 {
   const auto farthestFrom = [&](int from)
   {
@@ -301,7 +311,7 @@ Points2 flattenFreeBoundary(
   Points2 pinnedUV(2, 2);
   const double distance = (V.row(first) - V.row(second)).norm();
   pinnedUV << 0.0, 0.0, distance > 0.0 ? distance : 1.0, 0.0;
-  Points2 uv = reconstructFromAngles(F, angles, pinned, pinnedUV);
+  Points2 uv = reconstructFromAngles(F, angles, pinned, pinnedUV, vertexOrder);
 
   double planarArea = 0.0;
   for (int f = 0; f < static_cast<int>(F.rows()); ++f)

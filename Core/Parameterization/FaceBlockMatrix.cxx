@@ -1,8 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "FaceBlockMatrix.h"
 
+#include <SuiteSparse_config.h>
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
 #include <mutex>
 
 namespace densecorr::detail
@@ -10,6 +16,67 @@ namespace densecorr::detail
 
 namespace
 {
+/// CHOLMOD's arrays of at least this many bytes go on transparent huge pages.
+constexpr std::size_t hugePage = std::size_t(2) << 20;
+constexpr std::size_t hugeArray = 16 * hugePage;
+
+void* allocateOnHugePages(std::size_t size)
+{
+  if (size < hugeArray)
+  {
+    return std::malloc(size);
+  }
+  const std::size_t rounded = (size + hugePage - 1) / hugePage * hugePage;
+  void* memory = std::aligned_alloc(hugePage, rounded);
+#ifdef MADV_HUGEPAGE
+  if (memory != nullptr)
+  {
+    madvise(memory, rounded, MADV_HUGEPAGE);
+  }
+#endif
+  return memory;
+}
+
+void* allocateZeroedOnHugePages(std::size_t count, std::size_t size)
+{
+  if (size != 0 && count > std::numeric_limits<std::size_t>::max() / size)
+  {
+    return nullptr;
+  }
+  if (count * size < hugeArray)
+  {
+    return std::calloc(count, size);
+  }
+  void* memory = allocateOnHugePages(count * size);
+  if (memory != nullptr)
+  {
+    std::memset(memory, 0, count * size);
+  }
+  return memory;
+}
+
+/// Puts CHOLMOD's factors on transparent huge pages, unless the host
+/// process gave SuiteSparse an allocator of its own. A factor is written
+/// once, just after it is allocated, so that every 4 KiB page of it costs a
+/// page fault: on a 1M-triangle part they took about half of each
+/// factorisation (in the kernel, zeroing), and a 1M-vertex pair mapped in
+/// 95 s instead of 107 s with 2 MiB pages. The memory stays freeable by
+/// free(), so CHOLMOD's free and realloc are kept.
+void allocateFactorsOnHugePages()
+{
+  static std::once_flag once;
+  std::call_once(once,
+    []
+    {
+      if (SuiteSparse_config.malloc_func == &std::malloc &&
+        SuiteSparse_config.calloc_func == &std::calloc)
+      {
+        SuiteSparse_config.malloc_func = allocateOnHugePages;
+        SuiteSparse_config.calloc_func = allocateZeroedOnHugePages;
+      }
+    });
+}
+
 constexpr std::array<std::array<int, 2>, 6> cornerPairs{
   {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}};
 
@@ -87,14 +154,39 @@ void buildPattern(Eigen::SparseMatrix<double>& matrix, const std::vector<std::ui
   outer[2 * unknownCount] = position;
 }
 
-/// A fill-reducing ordering of the blocks of `lower` (2 by 2, block c on
-/// rows 2c and 2c + 1) by METIS's nested dissection: block order[k] gives
-/// rows 2k and 2k + 1 of the permuted matrix; empty when CHOLMOD fails.
-/// CHOLMOD's default, AMD unless that fills badly, keeps AMD on the block
-/// graph of a 500k-triangle part and fills 13% more memory for no time saved.
+/// A fill-reducing ordering of the nodes of a graph, given by the lower
+/// triangle of its symmetric pattern, by METIS's nested dissection:
+/// node order[k] is eliminated k-th; empty when CHOLMOD fails. CHOLMOD's
+/// default, AMD unless that fills badly, keeps AMD on the graph of a
+/// 500k-triangle part and fills 13% more memory for no time saved.
 /// One ordering at a time: METIS's random number generator is global, so
 /// that parts flattened at once got different orderings, and so results
 /// differing in the last bits, from one run to the next.
+std::vector<int> nestedDissection(Eigen::SparseMatrix<double>& pattern)
+{
+  static std::mutex metisMutex;
+  const std::lock_guard<std::mutex> lock(metisMutex);
+  cholmod_common common;
+  cholmod_start(&common);
+  common.supernodal = CHOLMOD_SIMPLICIAL;
+  common.nmethods = 1;
+  common.method[0].ordering = CHOLMOD_METIS;
+  cholmod_sparse view = Eigen::viewAsCholmod(pattern);
+  view.stype = -1;
+  cholmod_factor* factor = cholmod_analyze(&view, &common);
+  std::vector<int> order;
+  if (factor != nullptr && common.status == CHOLMOD_OK)
+  {
+    const int* perm = static_cast<const int*>(factor->Perm);
+    order.assign(perm, perm + pattern.rows());
+  }
+  cholmod_free_factor(&factor, &common);
+  cholmod_finish(&common);
+  return order;
+}
+
+/// nestedDissection of the graph of the blocks of `lower` (2 by 2, block c
+/// on rows 2c and 2c + 1).
 std::vector<int> blockOrdering(const Eigen::SparseMatrix<double>& lower)
 {
   const int blocks = static_cast<int>(lower.rows() / 2);
@@ -112,37 +204,61 @@ std::vector<int> blockOrdering(const Eigen::SparseMatrix<double>& lower)
   }
   Eigen::SparseMatrix<double> pattern(blocks, blocks);
   pattern.setFromTriplets(entries.begin(), entries.end());
-  static std::mutex metisMutex;
-  const std::lock_guard<std::mutex> lock(metisMutex);
-  cholmod_common common;
-  cholmod_start(&common);
-  common.supernodal = CHOLMOD_SIMPLICIAL;
-  common.nmethods = 1;
-  common.method[0].ordering = CHOLMOD_METIS;
-  cholmod_sparse view = Eigen::viewAsCholmod(pattern);
-  view.stype = -1;
-  cholmod_factor* factor = cholmod_analyze(&view, &common);
-  std::vector<int> order;
-  if (factor != nullptr && common.status == CHOLMOD_OK)
-  {
-    const int* perm = static_cast<const int*>(factor->Perm);
-    order.assign(perm, perm + blocks);
-  }
-  cholmod_free_factor(&factor, &common);
-  cholmod_finish(&common);
-  return order;
+  return nestedDissection(pattern);
 }
 } // namespace
 
-SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& lower)
+std::vector<int> vertexOrdering(const Triangles& F, int vertexCount)
 {
-  analyzePattern(lower);
+  std::vector<int> corners(3 * F.rows());
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      corners[3 * f + k] = F(f, k);
+    }
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  for (const std::uint64_t key : neighbourPairs(corners))
+  {
+    entries.emplace_back(static_cast<int>(key & 0xffffffffu), static_cast<int>(key >> 32), 1.0);
+  }
+  for (int v = 0; v < vertexCount; ++v)
+  {
+    entries.emplace_back(v, v, 1.0);
+  }
+  Eigen::SparseMatrix<double> pattern(vertexCount, vertexCount);
+  pattern.setFromTriplets(entries.begin(), entries.end());
+  return nestedDissection(pattern);
+}
+
+std::vector<int> unknownOrdering(
+  const std::vector<int>& vertexOrder, const std::vector<int>& unknownOfVertex)
+{
+  std::vector<int> order;
+  order.reserve(unknownOfVertex.size());
+  for (const int v : vertexOrder)
+  {
+    if (v < static_cast<int>(unknownOfVertex.size()) && unknownOfVertex[v] >= 0)
+    {
+      order.push_back(unknownOfVertex[v]);
+    }
+  }
+  return order;
+}
+
+SparseCholesky::SparseCholesky(
+  const Eigen::SparseMatrix<double>& lower, const std::vector<int>& blockOrder)
+{
+  analyzePattern(lower, blockOrder);
   factorize(lower);
 }
 
-void SparseCholesky::analyzePattern(const Eigen::SparseMatrix<double>& lower)
+void SparseCholesky::analyzePattern(
+  const Eigen::SparseMatrix<double>& lower, const std::vector<int>& blockOrder)
 {
-  const std::vector<int> order = blockOrdering(lower);
+  allocateFactorsOnHugePages();
+  const std::vector<int> order = blockOrder.empty() ? blockOrdering(lower) : blockOrder;
   permutation_.resize(static_cast<int>(lower.rows()));
   if (order.size() * 2 != static_cast<std::size_t>(lower.rows()))
   {

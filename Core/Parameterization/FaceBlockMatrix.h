@@ -29,14 +29,18 @@ class SparseCholesky
 {
 public:
   SparseCholesky() = default;
-  /// Analyses and factorises `lower` at once.
-  explicit SparseCholesky(const Eigen::SparseMatrix<double>& lower);
+  /// Analyses and factorises `lower` at once (see analyzePattern).
+  explicit SparseCholesky(
+    const Eigen::SparseMatrix<double>& lower, const std::vector<int>& blockOrder = {});
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
   /// The ordering and symbolic factorisation, kept for every matrix of the
-  /// same pattern that factorize() is given later.
-  void analyzePattern(const Eigen::SparseMatrix<double>& lower);
+  /// same pattern that factorize() is given later. blockOrder: the blocks
+  /// in the order to eliminate them (as unknownOrdering gives), or empty to
+  /// find one for `lower` alone.
+  void analyzePattern(
+    const Eigen::SparseMatrix<double>& lower, const std::vector<int>& blockOrder = {});
   void factorize(const Eigen::SparseMatrix<double>& lower);
   Eigen::ComputationInfo info() const { return solver_.info(); }
   Eigen::VectorXd solve(const Eigen::VectorXd& rhs) const;
@@ -47,6 +51,19 @@ private:
   Eigen::SparseMatrix<double> permuted_;
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
 };
+
+/// A fill-reducing order of the vertices of the triangles F (vertex order[k]
+/// eliminated k-th; empty if CHOLMOD fails). Every system of one part,
+/// whichever of its vertices are unknowns, is factorised well in this order
+/// restricted to its unknowns: nested dissection's separators stay
+/// separators. One ordering serves ABF++ and the reconstruction: on a
+/// 1M-triangle part METIS took 3 s, the factorisation 5 s.
+std::vector<int> vertexOrdering(const Triangles& F, int vertexCount);
+
+/// vertexOrder restricted to the unknowns, as block indices (unknownOfVertex:
+/// each vertex's block index, or -1 for a vertex that is not an unknown).
+std::vector<int> unknownOrdering(
+  const std::vector<int>& vertexOrder, const std::vector<int>& unknownOfVertex);
 
 /// Lower triangle of a symmetric sparse matrix with two rows and columns per
 /// unknown vertex (block c owns rows 2c and 2c + 1), summed from one 6 by 6

@@ -6,14 +6,23 @@
 
 #include "densecorr/Mesh.h"
 
+#include <vector>
+
 namespace densecorr::detail
 {
 
+/// densecorr::reconstructFromAngles, its system factorised in vertexOrder
+/// (see vertexOrdering) restricted to the free vertices, or in an order of
+/// its own when vertexOrder is empty.
+Points2 reconstructFromAngles(const Triangles& F, const Eigen::VectorXd& angles,
+  const Indices& pinned, const Points2& pinnedUV, const std::vector<int>& vertexOrder);
+
 /// reconstructFromAngles pinning two far-apart boundary vertices at their 3-D
 /// distance, then scaled so that the total planar area equals the 3-D area.
-/// V: #V by 3; F: #F by 3; angles: 3 #F; boundary: the disk's boundary loop.
-Points2 flattenFreeBoundary(
-  const Points& V, const Triangles& F, const Eigen::VectorXd& angles, const Indices& boundary);
+/// V: #V by 3; F: #F by 3; angles: 3 #F; boundary: the disk's boundary loop;
+/// vertexOrder: as for reconstructFromAngles.
+Points2 flattenFreeBoundary(const Points& V, const Triangles& F, const Eigen::VectorXd& angles,
+  const Indices& boundary, const std::vector<int>& vertexOrder);
 
 /// Total area of the 3-D triangles.
 double surfaceArea(const Points& V, const Triangles& F);

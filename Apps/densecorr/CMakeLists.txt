@@ -56,6 +56,6 @@ endif()
 vtk_module_autoinit(TARGETS densecorrApp
   MODULES ${densecorr_app_modules} VTK::IOXML VTK::RenderingOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
 add_executable(densecorr main.cxx)
-target_link_libraries(densecorr PRIVATE densecorrApp)
+target_link_libraries(densecorr PRIVATE densecorrApp DenseCorr::Core)
 install(TARGETS densecorrApp LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS densecorr RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -5,10 +5,13 @@
 #include "Messages.h"
 #include "Output.h"
 
+#include "densecorr/Memory.h"
+
 #include <iostream>
 
 int main(int argc, char* argv[])
 {
+  densecorr::keepFreedMemoryForReuse();
   return densecorr::app::runCommand(
     {argv + 1, argv + argc},
     []

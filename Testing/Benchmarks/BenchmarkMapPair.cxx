@@ -14,6 +14,7 @@
 #include "SyntheticMeshes.h"
 #include "densecorr/Landmarks.h"
 #include "densecorr/MapPair.h"
+#include "densecorr/Memory.h"
 
 #include <algorithm>
 #include <array>
@@ -329,6 +330,7 @@ int main(int argc, char* argv[])
   }
   if (std::string(argv[1]) == "--scaling")
   {
+    densecorr::keepFreedMemoryForReuse(); // as the densecorr command does
     std::vector<int> sizes;
     for (int a = 2; a < argc; ++a)
     {

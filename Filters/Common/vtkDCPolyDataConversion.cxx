@@ -133,6 +133,15 @@ vtkSmartPointer<vtkPolyData> triangulateInOrder(vtkPolyData* input)
   output->SetPoints(input->GetPoints());
   output->GetPointData()->ShallowCopy(input->GetPointData());
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
+  // Every stage's output is triangles only: shared as they are, since copying
+  // the cell data cell by cell took most of the cage's time on 1M vertices.
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() == 0 &&
+    input->GetNumberOfPolys() > 0 && input->GetPolys()->IsHomogeneous() == 3)
+  {
+    output->SetPolys(input->GetPolys());
+    output->GetCellData()->ShallowCopy(input->GetCellData());
+    return output;
+  }
 
   vtkNew<vtkCellArray> triangles;
   vtkNew<vtkIdList> sourceCells;

@@ -35,6 +35,8 @@ DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> toPolyData(
 /// A copy of `polyData` whose polygons are fans from their first corner and
 /// whose strips are split, in order (FORMATS.md); point data is kept and each
 /// polygon's cell data goes to its triangles. Vertices and lines are dropped.
+/// The points and point data are shared with `polyData`, and so are the
+/// triangles and cell data when it holds triangles only.
 DENSECORRCOMMON_EXPORT vtkSmartPointer<vtkPolyData> triangulateInOrder(vtkPolyData* polyData);
 
 /// Writes `polyData` as XML .vtp in binary inline mode (appended mode cannot

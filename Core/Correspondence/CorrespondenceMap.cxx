@@ -72,9 +72,12 @@ void validate(const SegmentedMesh& mesh, const Naming& naming)
     for (int k = 0; k < 3; ++k)
     {
       const int cell = mesh.inputTriangleOfPoint[mesh.triangles(f, k)];
-      require(cell >= 0 && cell < inputCount, naming,
-        "the InputCellId of point " + std::to_string(mesh.triangles(f, k)) +
-          " is not a triangle of the input mesh");
+      if (cell < 0 || cell >= inputCount) // the message is made only then: 6M corners at 1M
+      {
+        require(false, naming,
+          "the InputCellId of point " + std::to_string(mesh.triangles(f, k)) +
+            " is not a triangle of the input mesh");
+      }
     }
   }
 }

@@ -32,11 +32,16 @@ struct Naming
   }
 };
 
+[[noreturn]] void fail(const Naming& naming, const std::string& what)
+{
+  throw Error(std::string(naming.side) + " mesh: " + what);
+}
+
 void require(bool condition, const Naming& naming, const std::string& what)
 {
   if (!condition)
   {
-    throw Error(std::string(naming.side) + " mesh: " + what);
+    fail(naming, what);
   }
 }
 
@@ -72,9 +77,10 @@ void validate(const SegmentedMesh& mesh, const Naming& naming)
     for (int k = 0; k < 3; ++k)
     {
       const int cell = mesh.inputTriangleOfPoint[mesh.triangles(f, k)];
-      if (cell < 0 || cell >= inputCount) // the message is made only then: 6M corners at 1M
+      // Not require(): its message would be made for each of 6M corners at 1M.
+      if (cell < 0 || cell >= inputCount)
       {
-        require(false, naming,
+        fail(naming,
           "the InputCellId of point " + std::to_string(mesh.triangles(f, k)) +
             " is not a triangle of the input mesh");
       }

@@ -256,8 +256,8 @@ Points2 reconstructFromAngles(const Triangles& F, const Eigen::VectorXd& angles,
 
   detail::FaceBlockMatrix normal(F, unknownOfVertex, unknownCount);
   const Eigen::VectorXd rhs = assembleConformalSystem(F, angles, uv, unknownCount, normal);
-  const detail::SparseCholesky solver(normal.matrix(),
-    vertexOrder.empty() ? vertexOrder : unknownOrdering(vertexOrder, unknownOfVertex));
+  const detail::SparseCholesky solver(
+    normal.matrix(), unknownOrdering(vertexOrder, unknownOfVertex));
   if (solver.info() != Eigen::Success)
   {
     throw Error("reconstructFromAngles: the least-squares system is singular (are the pins on "

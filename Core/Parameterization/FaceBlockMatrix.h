@@ -60,8 +60,9 @@ private:
 /// 1M-triangle part METIS took 3 s, the factorisation 5 s.
 std::vector<int> vertexOrdering(const Triangles& F, int vertexCount);
 
-/// vertexOrder restricted to the unknowns, as block indices (unknownOfVertex:
-/// each vertex's block index, or -1 for a vertex that is not an unknown).
+/// vertexOrder restricted to the unknowns, as block indices, empty when it is
+/// empty (unknownOfVertex: each vertex's block index, or -1 for a vertex
+/// that is not an unknown).
 std::vector<int> unknownOrdering(
   const std::vector<int>& vertexOrder, const std::vector<int>& unknownOfVertex);
 

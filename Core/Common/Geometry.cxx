@@ -4,6 +4,9 @@
 #include <Eigen/Geometry>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <vector>
 
 namespace densecorr
 {
@@ -56,6 +59,17 @@ int countFlipped(const Triangles& F, const Points2& uv)
     flipped += isFlipped(F, uv, f) ? 1 : 0;
   }
   return flipped;
+}
+
+bool isSimplePolygon(const Points2& corners)
+{
+  std::vector<Kernel::Point_2> points;
+  points.reserve(corners.rows());
+  for (Eigen::Index i = 0; i < corners.rows(); ++i)
+  {
+    points.push_back(toPoint(corners.row(i).transpose()));
+  }
+  return CGAL::is_simple_2(points.begin(), points.end(), Kernel());
 }
 
 } // namespace densecorr

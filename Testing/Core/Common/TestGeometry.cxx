@@ -110,3 +110,29 @@ TEST(Geometry, FlippedMeansNotStrictlyCounterClockwise)
   EXPECT_EQ(densecorr::countFlipped(F, uv), 2);
   EXPECT_EQ(densecorr::countFlipped(densecorr::Triangles(0, 3), uv), 0);
 }
+
+TEST(Geometry, APolygonIsSimpleUnlessTwoOfItsEdgesMeetOutsideTheirCommonCorner)
+{
+  densecorr::Points2 lShape(6, 2);
+  lShape << 0, 0, 2, 0, 2, 1, 1, 1, 1, 2, 0, 2;
+  EXPECT_TRUE(densecorr::isSimplePolygon(lShape));
+  // The same corners visited as a bow tie.
+  densecorr::Points2 bowTie(4, 2);
+  bowTie << 0, 0, 1, 1, 1, 0, 0, 1;
+  EXPECT_FALSE(densecorr::isSimplePolygon(bowTie));
+  // A strip bent round past a full turn laps over itself without any
+  // crossing near a corner: the outer arc runs over its own start.
+  const int steps = 40;
+  densecorr::Points2 lapping(2 * steps, 2);
+  for (int i = 0; i < steps; ++i)
+  {
+    const double angle = 2.4 * densecorr::pi * i / (steps - 1);
+    lapping.row(i) << 2.0 * std::cos(angle), 2.0 * std::sin(angle);
+    lapping.row(2 * steps - 1 - i) << std::cos(angle), std::sin(angle);
+  }
+  EXPECT_FALSE(densecorr::isSimplePolygon(lapping));
+  // A touch counts: a corner on another edge.
+  densecorr::Points2 touching(5, 2);
+  touching << 0, 0, 2, 0, 1, 1, 2, 2, 1, 0;
+  EXPECT_FALSE(densecorr::isSimplePolygon(touching));
+}

@@ -48,6 +48,13 @@ bool isFlipped(const Triangles& F, const Points2& uv, int f);
 /// The number of triangles of F that isFlipped() at uv.
 int countFlipped(const Triangles& F, const Points2& uv);
 
+/// Whether the closed polygon through the rows of `corners`, in order, is
+/// simple: no two of its edges meet but consecutive ones at their common
+/// corner, decided exactly. A map of a disk with that boundary and no fold is
+/// then one-to-one; with a boundary that is not simple, a map can be free of
+/// folds and still lay the part over itself.
+bool isSimplePolygon(const Points2& corners);
+
 } // namespace densecorr
 
 #endif

@@ -7,6 +7,7 @@
 #include "densecorr/PartBoundary.h"
 
 #include "FoldRepair.h"
+#include "Untangling.h"
 
 #include <algorithm>
 #include <cmath>
@@ -311,12 +312,18 @@ BoundaryTransferResult transferBoundary(
   result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
 
   // The interior solved anew from the part's own angles keeps its shape best;
-  // where that folds beyond local repair, or the reference's own flattening
-  // folds, both parts go onto a common disk, where convex combinations
-  // cannot fold.
+  // where that folds beyond local repair it is untangled, which needs a
+  // boundary that is simple: one that laps over itself, as the fingers of a
+  // slit hand can, bounds no one-to-one map. Where that fails too, or the
+  // reference's own flattening folds, both parts go onto a common disk,
+  // where convex combinations cannot fold.
   result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
   result.flipped = countFlipped(moving.triangles, result.uv);
   const int referenceFlipped = countFlipped(reference.triangles, reference.uv);
+  if (result.flipped > 0 && referenceFlipped == 0 && isSimplePolygon(pinnedUV))
+  {
+    result.flipped = untangle(moving.triangles, moving.uv, pinnedMask(moving, pinned), result.uv);
+  }
   if (result.flipped > 0 || referenceFlipped > 0)
   {
     BoundaryTransferResult onDisk =

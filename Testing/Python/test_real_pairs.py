@@ -290,9 +290,11 @@ class RealPairTest(unittest.TestCase):
         # the middle fingertips inside, or not), and through the head,
         # fingertips and toes as FORMATS.md's example. Each leaves
         # protrusions inside a part (hands and feet, or fingers and toes):
-        # the automatic slits open those with a landmark at the tip, but the
-        # other fingers stay, the pinned solve folds, and the pairs go onto
-        # common disks.
+        # the automatic slits open those with a landmark at the tip, and the
+        # folds that the pinned solve leaves (at the slits' reflex corners,
+        # and in the man's fingers without a landmark at the tip, which his
+        # flattening shrinks to nothing) are untangled: no part goes onto a
+        # common disk.
         source = os.path.join(MESHES, "man.off")
         target = os.path.join(MESHES, "homer.off")
         source_points, _ = read_off(source)
@@ -303,7 +305,8 @@ class RealPairTest(unittest.TestCase):
                 landmarks = os.path.join(TESTING_DATA, name + ".landmarks.json")
                 forward, backward, report = self.map(source, target, landmarks)
                 self.assertNothingFolds(report)
-                self.assertTrue(any(part["boundary_transfer"]["common_disk"] for part in report["parts"]))
+                self.assertFalse(any(part["boundary_transfer"]["common_disk"]
+                                     for part in report["parts"]))
                 self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
                 mean, p99 = round_trip(forward, backward, source_points, target_triangles)
                 self.assertLess(mean, 0.012 * diagonal)

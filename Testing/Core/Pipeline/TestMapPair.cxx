@@ -124,7 +124,11 @@ TEST(MapPair, TheAlignmentLeavesNoFoldAndEveryStageIsTimed)
     result.boundaryTransfer.source.flipped.sum() + result.boundaryTransfer.target.flipped.sum(), 0);
   EXPECT_EQ(result.cages.table.flipped.sum(), 0);
   EXPECT_EQ(result.cages.table.interiorLandmarks.sum(), 1);
-  EXPECT_EQ(result.source.map.closestCount, 0);
+  // An interior point beside the boundary can fall a hair outside the
+  // partner part, whose boundary runs in chords across the reference's
+  // corners: it goes to the closest triangle.
+  EXPECT_LE(result.source.map.closestCount, 2);
+  EXPECT_LT(result.source.map.maxOutsideDistance, 1e-4);
   // Every stage that ran; the refinement is off by default.
   for (int s = 0; s < mapStageCount; ++s)
   {
@@ -187,18 +191,19 @@ int cageFolds(const MapResult& result)
 TEST(MapPair, SlitsToTheFingersAndToesLeaveTheCageNoFold)
 {
   // CGAL's man against Homer, the loop round wrists and ankles: hands and
-  // feet inside one part. Without slits the cage folds there; with the
-  // automatic slits (the default) to the fingertips and toes, nothing folds.
+  // feet inside one part, which his flattening shrinks. With the automatic
+  // slits (the default) to the fingertips and toes, nothing folds, no part
+  // goes onto a common disk, and the stretch falls tenfold.
   const auto source = dt::cgalMesh("man");
   const auto target = dt::cgalMesh("homer");
   const auto file = readLandmarks(dt::testingDataPath("man_homer_wrists_fingers.landmarks.json"));
   MapOptions without;
   without.automaticSlits = false;
   const MapResult unslit = mapPair(source, target, file, without);
-  EXPECT_GT(cageFolds(unslit), 0);
   const MapResult slit = mapPair(source, target, file);
   EXPECT_EQ(slit.automaticSlits.size(), 4u);
   EXPECT_EQ(cageFolds(slit), 0);
+  EXPECT_EQ(slit.boundaryTransfer.source.commonDisk.sum(), 0);
   // The man's part with the hands and feet stretches far less.
   const auto& l2 = slit.source.segmentation.mesh.partStretchL2;
   EXPECT_LT(l2.maxCoeff(), 0.1 * unslit.source.segmentation.mesh.partStretchL2.maxCoeff());
@@ -238,15 +243,18 @@ std::pair<double, double> groundTruthErrors(
 TEST(MapPair, TheQuadrupedCutSagittallyMapsEachLegOntoItself)
 {
   // The cow's halves each hold two legs, a horn and an ear: the automatic
-  // slits open them, nothing folds, and every point of a lower leg maps
-  // near its true image (the hooves lie 0.2 of sqrt(area) apart at least),
-  // about as well as when the legs are on the path instead.
+  // slits open them, nothing folds, no part is left to the common disk (the
+  // folds at the reflex corners of the slit parts are untangled), and every
+  // point of a lower leg maps near its true image (the hooves lie 0.2 of
+  // sqrt(area) apart at least), about as well as when the legs are on the
+  // path instead.
   const SuiteCase& sagittal = smallCase("quadruped_sagittal");
   const MapResult result = mapPair(sagittal.source, sagittal.target, sagittal.landmarks);
   EXPECT_GE(result.automaticSlits.size(), 4u);
   EXPECT_EQ(cageFolds(result), 0);
   EXPECT_EQ(
     result.boundaryTransfer.source.flipped.sum() + result.boundaryTransfer.target.flipped.sum(), 0);
+  EXPECT_EQ(result.boundaryTransfer.source.commonDisk.sum(), 0);
   const auto [mean, legs] = groundTruthErrors(sagittal, result, -0.2);
   EXPECT_LT(legs, 0.05);
   const SuiteCase& legsOnPath = smallCase("quadruped_legs");
@@ -268,6 +276,11 @@ TEST(MapPair, TheMapIsContinuousAcrossTheSlits)
   const MapResult result =
     mapPair(source, target, readLandmarks(dt::testingDataPath("cow_bull_horns.landmarks.json")));
   ASSERT_FALSE(result.automaticSlits.empty());
+  // The slit parts' interiors fold at the reflex corners where the two
+  // animals differ; untangled, neither part goes to the common disk.
+  EXPECT_EQ(result.boundaryTransfer.source.commonDisk.sum(), 0);
+  EXPECT_EQ(
+    result.boundaryTransfer.source.flipped.sum() + result.boundaryTransfer.target.flipped.sum(), 0);
   const SegmentedMesh& cut = result.source.segmentation.mesh;
   std::vector<std::vector<int>> copies(cut.pointCount());
   for (int v = 0; v < cut.pointCount(); ++v)

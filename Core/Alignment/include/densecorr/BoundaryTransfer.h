@@ -51,10 +51,16 @@ struct BoundaryTransferResult
 /// flattened shape (least-squares reconstruction from the angles of its own
 /// flattening), and folds are repaired by relaxing the vertices around them
 /// (uniform convex combinations of their neighbours, in a growing region).
+/// Folds that this cannot undo, as at the reflex corners of a boundary that
+/// is not convex, are untangled (Garanzha et al. 2021, "Foldover-free maps
+/// in 50 lines of code": the boundary pinned, the part's flattened shape
+/// kept as well as the barrier allows), where the pinned boundary is a
+/// simple polygon: one that laps over itself bounds no one-to-one map.
 /// Where folds remain, in the moving part or in the reference's own
-/// flattening (a part whose flattening shrinks a protrusion far
-/// below the rest, or whose boundary the reference bends much), both parts
-/// are mapped onto one disk instead, if that folds less: the reference's
+/// flattening (a part whose flattening shrinks a protrusion far below the
+/// rest, or whose flattened boundary laps over itself, as spread fingers
+/// can), both parts are mapped onto one disk instead, if that folds less:
+/// the reference's
 /// boundary round a circle at its flattened spacing, the moving boundary on
 /// it as before, both interiors by convex combinations, which cannot fold
 /// on a convex boundary (only triangles with all corners on one chord of

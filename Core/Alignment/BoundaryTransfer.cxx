@@ -312,25 +312,29 @@ BoundaryTransferResult transferBoundary(
   result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
 
   // The interior solved anew from the part's own angles keeps its shape best;
-  // where that folds beyond local repair it is untangled, which needs a
-  // boundary that is simple: one that laps over itself, as the fingers of a
-  // slit hand can, bounds no one-to-one map. Where that fails too, or the
-  // reference's own flattening folds, both parts go onto a common disk,
-  // where convex combinations cannot fold.
+  // where that folds beyond local repair it is untangled. A boundary that
+  // laps over itself, as a slit hand's flattened fingers can, bounds no
+  // one-to-one map: even without folds the part would lie over itself, and
+  // the extraction could not tell which layer a point is on. Where folds
+  // remain, the reference's own flattening folds, or the boundary is not
+  // simple, both parts go onto a common disk, where convex combinations
+  // cannot fold.
   result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
   result.flipped = countFlipped(moving.triangles, result.uv);
   const int referenceFlipped = countFlipped(reference.triangles, reference.uv);
-  if (result.flipped > 0 && referenceFlipped == 0 && isSimplePolygon(pinnedUV))
+  const bool simple = isSimplePolygon(pinnedUV);
+  if (result.flipped > 0 && referenceFlipped == 0 && simple)
   {
     result.flipped = untangle(moving.triangles, moving.uv, pinnedMask(moving, pinned), result.uv);
   }
-  if (result.flipped > 0 || referenceFlipped > 0)
+  if (result.flipped > 0 || referenceFlipped > 0 || !simple)
   {
     BoundaryTransferResult onDisk =
       onCommonDisk(reference, referenceBoundary, moving, movingBoundary);
     onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
-    if (onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV) <
-      result.flipped + referenceFlipped)
+    const int diskFlipped = onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV);
+    const int keptFlipped = result.flipped + referenceFlipped;
+    if (diskFlipped < keptFlipped || (!simple && diskFlipped == keptFlipped))
     {
       result = std::move(onDisk);
     }

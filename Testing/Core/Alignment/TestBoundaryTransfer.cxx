@@ -2,8 +2,11 @@
 #include "SyntheticMeshes.h"
 #include "densecorr/BoundaryTransfer.h"
 #include "densecorr/DiskTopology.h"
+#include "densecorr/Geometry.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace
 {
@@ -141,4 +144,38 @@ TEST(BoundaryTransfer, AFoldedReferenceSendsBothPartsOntoACommonDiskWhereNeither
     EXPECT_LT((result.uv.row(loop[i]) - result.referenceUV.row(loop[i])).norm(), 1e-9 * radius)
       << "boundary vertex " << loop[i];
   }
+}
+
+TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfSendsBothPartsOntoACommonDisk)
+{
+  // A strip wound 1.2 times round: its flattening folds nowhere but lies
+  // over itself, as a slit hand's spread fingers can, so no one-to-one map
+  // has that boundary.
+  const int nx = 120;
+  const int ny = 3;
+  const auto strip = densecorr::testing::grid(nx, ny, 0.1);
+  Part part{strip.points, strip.triangles, Indices::Constant(strip.vertexCount(), -1)};
+  const int corners[4] = {0, nx, (nx + 1) * (ny + 1) - 1, ny * (nx + 1)};
+  for (int c = 0; c < 4; ++c)
+  {
+    part.landmark[corners[c]] = c;
+  }
+  Points2 wound(strip.vertexCount(), 2);
+  for (int v = 0; v < strip.vertexCount(); ++v)
+  {
+    const double angle = 2.4 * pi * strip.points(v, 0) / (0.1 * nx);
+    const double radius = 1.0 - strip.points(v, 1);
+    wound.row(v) << radius * std::cos(angle), radius * std::sin(angle);
+  }
+  ASSERT_EQ(countFlipped(part.triangles, wound), 0);
+  const Indices loop = diskBoundaryLoop(part.triangles, static_cast<int>(part.positions.rows()));
+  ASSERT_FALSE(isSimplePolygon(wound(loop, Eigen::all)));
+
+  const Points2 straight = part.positions.leftCols<2>();
+  const auto result = transferBoundary({part.positions, wound, part.triangles, part.landmark},
+    {part.positions, straight, part.triangles, part.landmark});
+  ASSERT_EQ(result.referenceUV.rows(), wound.rows());
+  EXPECT_EQ(countFlipped(part.triangles, result.referenceUV), 0);
+  EXPECT_EQ(result.flipped, 0);
+  EXPECT_TRUE(isSimplePolygon(result.uv(loop, Eigen::all)));
 }

@@ -5,9 +5,12 @@
 #include "densecorr/ConvexCombination.h"
 #include "densecorr/Geometry.h"
 #include "densecorr/PartBoundary.h"
+#include "densecorr/PlanarLocator.h"
 
 #include "FoldRepair.h"
 #include "Untangling.h"
+
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -277,6 +280,81 @@ BoundaryTransferResult onCommonDisk(const FlatPart& reference,
   return result;
 }
 
+/// The metric that triangle f of a flattening pulls back from its 3-D
+/// triangle: a planar step d inside it has 3-D length sqrt(d^T G d).
+Eigen::Matrix2d pulledBackMetric(
+  const Points& positions, const Points2& uv, const Triangles& F, int f)
+{
+  Eigen::Matrix2d planar;
+  Eigen::Matrix<double, 3, 2> spatial;
+  for (int k = 0; k < 2; ++k)
+  {
+    planar.col(k) = (uv.row(F(f, k + 1)) - uv.row(F(f, 0))).transpose();
+    spatial.col(k) = (positions.row(F(f, k + 1)) - positions.row(F(f, 0))).transpose();
+  }
+  const Eigen::Matrix2d inverse = planar.inverse();
+  return inverse.transpose() * (spatial.transpose() * spatial) * inverse;
+}
+
+double surfaceArea(const FlatPart& part)
+{
+  double area = 0.0;
+  for (int f = 0; f < part.triangles.rows(); ++f)
+  {
+    area += triangleArea(part.positions, part.triangles, f);
+  }
+  return area;
+}
+
+/// The share of an untangled part's composedDistortion below which a common
+/// disk is taken instead. Smaller differences are within what the measure
+/// and the truth disagree on: on the sagittal quadruped (ground truth), the
+/// untangled part measured 1.5% less and mapped 2% worse. Where a
+/// protrusion without a landmark shrinks to nothing in both flattenings
+/// (the bull's horns cut round the hooves), the disk measured 0.61-0.63 of
+/// the untangled part, and the round trip agreed.
+constexpr double clearlyLessDistorted = 0.75;
+
+/// How far the map from the moving part to the reference through their
+/// shared plane is from an isometry up to scale: the area-weighted mean over
+/// the moving triangles of (log s1)^2 + (log s2)^2, s1 and s2 the map's
+/// singular values over the square root of the parts' area ratio. The same
+/// for the map and its inverse, and kept finite where a flattening shrinks
+/// a protrusion to nothing (singular values clamped to 1e-6 .. 1e6).
+double composedDistortion(const FlatPart& moving, const Points2& movingUV,
+  const FlatPart& reference, const Points2& referenceUV)
+{
+  const PlanarLocator locator(referenceUV, reference.triangles);
+  const double areaRatio = surfaceArea(reference) / surfaceArea(moving);
+  double weighted = 0.0;
+  double total = 0.0;
+  for (int f = 0; f < moving.triangles.rows(); ++f)
+  {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+      centre += movingUV.row(moving.triangles(f, k)).transpose() / 3.0;
+    }
+    const int t = locator.locate(centre).triangle;
+    // The squared singular values: the eigenvalues of Gm^-1 Gr.
+    const Eigen::Matrix2d squared =
+      pulledBackMetric(moving.positions, movingUV, moving.triangles, f).inverse() *
+      pulledBackMetric(reference.positions, referenceUV, reference.triangles, t) / areaRatio;
+    const double half = 0.5 * squared.trace();
+    const double root = std::sqrt(std::max(half * half - squared.determinant(), 0.0));
+    double logs = 0.0;
+    for (const double value : {half + root, half - root})
+    {
+      const double clamped = std::isfinite(value) ? std::clamp(value, 1e-12, 1e12) : 1e12;
+      logs += 0.25 * std::log(clamped) * std::log(clamped);
+    }
+    const double area = triangleArea(moving.positions, moving.triangles, f);
+    weighted += area * logs;
+    total += area;
+  }
+  return weighted / total;
+}
+
 /// The interior solved anew with the boundary pinned, from the angles of
 /// the part's own flattening, then relaxed where it folds.
 Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Points2& pinnedUV,
@@ -318,23 +396,32 @@ BoundaryTransferResult transferBoundary(
   // the extraction could not tell which layer a point is on. Where folds
   // remain, the reference's own flattening folds, or the boundary is not
   // simple, both parts go onto a common disk, where convex combinations
-  // cannot fold.
+  // cannot fold; an untangled part goes there only where the disk distorts
+  // the map between the parts clearly less.
   result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
   result.flipped = countFlipped(moving.triangles, result.uv);
   const int referenceFlipped = countFlipped(reference.triangles, reference.uv);
   const bool simple = isSimplePolygon(pinnedUV);
+  bool untangled = false;
   if (result.flipped > 0 && referenceFlipped == 0 && simple)
   {
     result.flipped = untangle(moving.triangles, moving.uv, pinnedMask(moving, pinned), result.uv);
+    untangled = result.flipped == 0;
   }
-  if (result.flipped > 0 || referenceFlipped > 0 || !simple)
+  if (result.flipped > 0 || referenceFlipped > 0 || !simple || untangled)
   {
     BoundaryTransferResult onDisk =
       onCommonDisk(reference, referenceBoundary, moving, movingBoundary);
     onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
     const int diskFlipped = onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV);
     const int keptFlipped = result.flipped + referenceFlipped;
-    if (diskFlipped < keptFlipped || (!simple && diskFlipped == keptFlipped))
+    // An untangled part against a disk that does not fold either: the one
+    // whose map between the parts distorts less.
+    const bool diskBetter = untangled && diskFlipped == 0
+      ? composedDistortion(moving, onDisk.uv, reference, onDisk.referenceUV) <
+        clearlyLessDistorted * composedDistortion(moving, result.uv, reference, reference.uv)
+      : diskFlipped < keptFlipped || (!simple && diskFlipped == keptFlipped);
+    if (diskBetter)
     {
       result = std::move(onDisk);
     }

@@ -58,9 +58,11 @@ struct BoundaryTransferResult
 /// simple polygon: one that laps over itself bounds no one-to-one map.
 /// Where folds remain, in the moving part or in the reference's own
 /// flattening (a part whose flattening shrinks a protrusion far below the
-/// rest, or whose flattened boundary laps over itself, as spread fingers
-/// can), both parts are mapped onto one disk instead, if that folds less:
-/// the reference's
+/// rest), or where the pinned boundary laps over itself (as spread fingers
+/// can), both parts are mapped onto one disk instead, if that folds less;
+/// an untangled part goes there only where the disk's map between the two
+/// parts is clearly less distorted (a protrusion without a landmark at its
+/// tip, shrunk to nothing in both flattenings). On the disk: the reference's
 /// boundary round a circle at its flattened spacing, the moving boundary on
 /// it as before, both interiors by convex combinations, which cannot fold
 /// on a convex boundary (only triangles with all corners on one chord of

@@ -232,11 +232,7 @@ Points2 pinnedOnReference(
 /// on which any part with the same boundary correspondence lies unfolded.
 Points2 commonDisk(const FlatPart& reference, const PartBoundary& boundary)
 {
-  double area = 0.0;
-  for (int f = 0; f < reference.triangles.rows(); ++f)
-  {
-    area += signedArea(reference.triangles, reference.uv, f);
-  }
+  const double area = totalSignedArea(reference.triangles, reference.uv);
   Eigen::VectorXd arcLength(boundary.size() + 1);
   arcLength[0] = 0.0;
   Eigen::RowVector2d centre = Eigen::RowVector2d::Zero();
@@ -296,16 +292,6 @@ Eigen::Matrix2d pulledBackMetric(
   return inverse.transpose() * (spatial.transpose() * spatial) * inverse;
 }
 
-double surfaceArea(const FlatPart& part)
-{
-  double area = 0.0;
-  for (int f = 0; f < part.triangles.rows(); ++f)
-  {
-    area += triangleArea(part.positions, part.triangles, f);
-  }
-  return area;
-}
-
 /// The share of an untangled part's composedDistortion below which a common
 /// disk is taken instead. Smaller differences are within what the measure
 /// and the truth disagree on: on the sagittal quadruped (ground truth), the
@@ -325,7 +311,8 @@ double composedDistortion(const FlatPart& moving, const Points2& movingUV,
   const FlatPart& reference, const Points2& referenceUV)
 {
   const PlanarLocator locator(referenceUV, reference.triangles);
-  const double areaRatio = surfaceArea(reference) / surfaceArea(moving);
+  const double areaRatio = surfaceArea(reference.positions, reference.triangles) /
+    surfaceArea(moving.positions, moving.triangles);
   double weighted = 0.0;
   double total = 0.0;
   for (int f = 0; f < moving.triangles.rows(); ++f)

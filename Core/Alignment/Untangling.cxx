@@ -347,11 +347,7 @@ std::vector<bool> nearFolds(const Triangles& F, const Points2& uv, const std::ve
 
 int untangle(const Triangles& F, const Points2& shape, const std::vector<bool>& pinned, Points2& uv)
 {
-  double area = 0.0;
-  for (int f = 0; f < F.rows(); ++f)
-  {
-    area += signedArea(F, uv, f);
-  }
+  const double area = totalSignedArea(F, uv);
   if (!(area > 0.0) || pinnedFold(F, uv, pinned))
   {
     return countFlipped(F, uv);

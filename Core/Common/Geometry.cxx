@@ -34,10 +34,30 @@ double triangleArea(const Points& V, const Triangles& F, int f)
   return 0.5 * (b - a).cross(c - a).norm();
 }
 
+double surfaceArea(const Points& V, const Triangles& F)
+{
+  double area = 0.0;
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    area += triangleArea(V, F, f);
+  }
+  return area;
+}
+
 double signedArea(const Triangles& F, const Points2& uv, int f)
 {
   const Eigen::Vector2d a = corner(F, uv, f, 0);
   return 0.5 * cross(corner(F, uv, f, 1) - a, corner(F, uv, f, 2) - a);
+}
+
+double totalSignedArea(const Triangles& F, const Points2& uv)
+{
+  double area = 0.0;
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    area += signedArea(F, uv, f);
+  }
+  return area;
 }
 
 bool isCounterClockwise(

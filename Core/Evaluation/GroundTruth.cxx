@@ -137,12 +137,7 @@ std::vector<int> sampleVertices(const GroundTruth& truth, const GroundTruthOptio
 
 double surfaceArea(const TriangleMesh& mesh)
 {
-  double total = 0.0;
-  for (int f = 0; f < mesh.triangleCount(); ++f)
-  {
-    total += triangleArea(mesh.points, mesh.triangles, f);
-  }
-  return total;
+  return surfaceArea(mesh.points, mesh.triangles);
 }
 
 GroundTruth parseGroundTruth(const std::string& text, const std::string& fileName,

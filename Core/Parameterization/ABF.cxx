@@ -567,7 +567,7 @@ Quality checkFlattening(const Points& V, const Triangles& F, const Points2& uv)
   {
     return quality;
   }
-  const double tiny = 1e-12 * detail::surfaceArea(V, F) / static_cast<double>(F.rows());
+  const double tiny = 1e-12 * surfaceArea(V, F) / static_cast<double>(F.rows());
   for (int f = 0; f < static_cast<int>(F.rows()); ++f)
   {
     const double area = signedArea(F, uv, f);

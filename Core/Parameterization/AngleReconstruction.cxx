@@ -274,18 +274,6 @@ Points2 reconstructFromAngles(const Triangles& F, const Eigen::VectorXd& angles,
   return uv;
 }
 
-double surfaceArea(const Points& V, const Triangles& F)
-{
-  double area = 0.0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-  {
-    const Eigen::RowVector3d a = V.row(F(f, 1)) - V.row(F(f, 0));
-    const Eigen::RowVector3d b = V.row(F(f, 2)) - V.row(F(f, 0));
-    area += 0.5 * a.cross(b).norm();
-  }
-  return area;
-}
-
 Points2 flattenFreeBoundary(const Points& V, const Triangles& F, const Eigen::VectorXd& angles,
   const Indices& boundary, const std::vector<int>& vertexOrder)
 {
@@ -313,11 +301,7 @@ Points2 flattenFreeBoundary(const Points& V, const Triangles& F, const Eigen::Ve
   pinnedUV << 0.0, 0.0, distance > 0.0 ? distance : 1.0, 0.0;
   Points2 uv = reconstructFromAngles(F, angles, pinned, pinnedUV, vertexOrder);
 
-  double planarArea = 0.0;
-  for (int f = 0; f < static_cast<int>(F.rows()); ++f)
-  {
-    planarArea += signedArea(F, uv, f);
-  }
+  const double planarArea = totalSignedArea(F, uv);
   const double area = surfaceArea(V, F);
   if (planarArea > 0.0 && area > 0.0)
   {

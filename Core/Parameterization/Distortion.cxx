@@ -131,7 +131,7 @@ Distortion measureDistortion(
   }
 
   const double planarArea = totalPlanarArea(F, uv);
-  const double surface = detail::surfaceArea(V, F);
+  const double surface = surfaceArea(V, F);
   result.uvScale = planarArea > 0.0 ? std::sqrt(surface / planarArea) : 1.0;
   const Points2 scaled = result.uvScale * uv;
   const double degenerateArea = relativeEpsilon * surface / faceCount;

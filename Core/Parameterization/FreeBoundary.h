@@ -24,9 +24,6 @@ Points2 reconstructFromAngles(const Triangles& F, const Eigen::VectorXd& angles,
 Points2 flattenFreeBoundary(const Points& V, const Triangles& F, const Eigen::VectorXd& angles,
   const Indices& boundary, const std::vector<int>& vertexOrder);
 
-/// Total area of the 3-D triangles.
-double surfaceArea(const Points& V, const Triangles& F);
-
 } // namespace densecorr::detail
 
 #endif

@@ -24,10 +24,17 @@ double cross(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b)
 /// The area of triangle f of F on the 3-D surface V.
 double triangleArea(const Points& V, const Triangles& F, int f);
 
+/// The total area of the triangles F on the 3-D surface V.
+double surfaceArea(const Points& V, const Triangles& F);
+
 /// The signed area of planar triangle f of F at positions uv: positive when
 /// its corners run counter-clockwise in uv. Floating point: for a size or a
 /// weight; whether a triangle is flipped is decided by isFlipped(), exactly.
 double signedArea(const Triangles& F, const Points2& uv, int f);
+
+/// The sum of the signed areas of the planar triangles F at uv: for a map of
+/// a disk, the area its boundary encloses, whatever folds inside.
+double totalSignedArea(const Triangles& F, const Points2& uv);
 
 /// Whether a, b, c run strictly counter-clockwise, decided exactly (CGAL's
 /// filtered exact orientation): the answer is that of the real numbers the

@@ -124,7 +124,8 @@ public:
     {
       if (moving[v])
       {
-        freeOfVertex_[v] = freeCount_++;
+        freeOfVertex_[v] = static_cast<int>(vertexOfFree_.size());
+        vertexOfFree_.push_back(static_cast<int>(v));
       }
     }
     for (int f = 0; f < F.rows(); ++f)
@@ -138,25 +139,21 @@ public:
 
   Eigen::VectorXd coordinates() const
   {
-    Eigen::VectorXd x(2 * freeCount_);
-    for (std::size_t v = 0; v < freeOfVertex_.size(); ++v)
+    Eigen::VectorXd x(2 * vertexOfFree_.size());
+    for (std::size_t i = 0; i < vertexOfFree_.size(); ++i)
     {
-      if (freeOfVertex_[v] >= 0)
-      {
-        x.segment<2>(2 * freeOfVertex_[v]) = uv_.row(v).transpose();
-      }
+      x.segment<2>(2 * i) = uv_.row(vertexOfFree_[i]).transpose();
     }
     return x;
   }
 
+  /// The positions with the free vertices at x; called at every evaluation,
+  /// so it visits the free vertices only, not the whole part.
   const Points2& positions(const Eigen::VectorXd& x)
   {
-    for (std::size_t v = 0; v < freeOfVertex_.size(); ++v)
+    for (std::size_t i = 0; i < vertexOfFree_.size(); ++i)
     {
-      if (freeOfVertex_[v] >= 0)
-      {
-        uv_.row(v) = x.segment<2>(2 * freeOfVertex_[v]).transpose();
-      }
+      uv_.row(vertexOfFree_[i]) = x.segment<2>(2 * i).transpose();
     }
     return uv_;
   }
@@ -222,7 +219,7 @@ private:
   const Triangles& F_;
   std::vector<ShapeOfTriangle> shapes_;
   std::vector<int> freeOfVertex_;
-  int freeCount_ = 0;
+  std::vector<int> vertexOfFree_;
   /// The triangles with a corner that moves.
   std::vector<int> active_;
   Points2 uv_;

@@ -8,6 +8,7 @@
 #include "densecorr/PlanarLocator.h"
 
 #include "FoldRepair.h"
+#include "OpenedBoundary.h"
 #include "Untangling.h"
 
 #include <Eigen/LU>
@@ -260,6 +261,7 @@ BoundaryTransferResult onCommonDisk(const FlatPart& reference,
 {
   BoundaryTransferResult result;
   result.boundaryVertices = movingBoundary.size();
+  result.commonDisk = true;
   result.referenceUV = commonDisk(reference, referenceBoundary);
   Points2 pinnedUV = pinnedOnReference(referenceBoundary, result.referenceUV, movingBoundary);
   result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
@@ -292,8 +294,9 @@ Eigen::Matrix2d pulledBackMetric(
   return inverse.transpose() * (spatial.transpose() * spatial) * inverse;
 }
 
-/// The share of an untangled part's composedDistortion below which a common
-/// disk is taken instead. Smaller differences are within what the measure
+/// The share of a fold-free pair's composedDistortion (an untangled part,
+/// or both on an opened boundary) below which a common disk is taken
+/// instead. Smaller differences are within what the measure
 /// and the truth disagree on: on the sagittal quadruped (ground truth), the
 /// untangled part measured 1.5% less and mapped 2% worse. Where a
 /// protrusion without a landmark shrinks to nothing in both flattenings
@@ -359,6 +362,107 @@ Points2 resolvedInterior(const FlatPart& moving, const Indices& pinned, const Po
   }
   return uv;
 }
+
+/// resolvedInterior, untangled where folds remain (the pinned boundary a
+/// simple polygon); result.flipped and result.untangled say how it ended.
+Points2 unfoldedInterior(const FlatPart& part, const Indices& pinned, const Points2& pinnedUV,
+  BoundaryTransferResult& result)
+{
+  Points2 uv = resolvedInterior(part, pinned, pinnedUV, result);
+  result.flipped = countFlipped(part.triangles, uv);
+  if (result.flipped > 0)
+  {
+    result.flipped = untangle(part.triangles, part.uv, pinnedMask(part, pinned), uv);
+    result.untangled = result.flipped == 0;
+  }
+  return uv;
+}
+
+/// Both parts solved anew inside the reference's boundary placed at
+/// `boundaryUV` and the moving one's at `pinnedUV` (unfoldedInterior);
+/// none where either folds.
+std::optional<BoundaryTransferResult> solvedInside(const FlatPart& reference,
+  const PartBoundary& referenceBoundary, const Points2& boundaryUV, const FlatPart& moving,
+  const PartBoundary& movingBoundary, Points2 pinnedUV)
+{
+  BoundaryTransferResult onReference;
+  Points2 referenceUV =
+    unfoldedInterior(reference, referenceBoundary.loop, boundaryUV, onReference);
+  if (onReference.flipped > 0)
+  {
+    return std::nullopt;
+  }
+  BoundaryTransferResult result;
+  result.boundaryVertices = movingBoundary.size();
+  result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
+  result.uv = unfoldedInterior(moving, movingBoundary.loop, pinnedUV, result);
+  if (result.flipped > 0)
+  {
+    return std::nullopt;
+  }
+  result.referenceUV = std::move(referenceUV);
+  return result;
+}
+
+/// The step in which the reference's flattened boundary is turned towards
+/// a circle when it laps over itself (openedPolygon), fine enough to keep
+/// most of its shape: the quadruped's slit legs came apart at 1/16, a slit
+/// hand's fingers at 1/8, and Homer's part that holds both hands and feet,
+/// every finger slit, at 5/8; 1 is close to the common disk's circle.
+constexpr double openingStep = 1.0 / 16.0;
+
+/// Both parts placed anew on the reference's flattened boundary opened
+/// into a simple polygon (openedPolygon, the least multiple of openingStep
+/// that leaves it and the moving boundary on it simple), each interior
+/// solved from its own flattening's angles and unfolded (solvedInside);
+/// where that folds, on the boundary opened all the way (Homer's part
+/// folded at 5/8 and came out fold-free at 1, where the steps between cost
+/// 3 s more for a map no better). None where neither is fold-free.
+std::optional<BoundaryTransferResult> onOpenedBoundary(const FlatPart& reference,
+  const PartBoundary& referenceBoundary, const FlatPart& moving, const PartBoundary& movingBoundary)
+{
+  const Points2 own = reference.uv(referenceBoundary.loop, Eigen::all);
+  Points2 referenceUV = reference.uv;
+  for (double share = openingStep; share <= 1.0; share += openingStep)
+  {
+    const Points2 opened = openedPolygon(own, share);
+    referenceUV(referenceBoundary.loop, Eigen::all) = opened;
+    Points2 pinnedUV = pinnedOnReference(referenceBoundary, referenceUV, movingBoundary);
+    if (!isSimplePolygon(opened) || !isSimplePolygon(pinnedUV))
+    {
+      continue;
+    }
+    if (auto placed = solvedInside(
+          reference, referenceBoundary, opened, moving, movingBoundary, std::move(pinnedUV)))
+    {
+      return placed;
+    }
+    share = share < 1.0 ? 1.0 - openingStep : 1.0;
+  }
+  return std::nullopt;
+}
+
+/// Whether the common disk should replace `kept`: where the kept transfer's
+/// pinned boundary laps over itself, unless the disk folds more; where both
+/// are fold-free (the kept one untangled or opened), only if the disk's map
+/// between the parts is clearly less distorted; otherwise if it folds less.
+bool diskBetter(const FlatPart& reference, const FlatPart& moving,
+  const BoundaryTransferResult& kept, const BoundaryTransferResult& onDisk, bool keptSimple)
+{
+  const Points2& keptReference = kept.referenceUV.rows() > 0 ? kept.referenceUV : reference.uv;
+  const int keptFlipped = kept.flipped + countFlipped(reference.triangles, keptReference);
+  const int diskFlipped = onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV);
+  if (!keptSimple)
+  {
+    return diskFlipped <= keptFlipped;
+  }
+  if (keptFlipped == 0 && diskFlipped == 0)
+  {
+    return composedDistortion(moving, onDisk.uv, reference, onDisk.referenceUV) <
+      clearlyLessDistorted * composedDistortion(moving, kept.uv, reference, keptReference);
+  }
+  return diskFlipped < keptFlipped;
+}
 } // namespace
 
 BoundaryTransferResult transferBoundary(
@@ -380,35 +484,39 @@ BoundaryTransferResult transferBoundary(
   // where that folds beyond local repair it is untangled. A boundary that
   // laps over itself, as a slit hand's flattened fingers can, bounds no
   // one-to-one map: even without folds the part would lie over itself, and
-  // the extraction could not tell which layer a point is on. Where folds
-  // remain, the reference's own flattening folds, or the boundary is not
-  // simple, both parts go onto a common disk, where convex combinations
-  // cannot fold; an untangled part goes there only where the disk distorts
+  // the extraction could not tell which layer a point is on; both parts are
+  // then placed anew on the reference's boundary opened until it is simple.
+  // Where folds remain, the reference's own flattening folds, or no opening
+  // serves, both parts go onto a common disk, where convex combinations
+  // cannot fold; a fold-free pair goes there only where the disk distorts
   // the map between the parts clearly less.
-  result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
-  result.flipped = countFlipped(moving.triangles, result.uv);
   const int referenceFlipped = countFlipped(reference.triangles, reference.uv);
-  const bool simple = isSimplePolygon(pinnedUV);
-  bool untangled = false;
-  if (result.flipped > 0 && referenceFlipped == 0 && simple)
+  bool simple = isSimplePolygon(pinnedUV);
+  if (referenceFlipped == 0 && simple)
   {
-    result.flipped = untangle(moving.triangles, moving.uv, pinnedMask(moving, pinned), result.uv);
-    untangled = result.flipped == 0;
+    result.uv = unfoldedInterior(moving, pinned, pinnedUV, result);
   }
-  if (result.flipped > 0 || referenceFlipped > 0 || !simple || untangled)
+  else
+  {
+    result.uv = resolvedInterior(moving, pinned, pinnedUV, result);
+    result.flipped = countFlipped(moving.triangles, result.uv);
+  }
+  if (!simple && referenceFlipped == 0)
+  {
+    if (auto opened = onOpenedBoundary(reference, referenceBoundary, moving, movingBoundary))
+    {
+      opened->flippedBeforeRepair = result.flippedBeforeRepair;
+      result = std::move(*opened);
+      simple = true;
+    }
+  }
+  if (result.flipped > 0 || referenceFlipped > 0 || !simple || result.untangled ||
+    result.referenceUV.rows() > 0)
   {
     BoundaryTransferResult onDisk =
       onCommonDisk(reference, referenceBoundary, moving, movingBoundary);
     onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
-    const int diskFlipped = onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV);
-    const int keptFlipped = result.flipped + referenceFlipped;
-    // An untangled part against a disk that does not fold either: the one
-    // whose map between the parts distorts less.
-    const bool diskBetter = untangled && diskFlipped == 0
-      ? composedDistortion(moving, onDisk.uv, reference, onDisk.referenceUV) <
-        clearlyLessDistorted * composedDistortion(moving, result.uv, reference, reference.uv)
-      : diskFlipped < keptFlipped || (!simple && diskFlipped == keptFlipped);
-    if (diskBetter)
+    if (diskBetter(reference, moving, result, onDisk, simple))
     {
       result = std::move(onDisk);
     }

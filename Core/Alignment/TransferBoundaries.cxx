@@ -63,8 +63,8 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   const int movingIndex = fromTarget ? p : q;
   const int referenceIndex = fromTarget ? q : p;
   moving.parts[movingIndex].scatter(result.uv, moving.mesh.planar);
-  const bool onDisk = result.referenceUV.rows() > 0;
-  if (onDisk)
+  const bool onDisk = result.commonDisk;
+  if (result.referenceUV.rows() > 0)
   {
     reference.parts[referenceIndex].scatter(result.referenceUV, reference.mesh.planar);
   }

@@ -117,6 +117,8 @@ int main(int argc, char** argv)
       testing("man_homer_wrists_fingers")},
     {"man/homer, head, fingertips, toes", dt::cgalMesh("man"), dt::cgalMesh("homer"),
       testing("man_homer_extremities")},
+    {"man/homer, wrists and ankles, every fingertip on an open path", dt::cgalMesh("man"),
+      dt::cgalMesh("homer"), testing("man_homer_hands")},
     {"hand/hand, the middle fingertip on the path", dt::cgalMesh("hand"), dt::cgalMesh("hand"),
       testing("hand_fingertips")}};
   const std::vector<SuiteCase> suite = generateSuite(small ? SuiteSize::Small : SuiteSize::Full);

@@ -294,19 +294,29 @@ class RealPairTest(unittest.TestCase):
         # folds that the pinned solve leaves (at the slits' reflex corners,
         # and in the man's fingers without a landmark at the tip, which his
         # flattening shrinks to nothing) are untangled: no part goes onto a
-        # common disk.
+        # common disk. With a landmark at every fingertip (man_homer_hands:
+        # Homer has four fingers, so the man's little fingers go to the outer
+        # edges of Homer's hands) both hands lie in one part, slit along
+        # open paths, whose flattened boundary laps over itself; it is opened
+        # (METHOD.md, stage 3) rather than sent onto a common disk, and the
+        # part stretches no more than 3 times the part without protrusions.
         source = os.path.join(MESHES, "man.off")
         target = os.path.join(MESHES, "homer.off")
         source_points, _ = read_off(source)
         target_points, target_triangles = read_off(target)
         diagonal = distance(*[[f(p[k] for p in source_points) for k in range(3)] for f in (min, max)])
-        for name in ("man_homer", "man_homer_extremities", "man_homer_wrists_fingers"):
+        for name in ("man_homer", "man_homer_extremities", "man_homer_wrists_fingers",
+                     "man_homer_hands"):
             with self.subTest(landmarks=name):
                 landmarks = os.path.join(TESTING_DATA, name + ".landmarks.json")
                 forward, backward, report = self.map(source, target, landmarks)
                 self.assertNothingFolds(report)
                 self.assertFalse(any(part["boundary_transfer"]["common_disk"]
                                      for part in report["parts"]))
+                if name == "man_homer_hands":
+                    stretch = sorted((len(part["landmarks"]), part["source_flattening"]["stretch_l2"])
+                                     for part in report["parts"])
+                    self.assertLess(stretch[-1][1], 3.0 * stretch[0][1])
                 self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
                 mean, p99 = round_trip(forward, backward, source_points, target_triangles)
                 self.assertLess(mean, 0.012 * diagonal)

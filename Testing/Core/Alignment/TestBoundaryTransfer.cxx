@@ -146,36 +146,94 @@ TEST(BoundaryTransfer, AFoldedReferenceSendsBothPartsOntoACommonDiskWhereNeither
   }
 }
 
-TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfSendsBothPartsOntoACommonDisk)
+/// A flat strip, nx by ny cells of side h, with landmarks at its corners.
+Part strip(int nx, int ny, double h)
 {
-  // A strip wound 1.2 times round: its flattening folds nowhere but lies
-  // over itself, as a slit hand's spread fingers can, so no one-to-one map
-  // has that boundary.
-  const int nx = 120;
-  const int ny = 3;
-  const auto strip = densecorr::testing::grid(nx, ny, 0.1);
-  Part part{strip.points, strip.triangles, Indices::Constant(strip.vertexCount(), -1)};
+  const auto mesh = densecorr::testing::grid(nx, ny, h);
+  Part part{mesh.points, mesh.triangles, Indices::Constant(mesh.vertexCount(), -1)};
   const int corners[4] = {0, nx, (nx + 1) * (ny + 1) - 1, ny * (nx + 1)};
   for (int c = 0; c < 4; ++c)
   {
     part.landmark[corners[c]] = c;
   }
-  Points2 wound(strip.vertexCount(), 2);
-  for (int v = 0; v < strip.vertexCount(); ++v)
-  {
-    const double angle = 2.4 * pi * strip.points(v, 0) / (0.1 * nx);
-    const double radius = 1.0 - strip.points(v, 1);
-    wound.row(v) << radius * std::cos(angle), radius * std::sin(angle);
-  }
-  ASSERT_EQ(countFlipped(part.triangles, wound), 0);
-  const Indices loop = diskBoundaryLoop(part.triangles, static_cast<int>(part.positions.rows()));
-  ASSERT_FALSE(isSimplePolygon(wound(loop, Eigen::all)));
+  return part;
+}
 
-  const Points2 straight = part.positions.leftCols<2>();
-  const auto result = transferBoundary({part.positions, wound, part.triangles, part.landmark},
-    {part.positions, straight, part.triangles, part.landmark});
-  ASSERT_EQ(result.referenceUV.rows(), wound.rows());
-  EXPECT_EQ(countFlipped(part.triangles, result.referenceUV), 0);
+/// The strip flattened wound 1.2 times round, angle-preserving as ABF++
+/// is (the map exp(i k z)): it folds nowhere but lies over itself, as a
+/// slit hand's spread fingers can, so no one-to-one map has that boundary.
+Points2 wound(const Part& part)
+{
+  const double k = 2.4 * pi / part.positions.col(0).maxCoeff();
+  Points2 uv(part.positions.rows(), 2);
+  for (Eigen::Index v = 0; v < uv.rows(); ++v)
+  {
+    const double angle = k * part.positions(v, 0);
+    const double radius = std::exp(-k * part.positions(v, 1));
+    uv.row(v) << radius * std::cos(angle), radius * std::sin(angle);
+  }
+  return uv;
+}
+
+/// Transfers `moving` flattened straight onto `reference` flattened wound,
+/// and checks that both end one-to-one: no folds, simple boundaries, and the
+/// corner landmarks on their partners.
+BoundaryTransferResult expectUnwound(const Part& reference, const Part& moving)
+{
+  const Points2 referenceUV = wound(reference);
+  const Indices referenceLoop =
+    diskBoundaryLoop(reference.triangles, static_cast<int>(reference.positions.rows()));
+  EXPECT_EQ(countFlipped(reference.triangles, referenceUV), 0);
+  EXPECT_FALSE(isSimplePolygon(referenceUV(referenceLoop, Eigen::all)));
+  const Points2 straight = moving.positions.leftCols<2>();
+  auto result =
+    transferBoundary({reference.positions, referenceUV, reference.triangles, reference.landmark},
+      {moving.positions, straight, moving.triangles, moving.landmark});
+  EXPECT_EQ(result.referenceUV.rows(), referenceUV.rows());
+  if (result.referenceUV.rows() != referenceUV.rows())
+  {
+    return result;
+  }
+  const Indices movingLoop =
+    diskBoundaryLoop(moving.triangles, static_cast<int>(moving.positions.rows()));
+  EXPECT_EQ(countFlipped(reference.triangles, result.referenceUV), 0);
   EXPECT_EQ(result.flipped, 0);
-  EXPECT_TRUE(isSimplePolygon(result.uv(loop, Eigen::all)));
+  EXPECT_TRUE(isSimplePolygon(result.referenceUV(referenceLoop, Eigen::all)));
+  EXPECT_TRUE(isSimplePolygon(result.uv(movingLoop, Eigen::all)));
+  for (int c = 0; c < 4; ++c)
+  {
+    int r = 0;
+    int m = 0;
+    while (reference.landmark[r] != c)
+    {
+      ++r;
+    }
+    while (moving.landmark[m] != c)
+    {
+      ++m;
+    }
+    EXPECT_LT((result.uv.row(m) - result.referenceUV.row(r)).norm(), 1e-9) << "corner " << c;
+  }
+  return result;
+}
+
+TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfSendsIdenticalPartsOntoACommonDisk)
+{
+  // Two copies of one tessellation: on the common disk they coincide, so
+  // the disk's map between them is the identity.
+  const Part part = strip(120, 3, 0.1);
+  EXPECT_TRUE(expectUnwound(part, part).commonDisk);
+}
+
+TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfIsOpenedForAnotherTessellation)
+{
+  // A strip that tapers, in coarser triangles: the disk squeezes both into
+  // its circle, each in its own way; the opened boundary keeps them strips.
+  Part tapered = strip(80, 2, 0.15);
+  for (Eigen::Index v = 0; v < tapered.positions.rows(); ++v)
+  {
+    tapered.positions(v, 1) *= 0.5 + tapered.positions(v, 0) / 12.0;
+  }
+  const auto result = expectUnwound(strip(120, 3, 0.1), tapered);
+  EXPECT_FALSE(result.commonDisk);
 }

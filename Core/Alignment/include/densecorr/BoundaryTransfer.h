@@ -27,9 +27,14 @@ struct BoundaryTransferResult
 {
   /// #V by 2: the moving part's new planar positions, in the reference's frame.
   Points2 uv;
-  /// Empty, or (when both parts went onto a common disk) #V_reference by 2:
-  /// the reference part's new planar positions.
+  /// Empty, or (when both parts were placed anew: on a common disk, or on
+  /// the reference's boundary opened into a simple polygon) #V_reference
+  /// by 2: the reference part's new planar positions.
   Points2 referenceUV;
+  /// Whether both parts went onto the common disk.
+  bool commonDisk = false;
+  /// Whether folds that the repair left were untangled.
+  bool untangled = false;
   /// Boundary vertices placed on the reference boundary.
   int boundaryVertices = 0;
   /// Flipped (or degenerate) triangles after the interior solve, before and after repair.
@@ -56,13 +61,19 @@ struct BoundaryTransferResult
 /// in 50 lines of code": the boundary pinned, the part's flattened shape
 /// kept as well as the barrier allows), where the pinned boundary is a
 /// simple polygon: one that laps over itself bounds no one-to-one map.
+/// Where the reference's flattened boundary laps over itself (as slit,
+/// spread fingers can), its turns are blended towards a circle's, by the
+/// least multiple of 1/16 that makes it simple (all the way where that
+/// folds), and both parts are placed anew on it, each interior solved from
+/// its own flattening's angles, repaired and untangled; `referenceUV` then
+/// holds the reference's.
 /// Where folds remain, in the moving part or in the reference's own
 /// flattening (a part whose flattening shrinks a protrusion far below the
-/// rest), or where the pinned boundary laps over itself (as spread fingers
-/// can), both parts are mapped onto one disk instead, if that folds less;
-/// an untangled part goes there only where the disk's map between the two
-/// parts is clearly less distorted (a protrusion without a landmark at its
-/// tip, shrunk to nothing in both flattenings). On the disk: the reference's
+/// rest), or where no opened boundary serves, both parts are mapped onto
+/// one disk instead, if that folds less; a fold-free pair (untangled, or
+/// on an opened boundary) goes there only where the disk's map between the
+/// two parts is clearly less distorted (a protrusion without a landmark at
+/// its tip, shrunk to nothing in both flattenings). On the disk: the reference's
 /// boundary round a circle at its flattened spacing, the moving boundary on
 /// it as before, both interiors by convex combinations, which cannot fold
 /// on a convex boundary (only triangles with all corners on one chord of

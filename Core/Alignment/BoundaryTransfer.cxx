@@ -435,6 +435,7 @@ std::optional<BoundaryTransferResult> onOpenedBoundary(const FlatPart& reference
     if (auto placed = solvedInside(
           reference, referenceBoundary, opened, moving, movingBoundary, std::move(pinnedUV)))
     {
+      placed->openedBoundary = true;
       return placed;
     }
     share = share < 1.0 ? 1.0 - openingStep : 1.0;

@@ -15,6 +15,8 @@ BoundaryTransferTable::BoundaryTransferTable(int parts)
   , repaired(Indices::Zero(parts))
   , liftedEars(Indices::Zero(parts))
   , commonDisk(Indices::Zero(parts))
+  , untangled(Indices::Zero(parts))
+  , openedBoundary(Indices::Zero(parts))
   , partner(Indices::Zero(parts))
 {
 }
@@ -76,6 +78,9 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   movingTable.liftedEars[movingIndex] = result.liftedEars;
   movingTable.commonDisk[movingIndex] = onDisk ? 1 : 0;
   referenceTable.commonDisk[referenceIndex] = onDisk ? 1 : 0;
+  movingTable.untangled[movingIndex] = result.untangled ? 1 : 0;
+  movingTable.openedBoundary[movingIndex] = result.openedBoundary ? 1 : 0;
+  referenceTable.openedBoundary[referenceIndex] = result.openedBoundary ? 1 : 0;
   tables.source.partner[p] = q;
   tables.target.partner[q] = p;
   if (result.flipped > 0)

@@ -10,10 +10,14 @@
  * the reference boundary (boundary landmarks on their partners, the vertices
  * between two landmarks at the same fraction of 3-D arc length) and its
  * interior solved again with that boundary pinned, keeping its own flattened
- * shape; folds are repaired by local relaxation. Where folds remain, or the
- * reference's own flattening folds, both parts are mapped onto one disk
+ * shape; folds are repaired by local relaxation, and those that remain are
+ * untangled with the boundary pinned. A reference boundary that laps over
+ * itself (slit fingers that overlap in the plane) is opened into a simple
+ * polygon and both parts are solved anew inside it. Where folds remain, or
+ * the reference's own flattening folds, both parts are mapped onto one disk
  * instead (convex combinations, which cannot fold on it), and the map
- * composes the two.
+ * composes the two; a fold-free pair goes there only where the disk's map
+ * is clearly less distorted (docs/METHOD.md, stage 3).
  *
  * Outputs: the source (0) and the target (1), points moved, with field data
  * per part: `PartGaveBoundary` (1 for the reference side of its pair),
@@ -21,8 +25,11 @@
  * `PartTransferRepaired` (vertices the repair moved), `PartTransferLiftedEars`
  * (boundary ear tips that the pinned boundary flattened, lifted to their own
  * height), `PartTransferCommonDisk` (1 on both parts of a pair that went
- * onto a common disk because the pinned solve folded: the reference's
- * points moved too) and `PartPartner` (the paired part on the other side).
+ * onto a common disk: the reference's points moved too),
+ * `PartTransferUntangled` (1 where the moving part's folds were untangled),
+ * `PartTransferOpenedBoundary` (1 on both parts of a pair placed on an
+ * opened boundary: the reference's points moved too) and `PartPartner` (the
+ * paired part on the other side).
  */
 #ifndef vtkDCBoundaryTransfer_h
 #define vtkDCBoundaryTransfer_h

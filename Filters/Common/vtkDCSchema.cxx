@@ -585,6 +585,8 @@ void writeBoundaryTransfer(const BoundaryTransferTable& table, vtkFieldData* fie
   field->AddArray(intArray(PartTransferRepaired, table.repaired));
   field->AddArray(intArray(PartTransferLiftedEars, table.liftedEars));
   field->AddArray(intArray(PartTransferCommonDisk, table.commonDisk));
+  field->AddArray(intArray(PartTransferUntangled, table.untangled));
+  field->AddArray(intArray(PartTransferOpenedBoundary, table.openedBoundary));
   field->AddArray(intArray(PartPartner, table.partner));
 }
 

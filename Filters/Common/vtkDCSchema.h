@@ -97,6 +97,8 @@ inline constexpr char PartTransferFlipped[] = "PartTransferFlipped";
 inline constexpr char PartTransferRepaired[] = "PartTransferRepaired";
 inline constexpr char PartTransferLiftedEars[] = "PartTransferLiftedEars";
 inline constexpr char PartTransferCommonDisk[] = "PartTransferCommonDisk";
+inline constexpr char PartTransferUntangled[] = "PartTransferUntangled";
+inline constexpr char PartTransferOpenedBoundary[] = "PartTransferOpenedBoundary";
 inline constexpr char PartPartner[] = "PartPartner";
 ///@}
 ///@{

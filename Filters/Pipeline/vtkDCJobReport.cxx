@@ -119,7 +119,9 @@ json partsReport(vtkDCDenseCorrespondence* job)
         {{schema::PartTransferFlipped, "flipped"},
           {schema::PartTransferRepaired, "repaired_vertices"},
           {schema::PartTransferLiftedEars, "lifted_ears"},
-          {schema::PartTransferCommonDisk, "common_disk"}});
+          {schema::PartTransferCommonDisk, "common_disk"},
+          {schema::PartTransferUntangled, "untangled"},
+          {schema::PartTransferOpenedBoundary, "opened_boundary"}});
     part["cage"] = partFigures(aligned, static_cast<int>(p),
       {{schema::PartInteriorLandmarks, "interior_landmarks"},
         {schema::PartCageVertices, "cage_vertices"}, {schema::PartCageTriangles, "cage_triangles"},

@@ -314,9 +314,11 @@ class RealPairTest(unittest.TestCase):
                 self.assertFalse(any(part["boundary_transfer"]["common_disk"]
                                      for part in report["parts"]))
                 if name == "man_homer_hands":
-                    stretch = sorted((len(part["landmarks"]), part["source_flattening"]["stretch_l2"])
+                    stretch = sorted((len(part["landmarks"]), part["source_flattening"]["stretch_l2"],
+                                      part["boundary_transfer"]["opened_boundary"])
                                      for part in report["parts"])
                     self.assertLess(stretch[-1][1], 3.0 * stretch[0][1])
+                    self.assertEqual([opened for _, _, opened in stretch], [0, 1])
                 self.assertLandmarksMeet(forward, landmarks, target_points, 1e-6)
                 mean, p99 = round_trip(forward, backward, source_points, target_triangles)
                 self.assertLess(mean, 0.012 * diagonal)
@@ -414,11 +416,16 @@ class RealPairTest(unittest.TestCase):
     def test_cow_against_bull_slits_its_tail_horns_and_ears(self):
         # The hooves on the path, the tail, horns, ears and muzzle inside:
         # the automatic slits open them, from a hoof to the tail and from a
-        # hoof to a horn and on from tip to tip, and nothing folds; the
-        # report lists the slits by name, as open_paths would.
+        # hoof to a horn and on from tip to tip, and nothing folds: the folds
+        # that the pinned solve leaves at the slits' reflex corners are
+        # untangled, and no pair goes onto a common disk. The report lists
+        # the slits by name, as open_paths would.
         landmarks = os.path.join(TESTING_DATA, "cow_bull_horns.landmarks.json")
         forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
         self.assertNothingFolds(report)
+        transfers = [part["boundary_transfer"] for part in report["parts"]]
+        self.assertTrue(any(transfer["untangled"] for transfer in transfers))
+        self.assertFalse(any(transfer["common_disk"] for transfer in transfers))
         tips = {path[-1] for path in report["automatic_open_paths"]}
         self.assertLessEqual({"tail", "horn_a", "horn_b"}, tips)
         for path in report["automatic_open_paths"]:

@@ -222,7 +222,9 @@ TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfSendsIdenticalPartsOn
   // Two copies of one tessellation: on the common disk they coincide, so
   // the disk's map between them is the identity.
   const Part part = strip(120, 3, 0.1);
-  EXPECT_TRUE(expectUnwound(part, part).commonDisk);
+  const auto result = expectUnwound(part, part);
+  EXPECT_TRUE(result.commonDisk);
+  EXPECT_FALSE(result.openedBoundary);
 }
 
 TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfIsOpenedForAnotherTessellation)
@@ -236,4 +238,5 @@ TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfIsOpenedForAnotherTes
   }
   const auto result = expectUnwound(strip(120, 3, 0.1), tapered);
   EXPECT_FALSE(result.commonDisk);
+  EXPECT_TRUE(result.openedBoundary);
 }

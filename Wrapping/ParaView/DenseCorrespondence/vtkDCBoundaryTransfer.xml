@@ -9,10 +9,14 @@
         is placed on the reference boundary (boundary landmarks on their partners, the vertices
         between two landmarks at the same fraction of 3-D arc length) and its interior solved
         again with that boundary pinned, keeping its own flattened shape. Folded triangles are
-        repaired by local relaxation. Where folds remain (a part whose flattening shrinks a
-        protrusion to nothing, a reference boundary that bends it far), or the reference's own
-        flattening folds, both parts of the pair are mapped onto one disk instead, by convex
-        combinations, which cannot fold there; PartTransferCommonDisk marks those pairs. What
+        repaired by local relaxation, and those that remain are untangled with the boundary pinned
+        (PartTransferUntangled). A reference boundary that laps over itself (slit fingers that
+        overlap in the plane) is opened into a simple polygon and both parts are solved anew inside
+        it (PartTransferOpenedBoundary). Where folds remain (a part whose flattening shrinks a
+        protrusion to nothing), or the reference's own flattening folds, both parts of the pair
+        are mapped onto one disk instead, by convex combinations, which cannot fold there; a
+        fold-free pair goes there only where the disk's map is clearly less distorted;
+        PartTransferCommonDisk marks those pairs. What
         stays folded is counted in the field array PartTransferFlipped; PartGaveBoundary tells
         which side of each pair was the reference.
       </Documentation>

@@ -33,6 +33,9 @@ struct BoundaryTransferResult
   Points2 referenceUV;
   /// Whether both parts went onto the common disk.
   bool commonDisk = false;
+  /// Whether both parts were placed anew on the reference's boundary
+  /// opened into a simple polygon.
+  bool openedBoundary = false;
   /// Whether folds that the repair left were untangled.
   bool untangled = false;
   /// Boundary vertices placed on the reference boundary.

@@ -34,6 +34,13 @@ struct BoundaryTransferTable
   Indices liftedEars;
   /// Per part: 1 where both parts of its pair went onto one disk.
   Indices commonDisk;
+  /// Per part (the moving one of its pair): 1 where folds that the repair
+  /// left were untangled.
+  Indices untangled;
+  /// Per part: 1 where both parts of its pair were placed anew on the
+  /// reference's boundary opened into a simple polygon (it lapped over
+  /// itself).
+  Indices openedBoundary;
   /// Per part: its partner on the other side.
   Indices partner;
 };

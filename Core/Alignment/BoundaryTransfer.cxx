@@ -283,15 +283,8 @@ BoundaryTransferResult onCommonDisk(const FlatPart& reference,
 Eigen::Matrix2d pulledBackMetric(
   const Points& positions, const Points2& uv, const Triangles& F, int f)
 {
-  Eigen::Matrix2d planar;
-  Eigen::Matrix<double, 3, 2> spatial;
-  for (int k = 0; k < 2; ++k)
-  {
-    planar.col(k) = (uv.row(F(f, k + 1)) - uv.row(F(f, 0))).transpose();
-    spatial.col(k) = (positions.row(F(f, k + 1)) - positions.row(F(f, 0))).transpose();
-  }
-  const Eigen::Matrix2d inverse = planar.inverse();
-  return inverse.transpose() * (spatial.transpose() * spatial) * inverse;
+  const Eigen::Matrix<double, 3, 2> jacobian = surfaceJacobian(positions, uv, F, f);
+  return jacobian.transpose() * jacobian;
 }
 
 /// The share of a fold-free pair's composedDistortion (an untangled part,
@@ -426,9 +419,13 @@ std::optional<BoundaryTransferResult> onOpenedBoundary(const FlatPart& reference
   for (double share = openingStep; share <= 1.0; share += openingStep)
   {
     const Points2 opened = openedPolygon(own, share);
+    if (!isSimplePolygon(opened))
+    {
+      continue;
+    }
     referenceUV(referenceBoundary.loop, Eigen::all) = opened;
     Points2 pinnedUV = pinnedOnReference(referenceBoundary, referenceUV, movingBoundary);
-    if (!isSimplePolygon(opened) || !isSimplePolygon(pinnedUV))
+    if (!isSimplePolygon(pinnedUV))
     {
       continue;
     }
@@ -512,7 +509,7 @@ BoundaryTransferResult transferBoundary(
     }
   }
   if (result.flipped > 0 || referenceFlipped > 0 || !simple || result.untangled ||
-    result.referenceUV.rows() > 0)
+    result.openedBoundary)
   {
     BoundaryTransferResult onDisk =
       onCommonDisk(reference, referenceBoundary, moving, movingBoundary);

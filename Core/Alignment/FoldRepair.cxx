@@ -9,10 +9,7 @@
 namespace densecorr
 {
 
-namespace
-{
-
-std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
+std::vector<std::vector<int>> vertexNeighbours(const Triangles& F, int vertexCount)
 {
   std::vector<std::vector<int>> around(vertexCount);
   for (int f = 0; f < F.rows(); ++f)
@@ -30,6 +27,25 @@ std::vector<std::vector<int>> neighbours(const Triangles& F, int vertexCount)
   }
   return around;
 }
+
+std::set<int> foldedCorners(const Triangles& F, const Points2& uv)
+{
+  std::set<int> corners;
+  for (int f = 0; f < F.rows(); ++f)
+  {
+    if (isFlipped(F, uv, f))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        corners.insert(F(f, k));
+      }
+    }
+  }
+  return corners;
+}
+
+namespace
+{
 
 /// One Gauss-Seidel sweep: each free vertex of `region` to the mean of its
 /// neighbours.
@@ -51,29 +67,12 @@ void relaxOnce(const std::set<int>& region, const std::vector<std::vector<int>>&
   }
 }
 
-/// The corners of the folded triangles.
-std::set<int> foldedCorners(const Triangles& F, const Points2& uv)
-{
-  std::set<int> corners;
-  for (int f = 0; f < F.rows(); ++f)
-  {
-    if (isFlipped(F, uv, f))
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        corners.insert(F(f, k));
-      }
-    }
-  }
-  return corners;
-}
-
 } // namespace
 
 int repairFolds(const Triangles& F, Points2& uv, const std::vector<bool>& pinned, int maxRings)
 {
   const int vertexCount = static_cast<int>(uv.rows());
-  const auto around = neighbours(F, vertexCount);
+  const auto around = vertexNeighbours(F, vertexCount);
   std::set<int> region = foldedCorners(F, uv);
   // Relaxing a region that is not convex can fold more than it unfolds:
   // the result is the best state met, never worse than the start.

@@ -7,10 +7,17 @@
 #include "densecorr/Mesh.h"
 
 #include <limits>
+#include <set>
 #include <vector>
 
 namespace densecorr
 {
+
+/// Each vertex's neighbours (the other corners of its triangles), sorted.
+std::vector<std::vector<int>> vertexNeighbours(const Triangles& F, int vertexCount);
+
+/// The corners of the triangles that isFlipped() at uv.
+std::set<int> foldedCorners(const Triangles& F, const Points2& uv);
 
 /// Relaxes the free vertices around folded triangles of `uv` towards the
 /// average of their neighbours (a local Tutte embedding), growing the region

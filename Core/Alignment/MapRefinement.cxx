@@ -40,19 +40,8 @@ public:
   {
     for (Eigen::Index f = 0; f < target.triangles.rows(); ++f)
     {
-      Eigen::Matrix2d planar;
-      Matrix32 spatial;
-      for (int k = 0; k < 2; ++k)
-      {
-        planar.col(k) =
-          (target.uv.row(target.triangles(f, k + 1)) - target.uv.row(target.triangles(f, 0)))
-            .transpose();
-        spatial.col(k) = (target.positions.row(target.triangles(f, k + 1)) -
-          target.positions.row(target.triangles(f, 0)))
-                           .transpose();
-      }
-      const bool degenerate = planar.determinant() == 0.0;
-      Jacobians[f] = degenerate ? Matrix32::Zero() : Matrix32(scale * spatial * planar.inverse());
+      Jacobians[f] =
+        scale * surfaceJacobian(target.positions, target.uv, target.triangles, static_cast<int>(f));
     }
   }
 

@@ -65,7 +65,6 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   const int movingIndex = fromTarget ? p : q;
   const int referenceIndex = fromTarget ? q : p;
   moving.parts[movingIndex].scatter(result.uv, moving.mesh.planar);
-  const bool onDisk = result.commonDisk;
   if (result.referenceUV.rows() > 0)
   {
     reference.parts[referenceIndex].scatter(result.referenceUV, reference.mesh.planar);
@@ -76,8 +75,8 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   movingTable.flipped[movingIndex] = result.flipped;
   movingTable.repaired[movingIndex] = result.repairedVertices;
   movingTable.liftedEars[movingIndex] = result.liftedEars;
-  movingTable.commonDisk[movingIndex] = onDisk ? 1 : 0;
-  referenceTable.commonDisk[referenceIndex] = onDisk ? 1 : 0;
+  movingTable.commonDisk[movingIndex] = result.commonDisk ? 1 : 0;
+  referenceTable.commonDisk[referenceIndex] = result.commonDisk ? 1 : 0;
   movingTable.untangled[movingIndex] = result.untangled ? 1 : 0;
   movingTable.openedBoundary[movingIndex] = result.openedBoundary ? 1 : 0;
   referenceTable.openedBoundary[referenceIndex] = result.openedBoundary ? 1 : 0;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Untangling.h"
 
+#include "FoldRepair.h"
 #include "densecorr/Geometry.h"
 
 #include <Eigen/Dense>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <set>
 
 namespace densecorr
 {
@@ -299,36 +301,25 @@ double minimise(UntanglingEnergy& energy, double epsilon, Eigen::VectorXd& x)
 /// The free vertices within movingRings rings of a flipped triangle's corners.
 std::vector<bool> nearFolds(const Triangles& F, const Points2& uv, const std::vector<bool>& pinned)
 {
-  std::vector<std::vector<int>> trianglesOfVertex(uv.rows());
+  const auto around = vertexNeighbours(F, static_cast<int>(uv.rows()));
   std::vector<bool> reached(uv.rows(), false);
-  std::vector<int> ring;
-  for (int f = 0; f < F.rows(); ++f)
+  const std::set<int> corners = foldedCorners(F, uv);
+  std::vector<int> ring(corners.begin(), corners.end());
+  for (const int v : ring)
   {
-    const bool flipped = isFlipped(F, uv, f);
-    for (int k = 0; k < 3; ++k)
-    {
-      trianglesOfVertex[F(f, k)].push_back(f);
-      if (flipped && !reached[F(f, k)])
-      {
-        reached[F(f, k)] = true;
-        ring.push_back(F(f, k));
-      }
-    }
+    reached[v] = true;
   }
   for (int r = 0; r < movingRings && !ring.empty(); ++r)
   {
     std::vector<int> next;
     for (const int v : ring)
     {
-      for (const int f : trianglesOfVertex[v])
+      for (const int w : around[v])
       {
-        for (int k = 0; k < 3; ++k)
+        if (!reached[w])
         {
-          if (!reached[F(f, k)])
-          {
-            reached[F(f, k)] = true;
-            next.push_back(F(f, k));
-          }
+          reached[w] = true;
+          next.push_back(w);
         }
       }
     }

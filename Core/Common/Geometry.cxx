@@ -44,6 +44,23 @@ double surfaceArea(const Points& V, const Triangles& F)
   return area;
 }
 
+Eigen::Matrix<double, 3, 2> surfaceJacobian(
+  const Points& V, const Points2& uv, const Triangles& F, int f)
+{
+  Eigen::Matrix2d planar;
+  Eigen::Matrix<double, 3, 2> spatial;
+  for (int k = 0; k < 2; ++k)
+  {
+    planar.col(k) = (uv.row(F(f, k + 1)) - uv.row(F(f, 0))).transpose();
+    spatial.col(k) = (V.row(F(f, k + 1)) - V.row(F(f, 0))).transpose();
+  }
+  if (planar.determinant() == 0.0)
+  {
+    return Eigen::Matrix<double, 3, 2>::Zero();
+  }
+  return spatial * planar.inverse();
+}
+
 double signedArea(const Triangles& F, const Points2& uv, int f)
 {
   const Eigen::Vector2d a = corner(F, uv, f, 0);

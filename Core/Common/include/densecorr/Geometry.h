@@ -27,6 +27,12 @@ double triangleArea(const Points& V, const Triangles& F, int f);
 /// The total area of the triangles F on the 3-D surface V.
 double surfaceArea(const Points& V, const Triangles& F);
 
+/// The Jacobian of the affine map from planar triangle f of F at uv onto
+/// its 3-D triangle on V (a planar step d goes to the 3-D step J d); zero
+/// where the planar triangle has no area.
+Eigen::Matrix<double, 3, 2> surfaceJacobian(
+  const Points& V, const Points2& uv, const Triangles& F, int f);
+
 /// The signed area of planar triangle f of F at positions uv: positive when
 /// its corners run counter-clockwise in uv. Floating point: for a size or a
 /// weight; whether a triangle is flipped is decided by isFlipped(), exactly.

@@ -261,7 +261,6 @@ BoundaryTransferResult onCommonDisk(const FlatPart& reference,
 {
   BoundaryTransferResult result;
   result.boundaryVertices = movingBoundary.size();
-  result.commonDisk = true;
   result.referenceUV = commonDisk(reference, referenceBoundary);
   Points2 pinnedUV = pinnedOnReference(referenceBoundary, result.referenceUV, movingBoundary);
   result.liftedEars = liftFoldedEars(moving, movingBoundary, pinnedUV);
@@ -440,11 +439,12 @@ std::optional<BoundaryTransferResult> onOpenedBoundary(const FlatPart& reference
   return std::nullopt;
 }
 
-/// Whether the common disk should replace `kept`: where the kept transfer's
-/// pinned boundary laps over itself, unless the disk folds more; where both
-/// are fold-free (the kept one untangled or opened), only if the disk's map
-/// between the parts is clearly less distorted; otherwise if it folds less.
-bool diskBetter(const FlatPart& reference, const FlatPart& moving,
+/// Why the common disk should replace `kept`, or CommonDisk::No: where the
+/// kept transfer's pinned boundary laps over itself, unless the disk folds
+/// more; where both are fold-free (the kept one untangled or opened), only
+/// if the disk's map between the parts is clearly less distorted; otherwise
+/// if it folds less.
+CommonDisk commonDiskInstead(const FlatPart& reference, const FlatPart& moving,
   const BoundaryTransferResult& kept, const BoundaryTransferResult& onDisk, bool keptSimple)
 {
   const Points2& keptReference = kept.referenceUV.rows() > 0 ? kept.referenceUV : reference.uv;
@@ -452,16 +452,44 @@ bool diskBetter(const FlatPart& reference, const FlatPart& moving,
   const int diskFlipped = onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV);
   if (!keptSimple)
   {
-    return diskFlipped <= keptFlipped;
+    return diskFlipped <= keptFlipped ? CommonDisk::LappingBoundary : CommonDisk::No;
   }
   if (keptFlipped == 0 && diskFlipped == 0)
   {
-    return composedDistortion(moving, onDisk.uv, reference, onDisk.referenceUV) <
+    const bool lessDistorted =
+      composedDistortion(moving, onDisk.uv, reference, onDisk.referenceUV) <
       clearlyLessDistorted * composedDistortion(moving, kept.uv, reference, keptReference);
+    return lessDistorted ? CommonDisk::LessDistorted : CommonDisk::No;
   }
-  return diskFlipped < keptFlipped;
+  return diskFlipped < keptFlipped ? CommonDisk::Folded : CommonDisk::No;
 }
 } // namespace
+
+std::string describeCommonDisk(CommonDisk why)
+{
+  // Each cause names what the user can change: a landmark at a tip is what
+  // lets a slit open the protrusion that nearly always is behind it.
+  const std::string tip = "; a landmark at the tip of each protrusion (a horn, a finger), on both "
+                          "meshes, lets an automatic slit open it";
+  switch (why)
+  {
+    case CommonDisk::Folded:
+      return "aligned on the reference's boundary, the part folds where neither the repair nor "
+             "the untangling undoes it, or the reference's own flattening folds" +
+        tip;
+    case CommonDisk::LappingBoundary:
+      return "the reference's flattened boundary laps over itself (slit protrusions that "
+             "overlap in its flattening) and no opening of it left both parts fold-free";
+    case CommonDisk::LessDistorted:
+      return "the disk's map between the parts is clearly less distorted than their own "
+             "flattenings aligned, as where both flattenings shrink a protrusion without a "
+             "landmark to nothing" +
+        tip;
+    case CommonDisk::No:
+      break;
+  }
+  return {};
+}
 
 BoundaryTransferResult transferBoundary(
   const FlatPart& reference, const FlatPart& moving, const std::vector<std::string>& names)
@@ -514,9 +542,11 @@ BoundaryTransferResult transferBoundary(
     BoundaryTransferResult onDisk =
       onCommonDisk(reference, referenceBoundary, moving, movingBoundary);
     onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
-    if (diskBetter(reference, moving, result, onDisk, simple))
+    const CommonDisk why = commonDiskInstead(reference, moving, result, onDisk, simple);
+    if (why != CommonDisk::No)
     {
       result = std::move(onDisk);
+      result.commonDisk = why;
     }
   }
   return result;

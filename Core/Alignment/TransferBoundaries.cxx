@@ -75,18 +75,26 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   movingTable.flipped[movingIndex] = result.flipped;
   movingTable.repaired[movingIndex] = result.repairedVertices;
   movingTable.liftedEars[movingIndex] = result.liftedEars;
-  movingTable.commonDisk[movingIndex] = result.commonDisk ? 1 : 0;
-  referenceTable.commonDisk[referenceIndex] = result.commonDisk ? 1 : 0;
+  const bool onDisk = result.commonDisk != CommonDisk::No;
+  movingTable.commonDisk[movingIndex] = onDisk ? 1 : 0;
+  referenceTable.commonDisk[referenceIndex] = onDisk ? 1 : 0;
   movingTable.untangled[movingIndex] = result.untangled ? 1 : 0;
   movingTable.openedBoundary[movingIndex] = result.openedBoundary ? 1 : 0;
   referenceTable.openedBoundary[referenceIndex] = result.openedBoundary ? 1 : 0;
   tables.source.partner[p] = q;
   tables.target.partner[q] = p;
+  const std::string pair =
+    "source part " + std::to_string(p) + " and target part " + std::to_string(q) + ": ";
+  if (onDisk)
+  {
+    tables.warnings.push_back(pair +
+      "both went onto a common disk, which keeps neither part's flattened shape: " +
+      describeCommonDisk(result.commonDisk));
+  }
   if (result.flipped > 0)
   {
-    tables.warnings.push_back("source part " + std::to_string(p) + " and target part " +
-      std::to_string(q) + ": " + std::to_string(result.flipped) +
-      " triangles stay folded after the boundary transfer");
+    tables.warnings.push_back(
+      pair + std::to_string(result.flipped) + " triangles stay folded after the boundary transfer");
   }
 }
 } // namespace

@@ -554,7 +554,8 @@ struct Quality
     text << "; its area scale falls to " << smallestScale << " near ("
          << smallestScaleAt.transpose()
          << "): the part holds a long closed-ended protrusion there, such as a tail, a horn or "
-            "a finger, which no flattening keeps in double precision; put its tip on a cut";
+            "a finger, which no flattening keeps in double precision; give its tip a "
+            "landmark on both meshes, which an automatic slit then opens, or put the tip on a path";
     return text.str();
   }
 };

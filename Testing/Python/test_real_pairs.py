@@ -175,6 +175,7 @@ class RealPairTest(unittest.TestCase):
         result = subprocess.run([APP, "map", source, target, "--landmarks", landmarks,
                                  "--output", output, *options], capture_output=True, text=True)
         self.assertEqual(result.returncode, 0, result.stderr)
+        self.warnings = result.stderr
         with open(os.path.join(output, "report.json")) as f:
             report = json.load(f)
         return (read(os.path.join(output, "source_to_target.vtp")),
@@ -209,6 +210,7 @@ class RealPairTest(unittest.TestCase):
         target_points = [target_mesh.GetPoint(i) for i in range(target_mesh.GetNumberOfPoints())]
 
         self.assertEqual(report["flipped_triangles"], {"source": 0, "target": 0})
+        self.assertCommonDisksWarned(report)
         self.assertEqual(len(report["parts"]), 2)
         # The 80 landmarks off the wrist are inside one part, but for those
         # that the automatic slits to the shrunk fingertips run through.
@@ -447,9 +449,18 @@ class RealPairTest(unittest.TestCase):
                 forward, backward, report, cow, bull = self.map_cow_to_bull(landmarks)
                 self.assertNothingFolds(report)
                 self.assertLessEqual(tips, {path[-1] for path in report["automatic_open_paths"]})
+                self.assertCommonDisksWarned(report)
                 self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
                 mean, _ = round_trip(forward, backward, cow[0], bull[1])
                 self.assertLess(mean, 0.01)
+
+    def assertCommonDisksWarned(self, report):
+        # A pair on the common disk keeps neither part's shape: the user is
+        # told which, and what to do about it.
+        for part in report["parts"]:
+            warned = ("source part %d and target part %d: both went onto a common disk"
+                      % (part["source_part"], part["target_part"])) in self.warnings
+            self.assertEqual(warned, bool(part["boundary_transfer"]["common_disk"]), self.warnings)
 
     def map_cow_to_bull(self, landmarks, *options):
         """The bundled cow mapped onto the bull, with both meshes' points and triangles."""

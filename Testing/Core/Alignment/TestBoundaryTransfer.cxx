@@ -223,7 +223,7 @@ TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfSendsIdenticalPartsOn
   // the disk's map between them is the identity.
   const Part part = strip(120, 3, 0.1);
   const auto result = expectUnwound(part, part);
-  EXPECT_TRUE(result.commonDisk);
+  EXPECT_EQ(result.commonDisk, CommonDisk::LessDistorted);
   EXPECT_FALSE(result.openedBoundary);
 }
 
@@ -237,6 +237,6 @@ TEST(BoundaryTransfer, AReferenceBoundaryThatLapsOverItselfIsOpenedForAnotherTes
     tapered.positions(v, 1) *= 0.5 + tapered.positions(v, 0) / 12.0;
   }
   const auto result = expectUnwound(strip(120, 3, 0.1), tapered);
-  EXPECT_FALSE(result.commonDisk);
+  EXPECT_EQ(result.commonDisk, CommonDisk::No);
   EXPECT_TRUE(result.openedBoundary);
 }

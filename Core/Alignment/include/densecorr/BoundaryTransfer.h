@@ -22,6 +22,26 @@ struct FlatPart
   const Indices& landmark;    ///< #V
 };
 
+/// Why both parts of a pair went onto the common disk, if they did.
+enum class CommonDisk
+{
+  No,
+  /// The pair folds on the reference's boundary where neither the repair
+  /// nor the untangling undoes it, or the reference's own flattening folds;
+  /// the disk folds no more.
+  Folded,
+  /// The reference's flattened boundary laps over itself and no opening of
+  /// it leaves both parts fold-free.
+  LappingBoundary,
+  /// Both ways are fold-free, and the disk's map between the parts is
+  /// clearly less distorted.
+  LessDistorted
+};
+
+/// Why a pair went onto the common disk, in words for a warning, and what
+/// the user can do; empty for CommonDisk::No.
+std::string describeCommonDisk(CommonDisk why);
+
 /// What transferBoundary did.
 struct BoundaryTransferResult
 {
@@ -31,8 +51,8 @@ struct BoundaryTransferResult
   /// the reference's boundary opened into a simple polygon) #V_reference
   /// by 2: the reference part's new planar positions.
   Points2 referenceUV;
-  /// Whether both parts went onto the common disk.
-  bool commonDisk = false;
+  /// Whether both parts went onto the common disk, and why.
+  CommonDisk commonDisk = CommonDisk::No;
   /// Whether both parts were placed anew on the reference's boundary
   /// opened into a simple polygon.
   bool openedBoundary = false;

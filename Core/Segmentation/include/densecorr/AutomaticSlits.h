@@ -19,8 +19,12 @@ struct SlitOptions
   /// exponentially along its length in any angle-preserving flattening, so
   /// the area scale at its tip falls by orders of magnitude where the cage
   /// folds (1e-10 at the cow's tail, 1e-24 at the bull's horns) and stays
-  /// within one or two of 1 elsewhere (docs/METHOD.md, stage 1).
-  double areaScale = 1e-3;
+  /// within one or two of 1 elsewhere (docs/METHOD.md, stage 1). Between
+  /// the two, a slit is no help: CGAL's hand flattens its thumb to 2.5e-4
+  /// without a fold, and slitting it made the map worse (ground truth
+  /// 0.00556 to 0.00566); at the cow's muzzle and ears (2e-5 to 7e-5) slits
+  /// made some pairs better and some worse by a few per cent.
+  double areaScale = 1e-4;
   /// An interior landmark lies along the way from the slit's start to its
   /// tip when going through it is at most this fraction longer.
   double alongTolerance = 0.1;

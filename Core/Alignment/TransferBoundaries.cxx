@@ -3,8 +3,11 @@
 
 #include "GatheredPart.h"
 
+#include "densecorr/AutomaticSlits.h"
 #include "densecorr/BoundaryTransfer.h"
 #include "densecorr/Parallel.h"
+
+#include <sstream>
 
 namespace densecorr
 {
@@ -24,14 +27,14 @@ BoundaryTransferTable::BoundaryTransferTable(int parts)
 namespace
 {
 /// One side's parts, for the pairs to read from and write to.
-struct Side
+struct SideParts
 {
   SegmentedMesh& mesh;
   std::vector<PartIndex> parts;
   const char* name;
 };
 
-void requireStretch(const Side& side)
+void requireStretch(const SideParts& side)
 {
   if (side.mesh.partStretchL2.size() != static_cast<Eigen::Index>(side.parts.size()) ||
     side.mesh.partStretchLinf.size() != static_cast<Eigen::Index>(side.parts.size()))
@@ -41,7 +44,8 @@ void requireStretch(const Side& side)
   }
 }
 
-bool targetIsReference(ReferenceRule rule, const Side& source, int p, const Side& target, int q)
+bool targetIsReference(
+  ReferenceRule rule, const SideParts& source, int p, const SideParts& target, int q)
 {
   if (rule != ReferenceRule::LowerDistortion)
   {
@@ -56,12 +60,43 @@ bool targetIsReference(ReferenceRule rule, const Side& source, int p, const Side
   return target.mesh.partStretchLinf[q] < source.mesh.partStretchLinf[p];
 }
 
-/// Writes pair p's result into both sides and their tables.
-void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result, Side& source,
-  Side& target, TransferBoundariesResult& tables)
+std::string pairName(int p, int q)
 {
-  Side& moving = fromTarget ? source : target;
-  Side& reference = fromTarget ? target : source;
+  return "source part " + std::to_string(p) + " and target part " + std::to_string(q) + ": ";
+}
+
+/// Why source part p and target part q went onto the common disk, and the
+/// tips without a landmark that their flattenings (stage 2's: read before
+/// `record` overwrites them) shrink, where a landmark would let a slit in.
+std::string commonDiskWarning(
+  int p, int q, CommonDisk why, const SideParts& source, const SideParts& target)
+{
+  std::ostringstream text;
+  text << pairName(p, q)
+       << "both went onto a common disk, which keeps neither part's flattened shape: "
+       << describeCommonDisk(why);
+  const double areaScale = SlitOptions{}.areaScale;
+  std::string tips;
+  for (const auto& [side, part] : {std::pair{&source, p}, std::pair{&target, q}})
+  {
+    const std::string named =
+      describeUnlabelledTips(unlabelledTips(side->mesh, side->parts[part], areaScale), side->name);
+    tips += (tips.empty() || named.empty() ? "" : "; ") + named;
+  }
+  if (!tips.empty())
+  {
+    text << "; the flattenings shrink these tips without a landmark below " << areaScale
+         << " of the part's mean area: " << tips;
+  }
+  return text.str();
+}
+
+/// Writes pair p's result into both sides and their tables.
+void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result, SideParts& source,
+  SideParts& target, TransferBoundariesResult& tables)
+{
+  SideParts& moving = fromTarget ? source : target;
+  SideParts& reference = fromTarget ? target : source;
   const int movingIndex = fromTarget ? p : q;
   const int referenceIndex = fromTarget ? q : p;
   moving.parts[movingIndex].scatter(result.uv, moving.mesh.planar);
@@ -83,18 +118,10 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   referenceTable.openedBoundary[referenceIndex] = result.openedBoundary ? 1 : 0;
   tables.source.partner[p] = q;
   tables.target.partner[q] = p;
-  const std::string pair =
-    "source part " + std::to_string(p) + " and target part " + std::to_string(q) + ": ";
-  if (onDisk)
-  {
-    tables.warnings.push_back(pair +
-      "both went onto a common disk, which keeps neither part's flattened shape: " +
-      describeCommonDisk(result.commonDisk));
-  }
   if (result.flipped > 0)
   {
-    tables.warnings.push_back(
-      pair + std::to_string(result.flipped) + " triangles stay folded after the boundary transfer");
+    tables.warnings.push_back(pairName(p, q) + std::to_string(result.flipped) +
+      " triangles stay folded after the boundary transfer");
   }
 }
 } // namespace
@@ -102,8 +129,8 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
 TransferBoundariesResult transferBoundaries(SegmentedMesh& source, SegmentedMesh& target,
   const PartPairing& pairing, ReferenceRule rule, const std::function<void(double)>& progress)
 {
-  Side sourceSide{source, indexParts(source, "source"), "source"};
-  Side targetSide{target, indexParts(target, "target"), "target"};
+  SideParts sourceSide{source, indexParts(source, "source"), "source"};
+  SideParts targetSide{target, indexParts(target, "target"), "target"};
   requireStretch(sourceSide);
   requireStretch(targetSide);
   const int parts = static_cast<int>(sourceSide.parts.size());
@@ -117,8 +144,8 @@ TransferBoundariesResult transferBoundaries(SegmentedMesh& source, SegmentedMesh
     {
       const int q = pairing.targetOfSource[p];
       fromTarget[p] = targetIsReference(rule, sourceSide, p, targetSide, q);
-      const Side& referenceSide = fromTarget[p] ? targetSide : sourceSide;
-      const Side& movingSide = fromTarget[p] ? sourceSide : targetSide;
+      const SideParts& referenceSide = fromTarget[p] ? targetSide : sourceSide;
+      const SideParts& movingSide = fromTarget[p] ? sourceSide : targetSide;
       const GatheredPart reference(referenceSide.mesh, referenceSide.parts[fromTarget[p] ? q : p]);
       const GatheredPart moving(movingSide.mesh, movingSide.parts[fromTarget[p] ? p : q]);
       try
@@ -134,6 +161,14 @@ TransferBoundariesResult transferBoundaries(SegmentedMesh& source, SegmentedMesh
     progress);
   TransferBoundariesResult tables{BoundaryTransferTable(parts),
     BoundaryTransferTable(static_cast<int>(targetSide.parts.size())), {}};
+  for (int p = 0; p < parts; ++p)
+  {
+    if (results[p].commonDisk != CommonDisk::No)
+    {
+      tables.warnings.push_back(commonDiskWarning(
+        p, pairing.targetOfSource[p], results[p].commonDisk, sourceSide, targetSide));
+    }
+  }
   for (int p = 0; p < parts; ++p)
   {
     record(p, pairing.targetOfSource[p], fromTarget[p], results[p], sourceSide, targetSide, tables);

@@ -41,11 +41,11 @@ struct SlitPart
   }
 };
 
-/// The planar over 3-D area of the triangles round each interior landmark,
-/// over the same ratio for the whole part.
-void measureAreaScales(const Points2& uv, SlitPart& part)
+/// The planar over 3-D area of the triangles round each vertex of `mesh`,
+/// over the same ratio for the whole mesh; not finite where the geometry
+/// is degenerate or unfinished, which says nothing about shrinking.
+std::vector<double> vertexAreaScales(const TriangleMesh& mesh, const Points2& uv)
 {
-  const TriangleMesh& mesh = part.mesh;
   std::vector<double> planar(mesh.vertexCount(), 0.0);
   std::vector<double> surface(mesh.vertexCount(), 0.0);
   double planarTotal = 0.0;
@@ -63,13 +63,23 @@ void measureAreaScales(const Points2& uv, SlitPart& part)
     }
   }
   const double mean = planarTotal / surfaceTotal;
+  std::vector<double> scales(mesh.vertexCount());
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    scales[v] = planar[v] / surface[v] / mean;
+  }
+  return scales;
+}
+
+/// vertexAreaScales at each interior landmark of `part`, where finite.
+void measureAreaScales(const Points2& uv, SlitPart& part)
+{
+  const std::vector<double> scales = vertexAreaScales(part.mesh, uv);
   for (const auto& [landmark, v] : part.interiorLandmarks)
   {
-    // Degenerate or unfinished geometry says nothing about shrinking.
-    const double scale = planar[v] / surface[v] / mean;
-    if (std::isfinite(scale))
+    if (std::isfinite(scales[v]))
     {
-      part.areaScale[landmark] = scale;
+      part.areaScale[landmark] = scales[v];
     }
   }
 }
@@ -266,6 +276,104 @@ LandmarkFile withSlits(const LandmarkFile& landmarks, const std::vector<Automati
     result.openPaths.push_back(slit.path);
   }
   return result;
+}
+
+namespace
+{
+/// The vertices joined to `seed` by edges between vertices that `inside`
+/// holds, each marked in `seen`.
+std::vector<int> regionOf(int seed, const HalfedgeTopology& topology,
+  const std::vector<bool>& inside, std::vector<bool>& seen)
+{
+  std::vector<int> region{seed};
+  seen[seed] = true;
+  const auto reach = [&](int w)
+  {
+    if (inside[w] && !seen[w])
+    {
+      seen[w] = true;
+      region.push_back(w);
+    }
+  };
+  for (std::size_t k = 0; k < region.size(); ++k)
+  {
+    // Both other corners of each triangle round the vertex: a boundary
+    // vertex has one neighbour that no outgoing half-edge reaches.
+    topology.forEachOutgoing(region[k],
+      [&](int h)
+      {
+        reach(topology.head(h));
+        reach(topology.oppositeVertex(h));
+      });
+  }
+  return region;
+}
+} // namespace
+
+std::vector<UnlabelledTip> unlabelledTips(
+  const SegmentedMesh& flattened, const PartIndex& part, double areaScale)
+{
+  TriangleMesh mesh;
+  mesh.points = part.gather(flattened.position);
+  mesh.triangles = part.triangles;
+  const std::vector<double> scales = vertexAreaScales(mesh, part.gather(flattened.planar));
+  const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  std::vector<bool> shrunk(scales.size());
+  for (std::size_t v = 0; v < scales.size(); ++v)
+  {
+    shrunk[v] = std::isfinite(scales[v]) && scales[v] < areaScale;
+  }
+  std::vector<bool> seen(scales.size(), false);
+  std::vector<UnlabelledTip> tips;
+  for (std::size_t v = 0; v < scales.size(); ++v)
+  {
+    if (!shrunk[v] || seen[v])
+    {
+      continue;
+    }
+    const std::vector<int> region = regionOf(static_cast<int>(v), topology, shrunk, seen);
+    const bool labelled = std::any_of(region.begin(), region.end(),
+      [&](int w) { return flattened.landmarkOfPoint[part.globalPoint[w]] >= 0; });
+    if (labelled)
+    {
+      continue;
+    }
+    const int tip = *std::min_element(
+      region.begin(), region.end(), [&](int a, int b) { return scales[a] < scales[b]; });
+    tips.push_back({flattened.originalPoint[part.globalPoint[tip]], scales[tip]});
+  }
+  std::sort(tips.begin(), tips.end(),
+    [](const UnlabelledTip& a, const UnlabelledTip& b) { return a.areaScale < b.areaScale; });
+  return tips;
+}
+
+std::string describeUnlabelledTips(const std::vector<UnlabelledTip>& tips, const std::string& side)
+{
+  if (tips.empty())
+  {
+    return {};
+  }
+  constexpr std::size_t named = 6;
+  std::ostringstream text;
+  text << side << " points";
+  for (std::size_t k = 0; k < std::min(tips.size(), named); ++k)
+  {
+    text << (k ? ", " : " ");
+    if (tips[k].inputPoint >= 0)
+    {
+      text << tips[k].inputPoint;
+    }
+    else
+    {
+      text << "(one the cut made)";
+    }
+    text << " (area scale " << tips[k].areaScale << ")";
+  }
+  if (tips.size() > named)
+  {
+    text << " and " << tips.size() - named << " more";
+  }
+  return text.str();
 }
 
 namespace

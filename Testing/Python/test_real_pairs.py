@@ -450,6 +450,13 @@ class RealPairTest(unittest.TestCase):
                 self.assertNothingFolds(report)
                 self.assertLessEqual(tips, {path[-1] for path in report["automatic_open_paths"]})
                 self.assertCommonDisksWarned(report)
+                if name == "cow_bull_hooves":
+                    # The bull's and the cow's horns carry no landmark: the
+                    # warning names their tips on both meshes.
+                    disk = [line for line in self.warnings.splitlines() if "common disk" in line]
+                    self.assertEqual(len(disk), 1, self.warnings)
+                    self.assertIn(" source points ", disk[0])
+                    self.assertIn("; target points ", disk[0])
                 self.assertLandmarksMeet(forward, landmarks, bull[0], 1e-6)
                 mean, _ = round_trip(forward, backward, cow[0], bull[1])
                 self.assertLess(mean, 0.01)

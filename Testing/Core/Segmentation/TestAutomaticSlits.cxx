@@ -79,4 +79,59 @@ TEST(AutomaticSlits, TheTailAndBothHornsOfTheCowGetSlits)
   EXPECT_EQ(horns, 2);
 }
 
+TEST(AutomaticSlits, TheTipsOfProtrusionsWithoutALandmarkAreNamed)
+{
+  // The cow cut round the hooves with no landmark at the horns or ears:
+  // their tips are named, as the points a person picked for them in
+  // cow_bull_horns; the tail and muzzle shrink too, but carry landmarks.
+  const auto hooves = readLandmarks(dt::testingDataPath("cow_bull_hooves.landmarks.json"));
+  const SegmentedMesh mesh = flattened("cow", hooves);
+  const SlitOptions options;
+  std::vector<UnlabelledTip> tips;
+  for (const PartIndex& part : indexParts(mesh, "cow"))
+  {
+    const auto found = unlabelledTips(mesh, part, options.areaScale);
+    EXPECT_TRUE(std::is_sorted(found.begin(), found.end(),
+      [](const UnlabelledTip& a, const UnlabelledTip& b) { return a.areaScale < b.areaScale; }));
+    tips.insert(tips.end(), found.begin(), found.end());
+  }
+  const auto points = dt::cgalMesh("cow").points;
+  const double size = (points.colwise().maxCoeff() - points.colwise().minCoeff()).norm();
+  const auto horns = readLandmarks(dt::testingDataPath("cow_bull_horns.landmarks.json"));
+  for (const std::string name : {"horn_a", "horn_b", "ear_a", "ear_b"})
+  {
+    const int picked = horns.landmarks[horns.indexOf(name)].source.surface.vertex;
+    const bool named = std::any_of(tips.begin(), tips.end(),
+      [&](const UnlabelledTip& tip)
+      { return (points.row(tip.inputPoint) - points.row(picked)).norm() < 0.02 * size; });
+    EXPECT_TRUE(named) << name;
+  }
+  for (const UnlabelledTip& tip : tips)
+  {
+    ASSERT_GE(tip.inputPoint, 0);
+    EXPECT_LT(tip.areaScale, options.areaScale);
+    for (const auto& landmark : hooves.landmarks)
+    {
+      EXPECT_GT((points.row(tip.inputPoint) - points.row(landmark.source.surface.vertex)).norm(),
+        0.02 * size)
+        << landmark.name;
+    }
+  }
+  // Once every tip carries a landmark, none is left to name.
+  const SegmentedMesh labelled = flattened("cow", horns);
+  for (const PartIndex& part : indexParts(labelled, "cow"))
+  {
+    for (const UnlabelledTip& tip : unlabelledTips(labelled, part, options.areaScale))
+    {
+      for (const std::string name : {"horn_a", "horn_b"})
+      {
+        const int picked = horns.landmarks[horns.indexOf(name)].source.surface.vertex;
+        EXPECT_GT((points.row(tip.inputPoint) - points.row(picked)).norm(), 0.02 * size) << name;
+      }
+    }
+  }
+  EXPECT_TRUE(describeUnlabelledTips({}, "source").empty());
+  EXPECT_NE(describeUnlabelledTips(tips, "source").find("source points "), std::string::npos);
+}
+
 } // namespace

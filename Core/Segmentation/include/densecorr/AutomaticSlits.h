@@ -58,6 +58,28 @@ std::vector<AutomaticSlit> automaticSlits(const SegmentedMesh& flattened,
   const LandmarkFile& landmarks, const SlitOptions& options = {},
   std::vector<std::string>* unreached = nullptr);
 
+/// Where a flattening shrinks a protrusion that no landmark marks, so that
+/// no slit can open it: the point of least area scale in a connected
+/// region that shrinks below the threshold and holds no landmark.
+struct UnlabelledTip
+{
+  /// The input mesh's point (SegmentedMesh::originalPoint), -1 for a point
+  /// the stages added.
+  int inputPoint = -1;
+  double areaScale = 1.0;
+};
+
+/// The unlabelled tips of one part of `flattened` (stages 1 and 2, its
+/// planar positions stage 2's), most shrunk first: those regions of the
+/// part where the area scale (as automaticSlits measures it at a landmark)
+/// is below `areaScale`, holding no landmark.
+std::vector<UnlabelledTip> unlabelledTips(
+  const SegmentedMesh& flattened, const PartIndex& part, double areaScale);
+
+/// "SIDE points 1294 (area scale 3.2e-08), ..." for a warning, naming the
+/// most shrunk few; empty for none.
+std::string describeUnlabelledTips(const std::vector<UnlabelledTip>& tips, const std::string& side);
+
 /// `landmarks` with `slits` appended to its open paths.
 LandmarkFile withSlits(const LandmarkFile& landmarks, const std::vector<AutomaticSlit>& slits);
 

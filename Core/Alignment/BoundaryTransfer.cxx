@@ -443,12 +443,14 @@ std::optional<BoundaryTransferResult> onOpenedBoundary(const FlatPart& reference
 /// kept transfer's pinned boundary laps over itself, unless the disk folds
 /// more; where both are fold-free (the kept one untangled or opened), only
 /// if the disk's map between the parts is clearly less distorted; otherwise
-/// if it folds less.
+/// if it folds less. `referenceFlipped`: the folds of the reference's own
+/// flattening, which an opened boundary replaces by a fold-free one.
 CommonDisk commonDiskInstead(const FlatPart& reference, const FlatPart& moving,
-  const BoundaryTransferResult& kept, const BoundaryTransferResult& onDisk, bool keptSimple)
+  const BoundaryTransferResult& kept, int referenceFlipped, const BoundaryTransferResult& onDisk,
+  bool keptSimple)
 {
-  const Points2& keptReference = kept.referenceUV.rows() > 0 ? kept.referenceUV : reference.uv;
-  const int keptFlipped = kept.flipped + countFlipped(reference.triangles, keptReference);
+  const Points2& keptReference = kept.openedBoundary ? kept.referenceUV : reference.uv;
+  const int keptFlipped = kept.flipped + (kept.openedBoundary ? 0 : referenceFlipped);
   const int diskFlipped = onDisk.flipped + countFlipped(reference.triangles, onDisk.referenceUV);
   if (!keptSimple)
   {
@@ -542,7 +544,8 @@ BoundaryTransferResult transferBoundary(
     BoundaryTransferResult onDisk =
       onCommonDisk(reference, referenceBoundary, moving, movingBoundary);
     onDisk.flippedBeforeRepair = result.flippedBeforeRepair;
-    const CommonDisk why = commonDiskInstead(reference, moving, result, onDisk, simple);
+    const CommonDisk why =
+      commonDiskInstead(reference, moving, result, referenceFlipped, onDisk, simple);
     if (why != CommonDisk::No)
     {
       result = std::move(onDisk);

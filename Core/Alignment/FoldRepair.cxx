@@ -2,31 +2,12 @@
 #include "FoldRepair.h"
 
 #include "densecorr/Geometry.h"
+#include "densecorr/HalfedgeTopology.h"
 
-#include <algorithm>
 #include <set>
 
 namespace densecorr
 {
-
-std::vector<std::vector<int>> vertexNeighbours(const Triangles& F, int vertexCount)
-{
-  std::vector<std::vector<int>> around(vertexCount);
-  for (int f = 0; f < F.rows(); ++f)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      around[F(f, k)].push_back(F(f, (k + 1) % 3));
-      around[F(f, k)].push_back(F(f, (k + 2) % 3));
-    }
-  }
-  for (auto& list : around)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return around;
-}
 
 std::set<int> foldedCorners(const Triangles& F, const Points2& uv)
 {

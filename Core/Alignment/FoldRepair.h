@@ -13,9 +13,6 @@
 namespace densecorr
 {
 
-/// Each vertex's neighbours (the other corners of its triangles), sorted.
-std::vector<std::vector<int>> vertexNeighbours(const Triangles& F, int vertexCount);
-
 /// The corners of the triangles that isFlipped() at uv.
 std::set<int> foldedCorners(const Triangles& F, const Points2& uv);
 

@@ -66,8 +66,9 @@ std::string pairName(int p, int q)
 }
 
 /// Why source part p and target part q went onto the common disk, and the
-/// tips without a landmark that their flattenings (stage 2's: read before
-/// `record` overwrites them) shrink, where a landmark would let a slit in.
+/// tips without a landmark that their flattenings (stage 2's, as long as
+/// the pair's result is not written) shrink, where a landmark would let a
+/// slit in.
 std::string commonDiskWarning(
   int p, int q, CommonDisk why, const SideParts& source, const SideParts& target)
 {
@@ -99,6 +100,11 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   SideParts& reference = fromTarget ? target : source;
   const int movingIndex = fromTarget ? p : q;
   const int referenceIndex = fromTarget ? q : p;
+  const bool onDisk = result.commonDisk != CommonDisk::No;
+  if (onDisk)
+  {
+    tables.warnings.push_back(commonDiskWarning(p, q, result.commonDisk, source, target));
+  }
   moving.parts[movingIndex].scatter(result.uv, moving.mesh.planar);
   if (result.referenceUV.rows() > 0)
   {
@@ -110,7 +116,6 @@ void record(int p, int q, bool fromTarget, const BoundaryTransferResult& result,
   movingTable.flipped[movingIndex] = result.flipped;
   movingTable.repaired[movingIndex] = result.repairedVertices;
   movingTable.liftedEars[movingIndex] = result.liftedEars;
-  const bool onDisk = result.commonDisk != CommonDisk::No;
   movingTable.commonDisk[movingIndex] = onDisk ? 1 : 0;
   referenceTable.commonDisk[referenceIndex] = onDisk ? 1 : 0;
   movingTable.untangled[movingIndex] = result.untangled ? 1 : 0;
@@ -161,14 +166,6 @@ TransferBoundariesResult transferBoundaries(SegmentedMesh& source, SegmentedMesh
     progress);
   TransferBoundariesResult tables{BoundaryTransferTable(parts),
     BoundaryTransferTable(static_cast<int>(targetSide.parts.size())), {}};
-  for (int p = 0; p < parts; ++p)
-  {
-    if (results[p].commonDisk != CommonDisk::No)
-    {
-      tables.warnings.push_back(commonDiskWarning(
-        p, pairing.targetOfSource[p], results[p].commonDisk, sourceSide, targetSide));
-    }
-  }
   for (int p = 0; p < parts; ++p)
   {
     record(p, pairing.targetOfSource[p], fromTarget[p], results[p], sourceSide, targetSide, tables);

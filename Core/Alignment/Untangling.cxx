@@ -3,6 +3,7 @@
 
 #include "FoldRepair.h"
 #include "densecorr/Geometry.h"
+#include "densecorr/HalfedgeTopology.h"
 
 #include <Eigen/Dense>
 

@@ -282,29 +282,21 @@ namespace
 {
 /// The vertices joined to `seed` by edges between vertices that `inside`
 /// holds, each marked in `seen`.
-std::vector<int> regionOf(int seed, const HalfedgeTopology& topology,
+std::vector<int> regionOf(int seed, const std::vector<std::vector<int>>& neighbours,
   const std::vector<bool>& inside, std::vector<bool>& seen)
 {
   std::vector<int> region{seed};
   seen[seed] = true;
-  const auto reach = [&](int w)
-  {
-    if (inside[w] && !seen[w])
-    {
-      seen[w] = true;
-      region.push_back(w);
-    }
-  };
   for (std::size_t k = 0; k < region.size(); ++k)
   {
-    // Both other corners of each triangle round the vertex: a boundary
-    // vertex has one neighbour that no outgoing half-edge reaches.
-    topology.forEachOutgoing(region[k],
-      [&](int h)
+    for (const int w : neighbours[region[k]])
+    {
+      if (inside[w] && !seen[w])
       {
-        reach(topology.head(h));
-        reach(topology.oppositeVertex(h));
-      });
+        seen[w] = true;
+        region.push_back(w);
+      }
+    }
   }
   return region;
 }
@@ -317,7 +309,7 @@ std::vector<UnlabelledTip> unlabelledTips(
   mesh.points = part.gather(flattened.position);
   mesh.triangles = part.triangles;
   const std::vector<double> scales = vertexAreaScales(mesh, part.gather(flattened.planar));
-  const HalfedgeTopology topology(mesh.triangles, mesh.vertexCount());
+  const auto neighbours = vertexNeighbours(mesh.triangles, mesh.vertexCount());
   std::vector<bool> shrunk(scales.size());
   for (std::size_t v = 0; v < scales.size(); ++v)
   {
@@ -331,7 +323,7 @@ std::vector<UnlabelledTip> unlabelledTips(
     {
       continue;
     }
-    const std::vector<int> region = regionOf(static_cast<int>(v), topology, shrunk, seen);
+    const std::vector<int> region = regionOf(static_cast<int>(v), neighbours, shrunk, seen);
     const bool labelled = std::any_of(region.begin(), region.end(),
       [&](int w) { return flattened.landmarkOfPoint[part.globalPoint[w]] >= 0; });
     if (labelled)

@@ -87,6 +87,10 @@ private:
   std::vector<int> outgoingOfVertex_;
 };
 
+/// Each vertex's neighbours (the other corners of its triangles), sorted;
+/// for any triangle list, manifold or not.
+std::vector<std::vector<int>> vertexNeighbours(const Triangles& F, int vertexCount);
+
 } // namespace densecorr
 
 #endif
